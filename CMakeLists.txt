@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.22)
+project(persistent_coverage VERSION 0.1.0 LANGUAGES CXX)
+
+option(COV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
+option(COV_BUILD_TESTS "Build the unit and integration tests" ON)
+option(COV_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "Build out of the source tree: cmake -S . -B build")
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+include(cmake/CovTargetSettings.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(mrpt-containers REQUIRED)
+find_package(mrpt-config REQUIRED)
+find_package(mrpt-maps REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+add_subdirectory(libcov)
+add_subdirectory(tools)
+
+if(COV_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(COV_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: bench/ is skipped (apt-get install libbenchmark-dev)")
+  endif()
+endif()
+
+message(STATUS "persistent_coverage ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, "
+               "warnings as errors ${COV_WARNINGS_AS_ERRORS}, tests ${COV_BUILD_TESTS}, "
+               "bench ${COV_BUILD_BENCH}, OpenCV ${OpenCV_VERSION}, MRPT ${mrpt-containers_VERSION}")

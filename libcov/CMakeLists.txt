@@ -1,0 +1,13 @@
+# libcov: the model and controllers of the paper. No messaging here (DESIGN.md).
+file(GLOB_RECURSE COV_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE COV_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/cov/*.h)
+
+add_library(cov ${COV_SOURCES} ${COV_HEADERS})
+add_library(cov::cov ALIAS cov)
+cov_target_settings(cov)
+target_include_directories(cov
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(cov
+  PUBLIC Eigen3::Eigen mrpt::containers mrpt::config
+  PRIVATE mrpt::maps opencv_core opencv_imgproc opencv_imgcodecs)

@@ -1,0 +1,94 @@
+#pragma once
+
+#include <cov/core/CoveragePatch.h>
+#include <cov/core/Domain.h>
+#include <cov/core/Types.h>
+
+#include <memory>
+#include <vector>
+
+namespace cov {
+
+/// The coverage field Λ(t, x) over a Domain, evolving by eq. (1): ∂Λ/∂t = A·Λ + B·α.
+///
+/// Stored as Λ = s(t)·M on an MRPT grid M with one global scale s (DESIGN.md): decaying the
+/// whole field over a step is one multiplication of s, O(1); a write of Λ at a cell writes
+/// M += ΔΛ / s. When s falls below kRenormaliseBelow it is folded back into M (one pass over
+/// the grid, every ln(1/kRenormaliseBelow)/|A| time units: about 1400 at A = −1/200).
+///
+/// The squared error e (eq. 2) is kept up to date on every write, from three running sums,
+/// so reading it is O(1) too:  e = h²·(S0 − 2 s S1 + s² S2), S0 = ΣΦΛ*², S1 = ΣΦΛ*M, S2 = ΣΦM².
+class CoverageMap {
+ public:
+  static constexpr double kRenormaliseBelow = 1e-3;
+
+  /// An uncovered map (Λ = 0) at time 0.
+  /// @throw std::invalid_argument when A ≥ 0 (eq. (1) needs A < 0 for stability) or domain is null.
+  CoverageMap(std::shared_ptr<const Domain> domain, double A, double B);
+  CoverageMap(const CoverageMap& other);
+  CoverageMap& operator=(const CoverageMap& other);
+
+  const Domain& domain() const { return *domain_; }
+  const std::shared_ptr<const Domain>& domainPtr() const { return domain_; }
+  double A() const { return a_; }
+  double B() const { return b_; }
+  double time() const { return time_; }  //!< [time units]
+
+  /// Λ at a cell (0 for cells outside D_x).
+  double value(std::size_t index) const { return scale_ * cells_[index]; }
+  double value(int cx, int cy) const { return value(domain_->linearIndex(cx, cy)); }
+
+  /// The gain that turns an action α held over dt into its deposit, by the exact solution of
+  /// eq. (1) (MODEL-NOTES §4): ΔΛ = α · (B/−A)·(1 − e^{A·dt}).
+  double depositGain(double dt) const;
+
+  /// Decays Λ over dt (Λ ← Λ·e^{A·dt}) and advances the time. O(1), amortised.
+  void advance(double dt);
+
+  /// Adds a patch, aged from its stamp to the map's time: ΔΛ = increment·e^{A·(t − stamp)}.
+  /// Cells off the grid or outside D_x are skipped. Costs O(patch area).
+  void applyPatch(const CoveragePatch& patch);
+
+  /// Adds ΔΛ at one cell at the current time; the cell must be inside D_x.
+  void addAt(std::size_t index, double delta) {
+    const double dm = delta * invScale_;
+    const double m = cells_[index];
+    const double w = domain_->phi(index);
+    s1_ += w * domain_->target(index) * dm;
+    s2_ += w * (2.0 * m + dm) * dm;
+    cells_[index] = m + dm;
+  }
+
+  /// e = ∫_{D_x} Φ·(Λ* − Λ)² dx (eq. 2), from the running sums: O(1).
+  double squaredError() const;
+  /// The same, summed cell by cell: O(cells). For checks and tests.
+  double squaredErrorExact() const;
+  /// ê = sqrt(e / ∫Φ dx), the RMS error (eq. 17 as MODEL-NOTES §2 reads it). O(1).
+  double rmsError() const;
+
+  /// Λ for every cell inside D_x, in index order. Allocates; not for the hot path.
+  std::vector<double> insideValues() const;
+  /// Λ for every cell (0 outside D_x), row-major.
+  void copyValues(std::vector<double>& out) const;
+  /// Overwrites Λ with row-major values at the map's time (keyframes). Cells outside D_x are
+  /// forced to 0. @throw std::invalid_argument on a size mismatch.
+  void setValues(const std::vector<double>& values, double time);
+  /// Λ as an MRPT grid (a copy), e.g. for saving.
+  ScalarGrid toGrid() const;
+
+ private:
+  void renormalise();
+
+  std::shared_ptr<const Domain> domain_;
+  double a_;
+  double b_;
+  double time_{0.0};
+  double scale_{1.0};
+  double invScale_{1.0};
+  ScalarGrid m_;           // the grid M, same geometry as the Domain's grids
+  double* cells_{nullptr};  // m_'s row-major storage
+  double s1_{0.0};
+  double s2_{0.0};
+};
+
+}  // namespace cov

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <cov/core/CoverageMap.h>
+
+#include <vector>
+
+namespace cov {
+
+/// The team's figures at one instant.
+struct MetricsSample {
+  double time{0.0};       //!< [time units]
+  double error{0.0};      //!< e, eq. (2)
+  double rmsError{0.0};   //!< ê, eq. (17) as an RMS (MODEL-NOTES §2)
+  double meanError{0.0};  //!< ē, eq. (18): (1/t)∫₀ᵗ ê dt (trapezoidal; ê(0) at t = 0)
+  double meanPower{0.0};  //!< team mean of K_i over the step that ended here
+  int objectives{0};      //!< live global objectives
+};
+
+/// Five-number summary (and mean) of a distribution: a box plot.
+struct BoxStats {
+  double min{0.0};
+  double q1{0.0};
+  double median{0.0};
+  double q3{0.0};
+  double max{0.0};
+  double mean{0.0};
+};
+
+/// The quantile at probability p ∈ [0, 1] of `values`, linear between order statistics
+/// (type 7, as R and NumPy default). Reorders `values`. @throw std::invalid_argument if empty.
+double quantile(std::vector<double>& values, double p);
+
+/// Box-plot figures of Λ over D_x. O(cells); not for every step.
+BoxStats coverageDistribution(const CoverageMap& map);
+
+/// Accumulates the time series of the metrics over a mission; the integral of ē is kept
+/// incrementally, so a sample is O(1).
+class MetricsTracker {
+ public:
+  /// Starts at the map's current state (sample 0); reserves `expectedSamples`.
+  void start(const CoverageMap& map, std::size_t expectedSamples = 0);
+  /// Adds the sample after a step. O(1) (amortised; no allocation within the reservation).
+  const MetricsSample& record(const CoverageMap& map, double meanPower, int objectives);
+
+  const std::vector<MetricsSample>& samples() const { return samples_; }
+  const MetricsSample& last() const { return samples_.back(); }
+
+ private:
+  std::vector<MetricsSample> samples_;
+  double integral_{0.0};  // ∫ ê dt since the start
+  double startTime_{0.0};
+};
+
+}  // namespace cov

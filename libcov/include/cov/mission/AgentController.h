@@ -1,0 +1,51 @@
+#pragma once
+
+#include <cov/action/ActionShape.h>
+#include <cov/action/PowerLaw.h>
+#include <cov/core/CoverageMap.h>
+#include <cov/core/CoveragePatch.h>
+#include <cov/motion/Footprint.h>
+#include <cov/motion/MotionLaw.h>
+
+#include <memory>
+#include <optional>
+
+namespace cov {
+
+/// What one agent decided over one step: its power, its motion and the integrals behind them.
+struct AgentDecision {
+  double power{0.0};  //!< K_i (eq. 6 or constant)
+  MotionCommand motion;
+  FootprintIntegrals footprint;
+};
+
+/// One agent's controller: from its map, its position and its objective, the power K_i,
+/// the velocity u_i and the deposit of the step. The same code runs in-process (Mission)
+/// and inside a cov-agent process.
+class AgentController {
+ public:
+  AgentController(std::unique_ptr<ActionShape> shape, std::unique_ptr<PowerLaw> power,
+                  const MotionParams& motion);
+
+  /// Decides the step [t, t + dt] from the map at t. The deposit α·gain over the footprint
+  /// is left in deposit(), stamped t + dt. No allocation once the patch has grown to the
+  /// footprint's size (after the first call).
+  const AgentDecision& decide(const CoverageMap& map, const Vec2& position,
+                              const std::optional<Vec2>& objective, double dt);
+
+  const AgentDecision& last() const { return decision_; }
+  const CoveragePatch& deposit() const { return deposit_; }
+  double radius() const { return motion_.params().radius; }
+  const ActionShape& shape() const { return *shape_; }
+  const PowerLaw& powerLaw() const { return *power_; }
+  const MotionLaw& motionLaw() const { return motion_; }
+
+ private:
+  std::unique_ptr<ActionShape> shape_;
+  std::unique_ptr<PowerLaw> power_;
+  MotionLaw motion_;
+  AgentDecision decision_;
+  CoveragePatch deposit_;
+};
+
+}  // namespace cov

@@ -1,0 +1,79 @@
+#pragma once
+
+#include <cov/core/CoverageMap.h>
+#include <cov/metrics/Metrics.h>
+#include <cov/mission/AgentController.h>
+#include <cov/objectives/ObjectiveSelector.h>
+#include <cov/scenario/Scenario.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace cov {
+
+/// A whole team stepped in-process from a scenario: every agent's power, motion and deposit,
+/// the map, the objectives at their period, and the metrics. Deterministic for a seed.
+class Mission {
+ public:
+  struct Options {
+    std::optional<std::uint64_t> seed;  //!< replaces the scenario's seed
+    std::optional<PowerParams> power;   //!< replaces every class's power law (a comparison)
+  };
+
+  explicit Mission(const Scenario& scenario, const Options& options = {});
+  /// The same, on a domain already built from the scenario (Monte Carlo runs share one).
+  Mission(const Scenario& scenario, std::shared_ptr<const Domain> domain,
+          const Options& options = {});
+
+  /// Advances every agent, the map and the metrics by one dt; objectives are recomputed
+  /// first when the step starts on their period. Costs O(N·πR²/h²) plus, on an objective
+  /// step, the selector's update; nothing allocates after the first step.
+  void step();
+  /// Steps until the scenario's duration.
+  void run();
+  bool done() const { return stepIndex_ >= totalSteps_; }
+
+  double time() const { return map_.time(); }
+  std::size_t stepIndex() const { return stepIndex_; }
+  std::size_t totalSteps() const { return totalSteps_; }
+  double dt() const { return dt_; }
+  std::uint64_t seed() const { return seed_; }
+
+  const Scenario& scenario() const { return scenario_; }
+  const CoverageMap& map() const { return map_; }
+  const std::vector<Vec2>& positions() const { return positions_; }
+  const std::vector<AgentController>& agents() const { return agents_; }
+  const std::vector<ObjectiveAssignment>& assignments() const { return assignments_; }
+  const ObjectiveSelector& selector() const { return *selector_; }
+  const MetricsTracker& metrics() const { return metrics_; }
+  /// Distance travelled by each agent so far [units].
+  const std::vector<double>& pathLengths() const { return pathLengths_; }
+  /// The class index of each agent.
+  const std::vector<int>& agentClass() const { return classOf_; }
+  /// The power law's name of the mission ("variable", or a constant such as "500").
+  std::string powerName() const;
+
+ private:
+  Scenario scenario_;
+  double dt_;
+  std::size_t totalSteps_;
+  std::size_t objectivePeriodSteps_;
+  std::uint64_t seed_;
+  CoverageMap map_;
+  std::vector<AgentController> agents_;
+  std::vector<int> classOf_;
+  std::vector<Vec2> positions_;
+  std::vector<double> pathLengths_;
+  std::unique_ptr<ObjectiveSelector> selector_;
+  std::vector<ObjectiveAssignment> assignments_;
+  MetricsTracker metrics_;
+  std::size_t stepIndex_{0};
+};
+
+/// Starts for a team: explicit ones where a class gives them, else uniform over D_x (cells
+/// inside the mask) from a 64-bit Mersenne Twister seeded with `seed`. Same seed, same starts.
+std::vector<Vec2> teamStarts(const Scenario& scenario, const Domain& domain, std::uint64_t seed);
+
+}  // namespace cov

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <cov/core/CoverageMap.h>
+#include <cov/objectives/Objective.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace cov {
+
+/// Parameters of the global strategy (Section III, MODEL-NOTES §6).
+struct ObjectiveParams {
+  std::string rule{"blobs"};               //!< "blobs" (Algorithm 1) or "nearest_uncovered" ([12])
+  std::string assignment{"error_closest"};  //!< "error_closest" or "error_over_distance"
+  double period{1.0};                      //!< between updates [time units]
+  double tolerance{0.2};                   //!< 𝔗: covered when (Λ* − Λ) ≤ 𝔗·Λ*
+  double mergeDistance{10.0};              //!< objectives closer than this merge [units] (R)
+};
+
+/// Chooses a global objective p_i^obj for every agent from the map. Strategies are chosen by
+/// name (makeObjectiveSelector).
+class ObjectiveSelector {
+ public:
+  virtual ~ObjectiveSelector() = default;
+  virtual std::string name() const = 0;
+
+  /// Recomputes the objectives from the map at its time and assigns one to each agent.
+  /// @param agents the agents' positions, one per agent
+  /// @param[out] out resized to agents.size(); entry i is agent i's objective
+  virtual void update(const CoverageMap& map, const std::vector<Vec2>& agents,
+                      std::vector<ObjectiveAssignment>& out) = 0;
+
+  /// The live objectives after the last update (for display and logs).
+  virtual const std::vector<Objective>& objectives() const = 0;
+};
+
+/// @throw std::invalid_argument naming the rule or assignment when it is unknown.
+std::unique_ptr<ObjectiveSelector> makeObjectiveSelector(const ObjectiveParams& params);
+
+}  // namespace cov

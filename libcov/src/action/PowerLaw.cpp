@@ -1,0 +1,49 @@
+#include <cov/action/PowerLaw.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace cov {
+
+VariablePower::VariablePower(double C, int q, double kMin, double kMax)
+    : c_(C), exponent_(2 * q - 1), kMin_(kMin), kMax_(kMax) {
+  std::ostringstream os;
+  if (!(C > 0.0) || !std::isfinite(C)) os << "C=" << C << " must be > 0";
+  else if (q < 1) os << "q=" << q << " must be an integer >= 1";
+  else if (!(kMin <= kMax)) os << "K_min=" << kMin << " must be <= K_max=" << kMax;
+  if (!os.str().empty()) throw std::invalid_argument("VariablePower: " + os.str());
+}
+
+double VariablePower::power(double weightedError) const {
+  // eq. (6): K = C·I^(2q−1); the exponent is odd, so an over-covered footprint (I < 0) asks
+  // for negative power, which the saturation turns into K_min.
+  double p = weightedError;
+  for (int i = 1; i < exponent_; ++i) p *= weightedError;
+  return std::clamp(c_ * p, kMin_, kMax_);
+}
+
+ConstantPower::ConstantPower(double k) : k_(k) {
+  if (!(k >= 0.0) || !std::isfinite(k)) {
+    std::ostringstream os;
+    os << "ConstantPower: K=" << k << " must be >= 0";
+    throw std::invalid_argument(os.str());
+  }
+}
+
+std::string ConstantPower::name() const {
+  std::ostringstream os;
+  os << k_;
+  return os.str();
+}
+
+std::unique_ptr<PowerLaw> makePowerLaw(const PowerParams& params) {
+  if (params.law == "variable")
+    return std::make_unique<VariablePower>(params.C, params.q, params.kMin, params.kMax);
+  if (params.law == "constant") return std::make_unique<ConstantPower>(params.k);
+  throw std::invalid_argument("makePowerLaw(): unknown power law \"" + params.law +
+                              "\" (known: variable, constant)");
+}
+
+}  // namespace cov

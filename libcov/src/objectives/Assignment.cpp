@@ -1,0 +1,129 @@
+#include <cov/objectives/Assignment.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+namespace cov {
+
+namespace {
+
+constexpr const char* kErrorClosestName = "error_closest";
+constexpr const char* kErrorOverDistanceName = "error_over_distance";
+
+// The paper's rule (Section III, MODEL-NOTES §6): objectives by error, highest first, each to
+// the closest agent still free; cycle from the top while agents are left.
+void assignErrorClosest(const std::vector<Vec2>& agents, const std::vector<Objective>& objectives,
+                        std::vector<int>& out) {
+  std::vector<std::size_t> order(objectives.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  // Stable, so that equal errors keep the caller's order (deterministic runs).
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return objectives[a].error > objectives[b].error;
+  });
+
+  std::size_t freeAgents = agents.size();
+  while (freeAgents > 0) {
+    // One round: every objective once, at most.
+    for (const std::size_t j : order) {
+      if (freeAgents == 0) break;
+      int best = -1;
+      double bestD2 = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        if (out[i] >= 0) continue;
+        double d2 = (agents[i] - objectives[j].position).squaredNorm();
+        // A NaN position ranks last but still gets an objective rather than none.
+        if (std::isnan(d2)) d2 = std::numeric_limits<double>::infinity();
+        if (d2 < bestD2 || best < 0) {
+          bestD2 = d2;
+          best = static_cast<int>(i);
+        }
+      }
+      out[static_cast<std::size_t>(best)] = static_cast<int>(j);
+      --freeAgents;
+    }
+  }
+}
+
+// The pair (free agent, objective not yet taken this round) of largest error / distance, until
+// every agent has one; a new round frees the objectives again.
+void assignErrorOverDistance(const std::vector<Vec2>& agents,
+                             const std::vector<Objective>& objectives, std::vector<int>& out) {
+  std::vector<char> taken(objectives.size(), 0);
+  std::size_t takenThisRound = 0;
+  std::size_t freeAgents = agents.size();
+  while (freeAgents > 0) {
+    if (takenThisRound == objectives.size()) {
+      std::fill(taken.begin(), taken.end(), 0);
+      takenThisRound = 0;
+    }
+    int bestAgent = -1;
+    int bestObjective = -1;
+    double bestScore = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (out[i] >= 0) continue;
+      for (std::size_t j = 0; j < objectives.size(); ++j) {
+        if (taken[j]) continue;
+        const double d =
+            std::max((agents[i] - objectives[j].position).norm(), kAssignmentMinDistance);
+        double score = objectives[j].error / d;
+        // A NaN position ranks last but still gets an objective rather than none.
+        if (std::isnan(score)) score = -std::numeric_limits<double>::infinity();
+        if (score > bestScore || bestAgent < 0) {
+          bestScore = score;
+          bestAgent = static_cast<int>(i);
+          bestObjective = static_cast<int>(j);
+        }
+      }
+    }
+    out[static_cast<std::size_t>(bestAgent)] = bestObjective;
+    taken[static_cast<std::size_t>(bestObjective)] = 1;
+    ++takenThisRound;
+    --freeAgents;
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& assignmentRuleNames() {
+  static const std::vector<std::string> names{kErrorClosestName, kErrorOverDistanceName};
+  return names;
+}
+
+AssignmentRule assignmentRuleFromName(const std::string& name) {
+  if (name == kErrorClosestName) return AssignmentRule::kErrorClosest;
+  if (name == kErrorOverDistanceName) return AssignmentRule::kErrorOverDistance;
+  std::string accepted;
+  for (const auto& n : assignmentRuleNames()) accepted += (accepted.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("assignmentRuleFromName(): unknown assignment \"" + name +
+                              "\" (accepted: " + accepted + ")");
+}
+
+std::string assignmentRuleName(AssignmentRule rule) {
+  switch (rule) {
+    case AssignmentRule::kErrorClosest:
+      return kErrorClosestName;
+    case AssignmentRule::kErrorOverDistance:
+      return kErrorOverDistanceName;
+  }
+  throw std::invalid_argument("assignmentRuleName(): unknown rule " +
+                              std::to_string(static_cast<int>(rule)));
+}
+
+void assignObjectives(AssignmentRule rule, const std::vector<Vec2>& agents,
+                      const std::vector<Objective>& objectives, std::vector<int>& out) {
+  out.assign(agents.size(), -1);
+  if (objectives.empty() || agents.empty()) return;
+  switch (rule) {
+    case AssignmentRule::kErrorClosest:
+      assignErrorClosest(agents, objectives, out);
+      return;
+    case AssignmentRule::kErrorOverDistance:
+      assignErrorOverDistance(agents, objectives, out);
+      return;
+  }
+}
+
+}  // namespace cov

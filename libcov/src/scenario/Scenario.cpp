@@ -1,0 +1,470 @@
+#include <cov/scenario/Scenario.h>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "scenario/ScenarioIni.h"
+
+namespace cov {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kDomainKeys{"x_min", "x_max", "y_min", "y_max", "resolution",
+                                           "mask"};
+const std::vector<std::string> kCoverageKeys{"A",          "B",            "target",
+                                             "target_map", "target_range", "priority",
+                                             "priority_map", "priority_range"};
+const std::vector<std::string> kMissionKeys{"dt", "duration", "seed"};
+const std::vector<std::string> kObjectivesKeys{"rule", "assignment", "period", "tolerance",
+                                               "merge_distance"};
+const std::vector<std::string> kTeamKeys{"classes"};
+const std::vector<std::string> kClassKeys{"count", "starts", "radius", "max_speed",
+                                          "beta",  "shape",  "power",  "C",
+                                          "q",     "K_min",  "K_max",  "K"};
+const std::vector<std::string> kCompareKeys{"power"};
+const std::array<const char*, 6> kFixedSections{"domain",     "coverage", "mission",
+                                                "objectives", "team",     "compare"};
+
+constexpr long long kMaxCount = 100000;
+constexpr long long kMaxQ = 1000;
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+std::string join(const std::vector<std::string>& v, const std::string& sep) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : sep) + s;
+  return out;
+}
+
+/// The shortest text that reads back to the same double.
+std::string num(double v) {
+  std::array<char, 64> buf{};
+  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  return std::string(buf.data(), res.ptr);
+}
+
+bool contains(const std::vector<std::string>& known, const std::string& key) {
+  const std::string l = lower(key);
+  return std::any_of(known.begin(), known.end(),
+                     [&](const std::string& k) { return lower(k) == l; });
+}
+
+/// A PNG path relative to the scenario's folder, made absolute so that dump() round-trips.
+std::string resolvePng(const ScenarioIni& ini, const std::string& sec, const std::string& key,
+                       const std::string& baseDir) {
+  const std::string v = ini.getString(sec, key, "");
+  if (v.empty()) ini.fail(sec, key, "must be a PNG file name");
+  fs::path p(v);
+  if (p.is_relative()) p = fs::path(baseDir) / p;
+  std::error_code ec;
+  const fs::path abs = fs::absolute(p, ec);
+  const std::string path = (ec ? p : abs).lexically_normal().string();
+  if (!fs::is_regular_file(path, ec)) ini.fail(sec, key, "no such file " + path);
+  if (cv::imread(path, cv::IMREAD_GRAYSCALE).empty()) {
+    ini.fail(sec, key, "cannot load " + path + " as an image");
+  }
+  return path;
+}
+
+/// Λ* or Φ: a constant `valueKey` or a map `mapKey` with its range `rangeKey`.
+FieldSpec readField(const ScenarioIni& ini, const std::string& valueKey,
+                    const std::string& mapKey, const std::string& rangeKey,
+                    const std::string& baseDir, FieldSpec field, bool isPhi) {
+  const std::string sec = "coverage";
+  const bool hasMap = ini.has(sec, mapKey);
+  if (hasMap && ini.has(sec, valueKey)) {
+    ini.fail(sec, valueKey, "give " + valueKey + " or " + mapKey + ", not both");
+  }
+  if (!hasMap && ini.has(sec, rangeKey)) ini.fail(sec, rangeKey, "only with " + mapKey);
+  if (!hasMap) {
+    field.value = ini.getDouble(sec, valueKey, field.value);
+    if (isPhi && !(field.value > 0.0 && field.value <= 1.0)) {
+      ini.fail(sec, valueKey, "must be in (0, 1]");
+    }
+    if (!isPhi && !(field.value > 0.0)) ini.fail(sec, valueKey, "must be > 0");
+    return field;
+  }
+  field.png = resolvePng(ini, sec, mapKey, baseDir);
+  if (!ini.has(sec, rangeKey)) {
+    ini.failMissing(sec, rangeKey, "missing: required with " + mapKey + " (\"lo hi\")");
+  }
+  const auto r = ini.getNumbers(sec, rangeKey, 2);
+  field.lo = r[0];
+  field.hi = r[1];
+  if (isPhi && !(field.lo > 0.0 && field.lo <= field.hi && field.hi <= 1.0)) {
+    ini.fail(sec, rangeKey, "must be \"lo hi\" with 0 < lo <= hi <= 1");
+  }
+  if (!isPhi && !(field.lo > 0.0 && field.lo <= field.hi)) {
+    ini.fail(sec, rangeKey, "must be \"lo hi\" with 0 < lo <= hi");
+  }
+  return field;
+}
+
+std::string oneOf(const ScenarioIni& ini, const std::string& sec, const std::string& key,
+                  const std::string& fallback, const std::vector<std::string>& allowed) {
+  const std::string v = ini.getString(sec, key, fallback);
+  if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+    ini.fail(sec, key, "must be " + join(allowed, " or "));
+  }
+  return v;
+}
+
+AgentClass readClass(const ScenarioIni& ini, const std::string& sec, const Domain::Geometry& g) {
+  AgentClass c;
+  c.name = sec;
+
+  for (const auto& [x, y] : ini.getPoints(sec, "starts")) {
+    if (x < g.xMin || x > g.xMax || y < g.yMin || y > g.yMax) {
+      ini.fail(sec, "starts",
+               "start (" + num(x) + ", " + num(y) + ") is outside the domain [" + num(g.xMin) +
+                   ", " + num(g.xMax) + "] x [" + num(g.yMin) + ", " + num(g.yMax) + "]");
+    }
+    c.starts.emplace_back(x, y);
+  }
+  if (ini.has(sec, "starts") && c.starts.empty()) {
+    ini.fail(sec, "starts", "must list at least one point \"x y\"");
+  }
+  if (ini.has(sec, "count")) {
+    const long long n = ini.getInt(sec, "count", 0);
+    if (n < 1) ini.fail(sec, "count", "must be an integer >= 1");
+    if (n > kMaxCount) ini.fail(sec, "count", "must be <= " + std::to_string(kMaxCount));
+    if (!c.starts.empty() && static_cast<std::size_t>(n) != c.starts.size()) {
+      ini.fail(sec, "count",
+               "must equal the number of starts (" + std::to_string(c.starts.size()) + ")");
+    }
+    c.count = static_cast<int>(n);
+  } else if (!c.starts.empty()) {
+    c.count = static_cast<int>(c.starts.size());
+  } else {
+    ini.failMissing(sec, "count", "missing: give count or starts");
+  }
+
+  MotionParams& m = c.motion;
+  m.radius = ini.getDouble(sec, "radius", m.radius);
+  if (!(m.radius > 0.0)) ini.fail(sec, "radius", "must be > 0");
+  m.maxSpeed = ini.getDouble(sec, "max_speed", m.maxSpeed);
+  if (!(m.maxSpeed >= 0.0)) ini.fail(sec, "max_speed", "must be >= 0");
+  m.beta = ini.getDouble(sec, "beta", m.beta);
+  if (!(m.beta > 0.0)) ini.fail(sec, "beta", "must be > 0");
+  c.shape = oneOf(ini, sec, "shape", c.shape, {"quadratic", "disk"});
+
+  PowerParams& p = c.power;
+  p.law = oneOf(ini, sec, "power", p.law, {"variable", "constant"});
+  p.C = ini.getDouble(sec, "C", p.C);
+  if (!(p.C > 0.0)) ini.fail(sec, "C", "must be > 0");
+  const long long q = ini.getInt(sec, "q", p.q);
+  if (q < 1) ini.fail(sec, "q", "must be an integer >= 1");
+  if (q > kMaxQ) ini.fail(sec, "q", "must be <= " + std::to_string(kMaxQ));
+  p.q = static_cast<int>(q);
+  p.kMin = ini.getDouble(sec, "K_min", p.kMin);
+  if (!(p.kMin >= 0.0)) ini.fail(sec, "K_min", "must be >= 0");
+  p.kMax = ini.getDouble(sec, "K_max", p.kMax);
+  if (!(p.kMax >= p.kMin)) {
+    if (ini.has(sec, "K_max")) ini.fail(sec, "K_max", "must be >= K_min = " + num(p.kMin));
+    ini.fail(sec, "K_min", "must be <= K_max = " + num(p.kMax));
+  }
+  if (ini.has(sec, "K") && p.law != "constant") ini.fail(sec, "K", "only with power = constant");
+  p.k = ini.getDouble(sec, "K", p.k);
+  if (!(p.k >= 0.0)) ini.fail(sec, "K", "must be >= 0");
+  return c;
+}
+
+void checkNames(const ScenarioIni& ini, const std::vector<std::string>& classes) {
+  const std::vector<std::string> known = [&] {
+    std::vector<std::string> k(kFixedSections.begin(), kFixedSections.end());
+    k.insert(k.end(), classes.begin(), classes.end());
+    return k;
+  }();
+  for (const std::string& sec : ini.sections()) {
+    if (sec.empty()) {
+      const auto keys = ini.keys(sec);
+      if (keys.empty()) continue;
+      throw ScenarioError(ini.origin() + ": " + keys.front() + " = \"" +
+                          ini.getString(sec, keys.front(), "") +
+                          "\": key outside any section");
+    }
+    if (!contains(known, sec)) {
+      ini.failSection(sec, "unknown section (known: " + join(known, ", ") + ")");
+    }
+    const std::string l = lower(sec);
+    const std::vector<std::string>& keys = l == "domain"       ? kDomainKeys
+                                           : l == "coverage"   ? kCoverageKeys
+                                           : l == "mission"    ? kMissionKeys
+                                           : l == "objectives" ? kObjectivesKeys
+                                           : l == "team"       ? kTeamKeys
+                                           : l == "compare"    ? kCompareKeys
+                                                               : kClassKeys;
+    for (const std::string& key : ini.keys(sec)) {
+      if (!contains(keys, key)) {
+        ini.fail(sec, key, "unknown key (known in [" + sec + "]: " + join(keys, " ") + ")");
+      }
+    }
+  }
+}
+
+std::vector<std::string> readClassNames(const ScenarioIni& ini) {
+  if (!ini.hasSection("team")) ini.failSection("team", "missing: the team is required");
+  if (!ini.has("team", "classes")) {
+    ini.failMissing("team", "classes", "missing: list the agent classes");
+  }
+  const auto names = ini.getWords("team", "classes");
+  if (names.empty()) ini.fail("team", "classes", "must list at least one class");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& n = names[i];
+    if (!std::all_of(n.begin(), n.end(), [](unsigned char c) {
+          return std::isalnum(c) != 0 || c == '_' || c == '-';
+        })) {
+      ini.fail("team", "classes", "class \"" + n + "\": use letters, digits, '_' and '-'");
+    }
+    if (std::find(kFixedSections.begin(), kFixedSections.end(), lower(n)) !=
+        kFixedSections.end()) {
+      ini.fail("team", "classes", "class \"" + n + "\" has the name of a fixed section");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (lower(names[j]) == lower(n)) {
+        ini.fail("team", "classes", "class \"" + n + "\" is listed twice");
+      }
+    }
+  }
+  for (const std::string& n : names) {
+    if (!ini.hasSection(n)) {
+      ini.fail("team", "classes", "class \"" + n + "\" has no section [" + n + "]");
+    }
+  }
+  return names;
+}
+
+}  // namespace
+
+int Scenario::agentCount() const {
+  int n = 0;
+  for (const AgentClass& c : classes) n += c.count;
+  return n;
+}
+
+std::size_t Scenario::steps() const {
+  return static_cast<std::size_t>(std::llround(duration / dt));
+}
+
+std::shared_ptr<Domain> Scenario::buildDomain() const {
+  const auto wrap = [&](const std::string& what, auto&& f) {
+    try {
+      f();
+    } catch (const ScenarioError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw ScenarioError(file + ": " + what + ": " + e.what());
+    }
+  };
+  std::shared_ptr<Domain> d;
+  wrap("[domain]", [&] { d = std::make_shared<Domain>(geometry); });
+  if (!maskPng.empty()) {
+    wrap("[domain] mask = \"" + maskPng + "\"", [&] { d->loadMaskPng(maskPng); });
+  }
+  if (target.png.empty()) {
+    wrap("[coverage] target = \"" + num(target.value) + "\"",
+         [&] { d->setTarget(target.value); });
+  } else {
+    wrap("[coverage] target_map = \"" + target.png + "\"",
+         [&] { d->loadTargetPng(target.png, target.lo, target.hi); });
+  }
+  if (priority.png.empty()) {
+    wrap("[coverage] priority = \"" + num(priority.value) + "\"",
+         [&] { d->setPhi(priority.value); });
+  } else {
+    wrap("[coverage] priority_map = \"" + priority.png + "\"",
+         [&] { d->loadPhiPng(priority.png, priority.lo, priority.hi); });
+  }
+  return d;
+}
+
+Scenario Scenario::load(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path + ": cannot open the scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError(path + ": cannot read the scenario file");
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  return parse(text.str(), path, dir.string(), overrides);
+}
+
+Scenario Scenario::parse(const std::string& text, const std::string& origin,
+                         const std::string& baseDir, const std::vector<std::string>& overrides) {
+  const ScenarioIni ini(text, origin, overrides);
+  Scenario s;
+  s.file = origin;
+  s.name = fs::path(origin).stem().string();
+
+  const std::vector<std::string> names = readClassNames(ini);
+  checkNames(ini, names);
+
+  // [domain]
+  Domain::Geometry& g = s.geometry;
+  g.xMin = ini.getDouble("domain", "x_min", g.xMin);
+  g.xMax = ini.getDouble("domain", "x_max", g.xMax);
+  g.yMin = ini.getDouble("domain", "y_min", g.yMin);
+  g.yMax = ini.getDouble("domain", "y_max", g.yMax);
+  g.resolution = ini.getDouble("domain", "resolution", g.resolution);
+  if (!(g.xMax > g.xMin)) {
+    ini.fail("domain", ini.has("domain", "x_max") ? "x_max" : "x_min",
+             "must have x_min < x_max (x_min = " + num(g.xMin) + ", x_max = " + num(g.xMax) +
+                 ")");
+  }
+  if (!(g.yMax > g.yMin)) {
+    ini.fail("domain", ini.has("domain", "y_max") ? "y_max" : "y_min",
+             "must have y_min < y_max (y_min = " + num(g.yMin) + ", y_max = " + num(g.yMax) +
+                 ")");
+  }
+  if (!(g.resolution > 0.0)) ini.fail("domain", "resolution", "must be > 0");
+  if (g.resolution > std::min(g.xMax - g.xMin, g.yMax - g.yMin)) {
+    ini.fail("domain", "resolution", "must not exceed the extent of the domain");
+  }
+  if (ini.has("domain", "mask")) s.maskPng = resolvePng(ini, "domain", "mask", baseDir);
+
+  // [coverage]
+  s.A = ini.getDouble("coverage", "A", s.A);
+  if (!(s.A < 0.0)) ini.fail("coverage", "A", "must be < 0");
+  s.B = ini.getDouble("coverage", "B", s.B);
+  if (!(s.B > 0.0)) ini.fail("coverage", "B", "must be > 0");
+  s.target = readField(ini, "target", "target_map", "target_range", baseDir, s.target, false);
+  s.priority =
+      readField(ini, "priority", "priority_map", "priority_range", baseDir, s.priority, true);
+
+  // [mission]
+  s.dt = ini.getDouble("mission", "dt", s.dt);
+  if (!(s.dt > 0.0)) ini.fail("mission", "dt", "must be > 0");
+  s.duration = ini.getDouble("mission", "duration", s.duration);
+  if (!(s.duration > 0.0)) ini.fail("mission", "duration", "must be > 0");
+  if (!(s.duration >= s.dt)) ini.fail("mission", "duration", "must be >= dt = " + num(s.dt));
+  s.seed = ini.getUint64("mission", "seed", s.seed);
+
+  // [team] and one section per class
+  for (const std::string& n : names) s.classes.push_back(readClass(ini, n, g));
+
+  // [objectives]
+  ObjectiveParams& o = s.objectives;
+  o.rule = oneOf(ini, "objectives", "rule", o.rule, {"blobs", "nearest_uncovered"});
+  o.assignment = oneOf(ini, "objectives", "assignment", o.assignment,
+                       {"error_closest", "error_over_distance"});
+  o.period = ini.getDouble("objectives", "period", o.period);
+  if (!(o.period > 0.0)) ini.fail("objectives", "period", "must be > 0");
+  o.tolerance = ini.getDouble("objectives", "tolerance", o.tolerance);
+  if (!(o.tolerance >= 0.0 && o.tolerance < 1.0)) {
+    ini.fail("objectives", "tolerance", "must be in [0, 1)");
+  }
+  double smallestRadius = std::numeric_limits<double>::infinity();
+  for (const AgentClass& c : s.classes) smallestRadius = std::min(smallestRadius, c.motion.radius);
+  o.mergeDistance = ini.getDouble("objectives", "merge_distance", smallestRadius);
+  if (!(o.mergeDistance > 0.0)) ini.fail("objectives", "merge_distance", "must be > 0");
+
+  // [compare]: each entry is the first class's law with `law` (and K) replaced.
+  if (ini.has("compare", "power")) {
+    const auto entries = ini.getWords("compare", "power");
+    if (entries.empty()) {
+      ini.fail("compare", "power", "must list \"variable\" and/or constant powers K >= 0");
+    }
+    for (const std::string& e : entries) {
+      PowerParams p = s.classes.front().power;
+      if (e == "variable") {
+        p.law = "variable";
+      } else {
+        const auto k = ScenarioIni::parseDouble(e);
+        if (!k || *k < 0.0) {
+          ini.fail("compare", "power",
+                   "entry \"" + e + "\" must be \"variable\" or a constant power K >= 0");
+        }
+        p.law = "constant";
+        p.k = *k;
+      }
+      s.compare.push_back(p);
+    }
+  }
+  return s;
+}
+
+std::string Scenario::dump() const {
+  std::ostringstream o;
+  o << "# Effective values of " << file << "\n\n";
+  o << "[domain]\n"
+    << "x_min = " << num(geometry.xMin) << "\n"
+    << "x_max = " << num(geometry.xMax) << "\n"
+    << "y_min = " << num(geometry.yMin) << "\n"
+    << "y_max = " << num(geometry.yMax) << "\n"
+    << "resolution = " << num(geometry.resolution) << "\n";
+  if (!maskPng.empty()) o << "mask = \"" << maskPng << "\"\n";
+
+  o << "\n[coverage]\n"
+    << "A = " << num(A) << "\n"
+    << "B = " << num(B) << "\n";
+  const auto field = [&](const FieldSpec& f, const char* key) {
+    if (f.png.empty()) {
+      o << key << " = " << num(f.value) << "\n";
+    } else {
+      o << key << "_map = \"" << f.png << "\"\n"
+        << key << "_range = \"" << num(f.lo) << " " << num(f.hi) << "\"\n";
+    }
+  };
+  field(target, "target");
+  field(priority, "priority");
+
+  o << "\n[mission]\n"
+    << "dt = " << num(dt) << "\n"
+    << "duration = " << num(duration) << "\n"
+    << "seed = " << seed << "\n";
+
+  o << "\n[objectives]\n"
+    << "rule = " << objectives.rule << "\n"
+    << "assignment = " << objectives.assignment << "\n"
+    << "period = " << num(objectives.period) << "\n"
+    << "tolerance = " << num(objectives.tolerance) << "\n"
+    << "merge_distance = " << num(objectives.mergeDistance) << "\n";
+
+  o << "\n[team]\nclasses =";
+  for (const AgentClass& c : classes) o << " " << c.name;
+  o << "\n";
+  for (const AgentClass& c : classes) {
+    o << "\n[" << c.name << "]\n"
+      << "count = " << c.count << "\n";
+    if (!c.starts.empty()) {
+      o << "starts = \"";
+      for (std::size_t i = 0; i < c.starts.size(); ++i) {
+        o << (i ? "; " : "") << num(c.starts[i].x()) << " " << num(c.starts[i].y());
+      }
+      o << "\"\n";
+    }
+    o << "radius = " << num(c.motion.radius) << "\n"
+      << "max_speed = " << num(c.motion.maxSpeed) << "\n"
+      << "beta = " << num(c.motion.beta) << "\n"
+      << "shape = " << c.shape << "\n"
+      << "power = " << c.power.law << "\n"
+      << "C = " << num(c.power.C) << "\n"
+      << "q = " << c.power.q << "\n"
+      << "K_min = " << num(c.power.kMin) << "\n"
+      << "K_max = " << num(c.power.kMax) << "\n";
+    if (c.power.law == "constant") o << "K = " << num(c.power.k) << "\n";
+  }
+
+  if (!compare.empty()) {
+    o << "\n[compare]\npower =";
+    for (const PowerParams& p : compare) {
+      o << " " << (p.law == "variable" ? std::string("variable") : num(p.k));
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace cov

@@ -1,0 +1,62 @@
+#include <cov/core/Domain.h>
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+namespace cov {
+namespace {
+
+TEST(Domain, GeometryAndCellCentres) {
+  Domain d(Domain::Geometry{-5.0, 5.0, 0.0, 4.0, 0.5});
+  EXPECT_EQ(d.sizeX(), 20);
+  EXPECT_EQ(d.sizeY(), 8);
+  EXPECT_DOUBLE_EQ(d.cellArea(), 0.25);
+  EXPECT_DOUBLE_EQ(d.cellCentre(0, 0).x(), -4.75);
+  EXPECT_DOUBLE_EQ(d.cellCentre(3, 2).y(), 1.25);
+  EXPECT_EQ(d.linearIndex(3, 2), 3u + 2u * 20u);
+  EXPECT_DOUBLE_EQ(d.phiIntegral(), 10.0 * 4.0);
+}
+
+TEST(Domain, CellAtRejectsPointsOffTheGridOnEverySide) {
+  Domain d(Domain::Geometry{0.0, 10.0, 0.0, 10.0, 1.0});
+  ASSERT_TRUE(d.cellAt({0.2, 9.9}).has_value());
+  EXPECT_EQ(*d.cellAt({0.2, 9.9}), (CellIndex{0, 9}));
+  EXPECT_FALSE(d.cellAt({-0.5, 5.0}));  // MRPT's x2idx would truncate this to cell 0
+  EXPECT_FALSE(d.cellAt({5.0, -0.01}));
+  EXPECT_FALSE(d.cellAt({10.0, 5.0}));
+  EXPECT_FALSE(d.cellAt({5.0, 10.5}));
+}
+
+TEST(Domain, RejectsBadFieldsAndGeometry) {
+  EXPECT_THROW(Domain(Domain::Geometry{0, 10, 0, 10, 0.0}), std::invalid_argument);
+  EXPECT_THROW(Domain(Domain::Geometry{0, 0, 0, 10, 1.0}), std::invalid_argument);
+  Domain d(Domain::Geometry{0, 10, 0, 10, 1.0});
+  EXPECT_THROW(d.setPhi(0.0), std::invalid_argument);
+  EXPECT_THROW(d.setPhi(1.5), std::invalid_argument);
+  EXPECT_THROW(d.setTarget(-1.0), std::invalid_argument);
+  EXPECT_THROW(d.loadPhiPng("/nonexistent.png", 0.1, 1.0), std::runtime_error);
+}
+
+TEST(Domain, MaskAndFieldsFromPngsWithTheTopRowAtHighY) {
+  // 4×2 image: top row black-white-black-white, bottom row all white.
+  cv::Mat img(2, 4, CV_8U, cv::Scalar(255));
+  img.at<std::uint8_t>(0, 0) = 0;
+  img.at<std::uint8_t>(0, 2) = 0;
+  const std::string path = std::string(COV_TEST_TMP_DIR) + "/domain_mask.png";
+  ASSERT_TRUE(cv::imwrite(path, img));
+  Domain d(Domain::Geometry{0, 4, 0, 2, 1.0});
+  d.loadMaskPng(path);
+  EXPECT_FALSE(d.inside(0, 1));  // image row 0 is the top of the domain: cy = 1
+  EXPECT_TRUE(d.inside(1, 1));
+  EXPECT_FALSE(d.inside(2, 1));
+  EXPECT_TRUE(d.inside(0, 0));
+  EXPECT_EQ(d.insideCount(), 6u);
+  d.loadTargetPng(path, 20.0, 100.0);
+  EXPECT_DOUBLE_EQ(d.target(d.linearIndex(0, 1)), 20.0);
+  EXPECT_DOUBLE_EQ(d.target(d.linearIndex(1, 1)), 100.0);
+  // ∫Φ Λ*² over the 6 inside cells, all at Λ* = 100.
+  EXPECT_DOUBLE_EQ(d.uncoveredError(), 6 * 1e4);
+}
+
+}  // namespace
+}  // namespace cov

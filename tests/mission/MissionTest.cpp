@@ -1,0 +1,94 @@
+#include <cov/mission/Mission.h>
+#include <gtest/gtest.h>
+#include <helpers/Scenarios.h>
+
+#include <cmath>
+
+namespace cov {
+namespace {
+
+// Mean of a member over the samples with time in [t0, t1].
+template <class F>
+double meanOver(const std::vector<MetricsSample>& s, double t0, double t1, F f) {
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& x : s)
+    if (x.time >= t0 && x.time <= t1) {
+      sum += f(x);
+      ++n;
+    }
+  return n ? sum / n : std::nan("");
+}
+
+TEST(Mission, ShortPaperRunReducesTheErrorAndLeavesSaturation) {
+  Mission m(test::paperScenario(50.0, 300.0), Mission::Options{7, std::nullopt});
+  m.run();
+  const auto& s = m.metrics().samples();
+  ASSERT_EQ(s.size(), 3001u);
+  EXPECT_NEAR(m.time(), 300.0, 1e-9);
+  EXPECT_DOUBLE_EQ(s.front().rmsError, 50.0);  // uncovered: ê = Λ*
+  EXPECT_DOUBLE_EQ(s[1].meanPower, 3000.0);    // every agent starts saturated (I = B·Λ*)
+  const double late = meanOver(s, 200.0, 300.0, [](auto& x) { return x.rmsError; });
+  EXPECT_LT(late, 20.0);  // from 50 down toward the steady ≈ 10 of MODEL-NOTES §7
+  const double power = meanOver(s, 200.0, 300.0, [](auto& x) { return x.meanPower; });
+  EXPECT_LT(power, 2000.0);  // the variable law has left saturation
+  EXPECT_GT(power, 100.0);
+  EXPECT_LT(s.back().meanError, s.front().meanError);
+  for (double pl : m.pathLengths()) EXPECT_GT(pl, 0.0);
+  for (double pl : m.pathLengths()) EXPECT_LE(pl, 3.0 * 300.0 + 1e-9);  // |u| ≤ k
+}
+
+TEST(Mission, SameSeedSameNumbersAndAnotherSeedOthers) {
+  const Scenario sc = test::paperScenario(50.0, 30.0);
+  Mission a(sc, {3, std::nullopt}), b(sc, {3, std::nullopt}), c(sc, {4, std::nullopt});
+  a.run();
+  b.run();
+  c.run();
+  ASSERT_EQ(a.metrics().samples().size(), b.metrics().samples().size());
+  for (std::size_t i = 0; i < a.metrics().samples().size(); ++i)
+    ASSERT_EQ(a.metrics().samples()[i].rmsError, b.metrics().samples()[i].rmsError) << i;
+  for (std::size_t i = 0; i < a.positions().size(); ++i) EXPECT_EQ(a.positions()[i], b.positions()[i]);
+  EXPECT_NE(a.positions()[0], c.positions()[0]);
+}
+
+TEST(Mission, ExplicitStartsAndAConstantPowerOverride) {
+  Scenario sc = test::paperScenario(50.0, 1.0);
+  sc.classes[0].count = 2;
+  sc.classes[0].starts = {Vec2(20, 20), Vec2(80, 80)};
+  PowerParams k;
+  k.law = "constant";
+  k.k = 500.0;
+  Mission m(sc, {std::nullopt, k});
+  EXPECT_EQ(m.positions()[0], Vec2(20, 20));
+  EXPECT_EQ(m.positions()[1], Vec2(80, 80));
+  EXPECT_EQ(m.powerName(), "500");
+  m.step();
+  EXPECT_DOUBLE_EQ(m.metrics().last().meanPower, 500.0);
+  // Two disjoint footprints of K = 500 deposit 500·πR²·gain each over the step: the map's
+  // total is the sum of the deposits (σ̃ integrates to πR² in cell units).
+  double total = 0.0;
+  for (double v : m.map().insideValues()) total += v;
+  const double perAgent = 500.0 * m.map().depositGain(0.1) * M_PI * 100.0;
+  EXPECT_NEAR(total, 2.0 * perAgent, 1e-9 * total);
+}
+
+TEST(Mission, HeterogeneousTeamKeepsEachClassParameters) {
+  Scenario sc = test::paperScenario(50.0, 5.0);
+  AgentClass mower;
+  mower.name = "mower";
+  mower.shape = "disk";
+  mower.motion.radius = 5.0;
+  mower.motion.maxSpeed = 1.0;
+  mower.count = 2;
+  sc.classes.push_back(mower);
+  Mission m(sc);
+  ASSERT_EQ(m.agents().size(), 8u);
+  EXPECT_EQ(m.agents()[7].shape().name(), "disk");
+  EXPECT_DOUBLE_EQ(m.agents()[7].radius(), 5.0);
+  EXPECT_EQ(m.agentClass()[7], 1);
+  m.run();
+  EXPECT_LE(m.pathLengths()[7], 1.0 * 5.0 + 1e-9);
+}
+
+}  // namespace
+}  // namespace cov

@@ -1,0 +1,104 @@
+#include <cov/action/ActionShape.h>
+#include <cov/motion/Footprint.h>
+#include <gtest/gtest.h>
+#include <helpers/Domains.h>
+
+#include <cmath>
+#include <numeric>
+
+namespace cov {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kR = 10.0;
+
+// Σ σ̃·h²/(πR²): the footprint integral of the patch, which must be 1.
+double patchIntegral(const CoveragePatch& p, double h = 1.0) {
+  return std::accumulate(p.increments.begin(), p.increments.end(), 0.0) * h * h / (kPi * kR * kR);
+}
+
+// Covers (Λ = Λ*) every cell whose centre has x < xSplit.
+void coverLeftOf(CoverageMap& m, double xSplit) {
+  const Domain& d = m.domain();
+  for (int cy = 0; cy < d.sizeY(); ++cy)
+    for (int cx = 0; cx < d.sizeX(); ++cx)
+      if (d.cellCentre(cx, cy).x() < xSplit) m.addAt(d.linearIndex(cx, cy), d.target(0));
+}
+
+TEST(Footprint, QuadraticIntegratesToOneInsideTheDomain) {
+  auto d = test::squareDomain(100, 100, 50.0);
+  CoverageMap m = test::paperMap(d);
+  QuadraticShape q;
+  CoveragePatch sigma;
+  const auto f = Footprint::evaluate(m, q, kR, {50.0, 50.0}, sigma);
+  // The discrete sum of 3(1 − ρ²)² over the 316 cells within R approximates ∫σ dμ = 1.
+  EXPECT_NEAR(f.normaliser, 1.0, 0.01);
+  EXPECT_NEAR(patchIntegral(sigma), 1.0, 1e-12);
+  EXPECT_EQ(f.cells, 316);  // centres (i + 0.5, j + 0.5) with i² + j² terms within 10
+}
+
+TEST(Footprint, DiskHalfOutsideTheDomainIsRenormalisedToOne) {
+  auto d = test::squareDomain(100, 100, 50.0);
+  CoverageMap m = test::paperMap(d);
+  for (const char* name : {"quadratic", "disk"}) {
+    auto shape = makeActionShape(name);
+    CoveragePatch sigma;
+    const auto f = Footprint::evaluate(m, *shape, kR, {0.0, 50.0}, sigma);
+    EXPECT_NEAR(f.normaliser, 0.5, 0.01) << name;  // half the disk lies on D_x
+    EXPECT_NEAR(patchIntegral(sigma), 1.0, 1e-12) << name;
+    EXPECT_GE(sigma.cx0, 0) << name;  // the patch holds no cell off the grid
+  }
+}
+
+TEST(Footprint, UncoveredNeighbourhoodGivesTheFullErrorAndNoGradient) {
+  auto d = test::squareDomain(100, 100, 50.0);
+  CoverageMap m = test::paperMap(d);
+  QuadraticShape q;
+  CoveragePatch sigma;
+  const auto f = Footprint::evaluate(m, q, kR, {50.0, 50.0}, sigma);
+  EXPECT_NEAR(f.weightedError, test::kPaperB * 50.0, 1e-12);  // I = B·Λ* = 0.125
+  EXPECT_NEAR(f.varsigma, 1.0, 1e-12);                         // eq. (12) at Λ = 0
+  EXPECT_NEAR(f.gradient.norm(), 0.0, 1e-12);                  // symmetric about p
+}
+
+TEST(Footprint, GradientPointsToAnUncoveredHalfPlaneWithTheAnalyticValue) {
+  auto d = test::squareDomain(100, 100, 50.0);
+  CoverageMap m = test::paperMap(d);
+  coverLeftOf(m, 50.0);
+  CoveragePatch sigma;
+  // Quadratic: ∇I = B·50/(R·Z)·(2/π)·∫₀¹12(1 − ρ²)ρ² dρ = 0.0125·(2/π)·1.6 ≈ 0.012732.
+  const auto fq = Footprint::evaluate(m, QuadraticShape{}, kR, {50.0, 50.0}, sigma);
+  EXPECT_NEAR(fq.gradient.x(), 0.0125 * 3.2 / kPi, 0.03 * 0.012732);
+  EXPECT_NEAR(fq.gradient.y(), 0.0, 1e-9);
+  EXPECT_NEAR(fq.varsigma, 0.5, 0.01);
+  // Disk: only the rim moves, ∇I = (1/πR²)∮ B·50·n ds over the right half = B·100/(πR).
+  const auto fd = Footprint::evaluate(m, DiskShape{}, kR, {50.0, 50.0}, sigma);
+  EXPECT_NEAR(fd.gradient.x(), test::kPaperB * 100.0 / (kPi * kR), 0.03 * 0.0079577);
+  EXPECT_NEAR(fd.gradient.y(), 0.0, 1e-9);
+}
+
+TEST(Footprint, OffTheGridThereIsNothingToAct) {
+  auto d = test::squareDomain(100, 100, 50.0);
+  CoverageMap m = test::paperMap(d);
+  CoveragePatch sigma;
+  const auto f = Footprint::evaluate(m, QuadraticShape{}, kR, {-20.0, 50.0}, sigma);
+  EXPECT_EQ(f.cells, 0);
+  EXPECT_DOUBLE_EQ(f.normaliser, 0.0);
+  EXPECT_TRUE(sigma.empty());
+}
+
+TEST(Footprint, CellsOutsideTheMaskTakeNoAction) {
+  auto d = test::squareDomain(30, 30, 50.0);
+  for (int cy = 0; cy < 30; ++cy) d->setInside(15, cy, false);
+  CoverageMap m = test::paperMap(d);
+  CoveragePatch sigma;
+  const auto f = Footprint::evaluate(m, QuadraticShape{}, kR, {15.5, 15.5}, sigma);
+  EXPECT_EQ(sigma.at(15 - sigma.cx0, 15 - sigma.cy0), 0.0);
+  EXPECT_GT(sigma.at(14 - sigma.cx0, 15 - sigma.cy0), 0.0);
+  EXPECT_NEAR(patchIntegral(sigma), 1.0, 1e-12);
+  // 317 lattice points within R of a cell centre; the masked column held 21 of them.
+  EXPECT_EQ(f.cells, 317 - 21);
+}
+
+}  // namespace
+}  // namespace cov

@@ -1,0 +1,54 @@
+#pragma once
+
+#include "Summary.h"
+
+#include <cov/core/CoverageMap.h>
+#include <cov/objectives/Objective.h>
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace cov::report {
+
+/// A file-system-safe label for a power setting: "variable" or "K500".
+std::string settingLabel(const std::string& power);
+
+/// summary.json: {"scenario", "seeds", "settings": [{power, runs, steady_error, ...}]}.
+/// A constant power is written as a number, the variable law as "variable".
+void writeSummaryJson(const std::string& path, const std::string& scenario,
+                      const std::vector<std::uint64_t>& seeds,
+                      const std::vector<SettingSummary>& settings);
+
+/// timeseries.csv of one setting, a row every `sampleEvery` time units (and the last):
+/// t, rms_error, mean_error, mean_power, objectives, then the seed-mean Λ quantiles at the
+/// distribution times (lambda_min, lambda_q1, lambda_median, lambda_q3, lambda_max,
+/// lambda_mean), which are taken at the same times.
+void writeTimeseriesCsv(const std::string& path, const SettingSummary& s);
+
+/// The box-plot rows (t, min, q1, median, q3, max, mean) at the chosen times.
+void writeBoxCsv(const std::string& path, const SettingSummary& s,
+                 const std::vector<double>& times);
+
+/// One row per setting: power, integrated_error, path_length, steady_error, mean_power_steady.
+void writeSettingsCsv(const std::string& path, const std::vector<SettingSummary>& settings);
+
+/// The agents of a coverage snapshot.
+struct SnapshotAgent {
+  Vec2 position;
+  double radius{0.0};
+  double power{0.0};
+};
+
+/// The data of one Fig. 1 picture, as <stem>-map.dat, -agents.csv, -objectives.csv and
+/// -domain.csv in `dir`.
+void writeSnapshot(const std::string& dir, const std::string& stem, const CoverageMap& map,
+                   const std::vector<SnapshotAgent>& agents,
+                   const std::vector<Objective>& objectives,
+                   const std::vector<int>& assignedObjectiveIds);
+
+/// The one-screen table of the settings.
+void printSummaryTable(std::ostream& os, const std::vector<SettingSummary>& settings);
+
+}  // namespace cov::report

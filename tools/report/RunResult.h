@@ -1,0 +1,28 @@
+#pragma once
+
+#include <cov/metrics/Metrics.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cov::report {
+
+/// The distribution of Λ over D_x at one instant (for box plots and the Λ quantile columns).
+struct DistributionSample {
+  double time{0.0};
+  BoxStats box;
+};
+
+/// What one run of a mission leaves for the reports, whoever ran it (cov-run in-process, the
+/// LCM team through cov-sim's metrics, or cov-analyze from a log).
+struct RunResult {
+  std::uint64_t seed{0};
+  std::string power;                          //!< "variable" or the constant, e.g. "500"
+  std::vector<MetricsSample> samples;         //!< every step, from t = 0
+  std::vector<DistributionSample> distribution;  //!< at the sampling times
+  std::vector<double> pathLengths;            //!< per agent [units]
+  double wallSeconds{0.0};
+};
+
+}  // namespace cov::report

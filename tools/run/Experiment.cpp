@@ -1,0 +1,239 @@
+#include "Experiment.h"
+
+#include "../report/OutputFiles.h"
+#include "../report/Plots.h"
+#include "Progress.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <unistd.h>
+
+namespace cov::run {
+
+std::vector<std::optional<PowerParams>> powerSettings(const Scenario& scenario) {
+  std::vector<std::optional<PowerParams>> out;
+  for (const PowerParams& p : scenario.compare) out.emplace_back(p);
+  if (out.empty()) out.emplace_back(std::nullopt);
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+SingleRunRecorder::SingleRunRecorder(std::string dir, std::string suffix,
+                                     std::vector<double> snapshotTimes)
+    : dir_(std::move(dir)),
+      suffix_(suffix),
+      trajectoryName_("trajectory" + suffix + ".csv"),
+      motionName_("motion" + suffix + ".csv"),
+      times_(std::move(snapshotTimes)) {
+  std::sort(times_.begin(), times_.end());
+  trajectory_ = std::fopen((dir_ + "/" + trajectoryName_).c_str(), "w");
+  motion_ = std::fopen((dir_ + "/" + motionName_).c_str(), "w");
+  if (!trajectory_ || !motion_) throw std::runtime_error("cannot write into '" + dir_ + "'");
+  std::fputs("t,agent,x,y,power,varsigma,w_loc,w_glo,u_x,u_y,u_loc_x,u_loc_y,u_glo_x,u_glo_y,"
+             "objective,objective_x,objective_y\n",
+             trajectory_);
+  std::fputs("t,agent,total,global,local\n", motion_);
+}
+
+SingleRunRecorder::~SingleRunRecorder() {
+  if (trajectory_) std::fclose(trajectory_);
+  if (motion_) std::fclose(motion_);
+}
+
+void SingleRunRecorder::start(const Mission& m) { snapshot(m); }
+
+void SingleRunRecorder::afterStep(const Mission& m, const std::vector<Vec2>& startPositions) {
+  const double t = m.time() - m.dt();
+  for (std::size_t i = 0; i < m.agents().size(); ++i) {
+    const AgentDecision& d = m.agents()[i].last();
+    const MotionCommand& c = d.motion;
+    const ObjectiveAssignment& a = m.assignments()[i];
+    const Vec2& p = startPositions[i];
+    const double nan = std::nan("");
+    std::fprintf(trajectory_,
+                 "%.6g,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.6g,%.6g\n",
+                 t, i, p.x(), p.y(), d.power, c.varsigma, c.wLoc, c.wGlo, c.u.x(), c.u.y(),
+                 c.uLocHat.x(), c.uLocHat.y(), c.uGlo.x(), c.uGlo.y(), a.objectiveId,
+                 a.point ? a.point->x() : nan, a.point ? a.point->y() : nan);
+    // The parts of eq. (16): k(1 − ς⁺)·W_glo·|u_glo| and k(1 − ς⁺)·W_loc·|û_loc| (Fig. 3).
+    const double gain =
+        m.agents()[i].motionLaw().params().maxSpeed * (1.0 - std::clamp(c.varsigma, 0.0, 1.0));
+    std::fprintf(motion_, "%.6g,%zu,%.6g,%.6g,%.6g\n", t, i, c.u.norm(),
+                 gain * c.wGlo * c.uGlo.norm(), gain * c.wLoc * c.uLocHat.norm());
+  }
+  snapshot(m);
+}
+
+void SingleRunRecorder::snapshot(const Mission& m) {
+  if (nextSnapshot_ >= times_.size() || m.time() < times_[nextSnapshot_] - 0.5 * m.dt()) return;
+  while (nextSnapshot_ < times_.size() && m.time() >= times_[nextSnapshot_] - 0.5 * m.dt())
+    ++nextSnapshot_;
+  char stem[64];
+  std::snprintf(stem, sizeof stem, "map%s-t%04.0f", suffix_.c_str(), m.time());
+  std::vector<report::SnapshotAgent> agents;
+  std::vector<int> assigned;
+  for (std::size_t i = 0; i < m.agents().size(); ++i) {
+    agents.push_back({m.positions()[i], m.agents()[i].radius(), m.agents()[i].last().power});
+    assigned.push_back(m.assignments()[i].objectiveId);
+  }
+  report::writeSnapshot(dir_, stem, m.map(), agents, m.selector().objectives(), assigned);
+  stems_.emplace_back(stem);
+}
+
+// ---------------------------------------------------------------------------------------------
+report::RunResult runMission(const Scenario& scenario, std::shared_ptr<const Domain> domain,
+                             std::uint64_t seed, const std::optional<PowerParams>& power,
+                             double sampleEvery, SingleRunRecorder* recorder) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Mission m(scenario, std::move(domain), Mission::Options{seed, power});
+  report::RunResult r;
+  r.seed = seed;
+  r.power = m.powerName();
+  const std::size_t every =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(sampleEvery / m.dt())));
+  r.distribution.reserve(m.totalSteps() / every + 2);
+  r.distribution.push_back({m.time(), coverageDistribution(m.map())});
+  std::vector<Vec2> before;
+  if (recorder) recorder->start(m);
+  while (!m.done()) {
+    if (recorder) before = m.positions();
+    m.step();
+    if (recorder) recorder->afterStep(m, before);
+    if (m.stepIndex() % every == 0 || m.done())
+      r.distribution.push_back({m.time(), coverageDistribution(m.map())});
+  }
+  r.samples = m.metrics().samples();
+  r.pathLengths = m.pathLengths();
+  r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+namespace {
+
+std::vector<double> fractionsOf(double duration, std::initializer_list<double> f) {
+  std::vector<double> out;
+  for (double x : f) out.push_back(std::round(x * duration * 10.0) / 10.0);
+  return out;
+}
+
+void reportPlot(const report::PlotResult& r) {
+  if (!r.ok) std::cerr << "warning: picture " << r.png << " not made: " << r.message << "\n";
+}
+
+}  // namespace
+
+std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
+                                                  const ExperimentOptions& options) {
+  if (options.seeds.empty()) throw std::invalid_argument("runExperiment(): no seed");
+  const auto settings = powerSettings(scenario);
+  const std::shared_ptr<const Domain> domain = scenario.buildDomain();
+  const std::size_t nSeeds = options.seeds.size();
+  const std::size_t nJobs = settings.size() * nSeeds;
+  const bool single = nSeeds == 1;
+  const std::vector<double> snapshotTimes =
+      options.snapshotTimes.empty()
+          ? fractionsOf(scenario.duration, {0.01, 0.05, 0.1, 0.2, 0.5, 1.0})
+          : options.snapshotTimes;
+
+  // Each setting folds its runs in seed order; a run that finishes early waits in `pending`,
+  // so the numbers do not depend on the number of threads or their timing.
+  std::vector<report::SettingAccumulator> acc;
+  std::vector<std::string> suffix;
+  for (const auto& s : settings) {
+    const std::string name = s ? (s->law == "variable" ? "variable" : ConstantPower(s->k).name())
+                               : makePowerLaw(scenario.classes.front().power)->name();
+    acc.emplace_back(name);
+    suffix.push_back(settings.size() > 1 ? "-" + report::settingLabel(name) : "");
+  }
+  std::vector<std::size_t> nextSeed(settings.size(), 0);
+  std::map<std::size_t, report::RunResult> pending;
+  std::vector<std::vector<std::string>> snapshotStems(settings.size());
+  std::mutex mutex;
+  std::atomic<std::size_t> nextJob{0};
+  std::exception_ptr failure;
+
+  Progress progress(static_cast<int>(nJobs), options.progress && isatty(STDERR_FILENO));
+  auto worker = [&]() {
+    for (std::size_t j = nextJob++; j < nJobs; j = nextJob++) {
+      const std::size_t s = j / nSeeds, k = j % nSeeds;
+      try {
+        std::unique_ptr<SingleRunRecorder> rec;
+        if (single) rec = std::make_unique<SingleRunRecorder>(options.outDir, suffix[s], snapshotTimes);
+        report::RunResult r = runMission(scenario, domain, options.seeds[k], settings[s],
+                                         options.sampleEvery, rec.get());
+        std::lock_guard<std::mutex> lock(mutex);
+        if (rec) snapshotStems[s] = rec->snapshots();
+        pending.emplace(j, std::move(r));
+        for (auto it = pending.find(s * nSeeds + nextSeed[s]); it != pending.end();
+             it = pending.find(s * nSeeds + nextSeed[s])) {
+          acc[s].add(it->second);
+          pending.erase(it);
+          ++nextSeed[s];
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        nextJob = nJobs;  // the others finish their run and stop
+      }
+      progress.tick();
+    }
+  };
+  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(nJobs)));
+  std::vector<std::thread> pool;
+  for (int i = 1; i < jobs; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  progress.finish();
+  if (failure) std::rethrow_exception(failure);
+
+  std::vector<report::SettingSummary> out;
+  for (const auto& a : acc) out.push_back(a.finish());
+
+  // Files and pictures.
+  const std::string& dir = options.outDir;
+  report::writeSummaryJson(dir + "/summary.json", scenario.name, options.seeds, out);
+  const std::vector<double> boxTimes =
+      fractionsOf(scenario.duration, {0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 1.0});
+  std::vector<std::string> labels, series;
+  for (std::size_t s = 0; s < out.size(); ++s) {
+    const std::string ts = "timeseries" + suffix[s] + ".csv";
+    const std::string box = "boxplot" + suffix[s] + ".csv";
+    report::writeTimeseriesCsv(dir + "/" + ts, out[s]);
+    report::writeBoxCsv(dir + "/" + box, out[s], boxTimes);
+    labels.push_back(out[s].power == "variable" ? "variable" : "K=" + out[s].power);
+    series.push_back(ts);
+    if (!options.plots) continue;
+    const double target = scenario.target.png.empty() ? scenario.target.value : scenario.target.hi;
+    reportPlot(report::plotFig2(dir, ts, box, target,
+                                scenario.name + ": " + labels.back() + " power, " +
+                                    std::to_string(nSeeds) + (single ? " run" : " runs"),
+                                "fig2" + suffix[s]));
+    if (single) {
+      for (const std::string& stem : snapshotStems[s])
+        reportPlot(report::plotCoverageMap(
+            dir, stem, target,
+            scenario.name + " (" + labels.back() + "): coverage at t = " +
+                std::to_string(std::stoi(stem.substr(stem.rfind('t') + 1)))));
+      reportPlot(report::plotFig3(dir, "motion" + suffix[s] + ".csv", scenario.agentCount(),
+                                  scenario.name + " (" + labels.back() + "): motion action",
+                                  "fig3" + suffix[s]));
+    }
+  }
+  if (out.size() > 1) {
+    report::writeSettingsCsv(dir + "/settings.csv", out);
+    if (options.plots)
+      reportPlot(report::plotFig5(dir, labels, series, "settings.csv",
+                                  scenario.name + ": " + std::to_string(nSeeds) + " runs per setting"));
+  }
+  return out;
+}
+
+}  // namespace cov::run

@@ -1,0 +1,70 @@
+#pragma once
+
+#include "../report/RunResult.h"
+#include "../report/Summary.h"
+
+#include <cov/mission/Mission.h>
+#include <cov/scenario/Scenario.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cov::run {
+
+/// What to run and where the outputs go.
+struct ExperimentOptions {
+  std::vector<std::uint64_t> seeds;  //!< one seed: a single run with its trajectory and maps
+  int jobs{1};                       //!< parallel runs
+  std::string outDir;
+  double sampleEvery{5.0};           //!< Λ quantiles and time-series rows [time units]
+  std::vector<double> snapshotTimes;  //!< Fig. 1 maps (single run); empty: 1..100 % of duration
+  bool plots{true};
+  bool progress{true};
+};
+
+/// The power settings of a scenario: its [compare] list, or the classes' own law.
+std::vector<std::optional<PowerParams>> powerSettings(const Scenario& scenario);
+
+/// Extra recording for a single run: the trajectory, the motion parts and the Fig. 1 maps.
+class SingleRunRecorder {
+ public:
+  SingleRunRecorder(std::string dir, std::string suffix, std::vector<double> snapshotTimes);
+  void start(const Mission& m);
+  /// Called after each step with the positions the step started from.
+  void afterStep(const Mission& m, const std::vector<Vec2>& startPositions);
+  /// The snapshot stems written so far (relative to dir).
+  const std::vector<std::string>& snapshots() const { return stems_; }
+  const std::string& trajectoryFile() const { return trajectoryName_; }
+  const std::string& motionFile() const { return motionName_; }
+
+ private:
+  void snapshot(const Mission& m);
+
+  std::string dir_;
+  std::string suffix_;
+  std::string trajectoryName_, motionName_;
+  std::vector<double> times_;
+  std::size_t nextSnapshot_{0};
+  std::vector<std::string> stems_;
+  std::FILE* trajectory_{nullptr};
+  std::FILE* motion_{nullptr};
+
+ public:
+  ~SingleRunRecorder();
+  SingleRunRecorder(const SingleRunRecorder&) = delete;
+  SingleRunRecorder& operator=(const SingleRunRecorder&) = delete;
+};
+
+/// One mission from start to end, with the Λ distribution every `sampleEvery`.
+report::RunResult runMission(const Scenario& scenario, std::shared_ptr<const Domain> domain,
+                             std::uint64_t seed, const std::optional<PowerParams>& power,
+                             double sampleEvery, SingleRunRecorder* recorder = nullptr);
+
+/// Runs every setting on every seed (in parallel) and writes summary.json, the time series
+/// and the pictures into options.outDir. Returns the summaries in setting order.
+std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
+                                                  const ExperimentOptions& options);
+
+}  // namespace cov::run

@@ -1,0 +1,161 @@
+// cov-run: runs a scenario in-process with libcov, one seed or a Monte Carlo batch, and
+// writes summary.json, time series and pictures.
+#include "../report/OutputFiles.h"
+#include "Experiment.h"
+
+#include <cov/scenario/Scenario.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: cov-run SCENARIO.ini [--seed N | --seeds N] [--set section.key=value ...]\n"
+    "               [--jobs N] [--out DIR] [--sample-every T] [--snapshots t1,t2,...]\n"
+    "               [--no-plots] [--quiet]\n"
+    "\n"
+    "  --seed N          one run with seed N (default: the scenario's [mission] seed);\n"
+    "                    writes trajectory.csv, motion.csv and coverage maps\n"
+    "  --seeds N         Monte Carlo: seeds 1..N for every power setting of the scenario\n"
+    "  --set s.k=v       overrides key k of section [s] (repeatable)\n"
+    "  --jobs N          parallel runs (default: all cores)\n"
+    "  --out DIR         output folder (default: runs/<scenario>-<date>-<time>/)\n"
+    "  --sample-every T  time between time-series rows and Λ quantiles (default 5)\n"
+    "  --snapshots LIST  times of the coverage maps of a single run (default 1,5,10,20,50,100 %)\n"
+    "  --no-plots        CSV and JSON only\n"
+    "  --quiet           no progress on stderr\n";
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+long parseInteger(const std::string& opt, const std::string& v, long lo) {
+  char* end = nullptr;
+  errno = 0;
+  const long x = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || errno != 0 || x < lo)
+    throw UsageError(opt + " \"" + v + "\": expected an integer >= " + std::to_string(lo));
+  return x;
+}
+
+double parseNumber(const std::string& opt, const std::string& v) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !(x >= 0.0))
+    throw UsageError(opt + " \"" + v + "\": expected a number >= 0");
+  return x;
+}
+
+std::string defaultOutDir(const std::string& scenarioName) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return "runs/" + scenarioName + "-" + stamp;
+}
+
+int run(int argc, char** argv) {
+  std::string scenarioPath, outDir;
+  std::vector<std::string> overrides;
+  std::optional<long> seed, seeds;
+  cov::run::ExperimentOptions opt;
+  opt.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "-h" || a == "--help") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--seed") {
+      seed = parseInteger(a, value(), 0);
+    } else if (a == "--seeds") {
+      seeds = parseInteger(a, value(), 1);
+    } else if (a == "--set") {
+      overrides.push_back(value());
+    } else if (a == "--jobs") {
+      opt.jobs = static_cast<int>(parseInteger(a, value(), 1));
+    } else if (a == "--out") {
+      outDir = value();
+    } else if (a == "--sample-every") {
+      opt.sampleEvery = parseNumber(a, value());
+      if (!(opt.sampleEvery > 0.0)) throw UsageError("--sample-every must be > 0");
+    } else if (a == "--snapshots") {
+      std::stringstream ss(value());
+      for (std::string t; std::getline(ss, t, ',');) opt.snapshotTimes.push_back(parseNumber(a, t));
+    } else if (a == "--no-plots") {
+      opt.plots = false;
+    } else if (a == "--quiet") {
+      opt.progress = false;
+    } else if (!a.empty() && a[0] == '-') {
+      throw UsageError("unknown option " + a);
+    } else if (scenarioPath.empty()) {
+      scenarioPath = a;
+    } else {
+      throw UsageError("one scenario only (got \"" + scenarioPath + "\" and \"" + a + "\")");
+    }
+  }
+  if (scenarioPath.empty()) throw UsageError("no scenario file given");
+  if (seed && seeds) throw UsageError("--seed and --seeds exclude each other");
+
+  const cov::Scenario scenario = cov::Scenario::load(scenarioPath, overrides);
+  if (seeds)
+    for (long s = 1; s <= *seeds; ++s) opt.seeds.push_back(static_cast<std::uint64_t>(s));
+  else
+    opt.seeds.push_back(seed ? static_cast<std::uint64_t>(*seed) : scenario.seed);
+  opt.outDir = outDir.empty() ? defaultOutDir(scenario.name) : outDir;
+  std::filesystem::create_directories(opt.outDir);
+  {
+    std::ofstream f(opt.outDir + "/scenario.ini");
+    f << scenario.dump();  // the effective scenario, overrides applied
+  }
+
+  std::cerr << "cov-run: " << scenario.name << ", " << scenario.agentCount() << " agents, "
+            << scenario.duration << " time units, " << opt.seeds.size() << " seed(s) x "
+            << cov::run::powerSettings(scenario).size() << " setting(s) on " << opt.jobs
+            << " job(s)\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto summaries = cov::run::runExperiment(scenario, opt);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::cout << "\n";
+  cov::report::printSummaryTable(std::cout, summaries);
+  std::cout << "\nwall time " << wall << " s. Outputs in " << opt.outDir << "/:\n";
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(opt.outDir))
+    if (e.is_regular_file()) {
+      const auto ext = e.path().extension().string();
+      if (ext == ".png" || ext == ".json" || ext == ".csv" || ext == ".ini")
+        files.push_back(e.path().filename().string());
+    }
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) std::cout << "  " << f << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << "cov-run: error: " << e.what() << "\n(cov-run --help for usage)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "cov-run: error: " << e.what() << "\n";
+    return 1;
+  }
+}
