@@ -8,6 +8,8 @@ cov_target_settings(cov)
 target_include_directories(cov
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# `#pragma omp simd` on the footprint loops: vectorised reductions, no OpenMP runtime.
+target_compile_options(cov PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fopenmp-simd>)
 target_link_libraries(cov
   PUBLIC Eigen3::Eigen mrpt::containers mrpt::config
   PRIVATE mrpt::maps opencv_core opencv_imgproc opencv_imgcodecs)

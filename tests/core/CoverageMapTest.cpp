@@ -154,3 +154,22 @@ TEST(CoverageMap, DepositGainIsTheIntegralOfTheDecayingInput) {
 
 }  // namespace
 }  // namespace cov
+
+namespace cov {
+namespace {
+TEST(CoverageMap, AdvanceToKeepsStepTimesExactAndRefusesThePast) {
+  auto d = test::squareDomain(2, 2);
+  CoverageMap a = test::paperMap(d), b = test::paperMap(d);
+  a.addAt(0, 10.0);
+  b.addAt(0, 10.0);
+  for (int k = 1; k <= 10000; ++k) {
+    a.advance(0.1);
+    b.advanceTo(0.1 * k);
+  }
+  EXPECT_NE(a.time(), 1000.0);  // 10000 additions of 0.1 drift from 1000 ...
+  EXPECT_EQ(b.time(), 1000.0);  // ... 0.1·10000 does not
+  EXPECT_NEAR(b.value(0), 10.0 * std::exp(test::kPaperA * 1000.0), 1e-12);
+  EXPECT_THROW(b.advanceTo(999.0), std::invalid_argument);
+}
+}  // namespace
+}  // namespace cov

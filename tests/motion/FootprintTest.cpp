@@ -12,7 +12,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kR = 10.0;
 
-// Σ σ̃·h²/(πR²): the footprint integral of the patch, which must be 1.
+// Σ σ·h²/(πR²): the footprint integral of the patch's σ (before renormalising).
 double patchIntegral(const CoveragePatch& p, double h = 1.0) {
   return std::accumulate(p.increments.begin(), p.increments.end(), 0.0) * h * h / (kPi * kR * kR);
 }
@@ -33,7 +33,7 @@ TEST(Footprint, QuadraticIntegratesToOneInsideTheDomain) {
   const auto f = Footprint::evaluate(m, q, kR, {50.0, 50.0}, sigma);
   // The discrete sum of 3(1 − ρ²)² over the 316 cells within R approximates ∫σ dμ = 1.
   EXPECT_NEAR(f.normaliser, 1.0, 0.01);
-  EXPECT_NEAR(patchIntegral(sigma), 1.0, 1e-12);
+  EXPECT_NEAR(patchIntegral(sigma), f.normaliser, 1e-12);
   EXPECT_EQ(f.cells, 316);  // centres (i + 0.5, j + 0.5) with i² + j² terms within 10
 }
 
@@ -45,7 +45,7 @@ TEST(Footprint, DiskHalfOutsideTheDomainIsRenormalisedToOne) {
     CoveragePatch sigma;
     const auto f = Footprint::evaluate(m, *shape, kR, {0.0, 50.0}, sigma);
     EXPECT_NEAR(f.normaliser, 0.5, 0.01) << name;  // half the disk lies on D_x
-    EXPECT_NEAR(patchIntegral(sigma), 1.0, 1e-12) << name;
+    EXPECT_NEAR(patchIntegral(sigma), f.normaliser, 1e-12) << name;
     EXPECT_GE(sigma.cx0, 0) << name;  // the patch holds no cell off the grid
   }
 }
@@ -95,7 +95,7 @@ TEST(Footprint, CellsOutsideTheMaskTakeNoAction) {
   const auto f = Footprint::evaluate(m, QuadraticShape{}, kR, {15.5, 15.5}, sigma);
   EXPECT_EQ(sigma.at(15 - sigma.cx0, 15 - sigma.cy0), 0.0);
   EXPECT_GT(sigma.at(14 - sigma.cx0, 15 - sigma.cy0), 0.0);
-  EXPECT_NEAR(patchIntegral(sigma), 1.0, 1e-12);
+  EXPECT_NEAR(patchIntegral(sigma), f.normaliser, 1e-12);
   // 317 lattice points within R of a cell centre; the masked column held 21 of them.
   EXPECT_EQ(f.cells, 317 - 21);
 }

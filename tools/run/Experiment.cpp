@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -33,6 +34,7 @@ SingleRunRecorder::SingleRunRecorder(std::string dir, std::string suffix,
       motionName_("motion" + suffix + ".csv"),
       times_(std::move(snapshotTimes)) {
   std::sort(times_.begin(), times_.end());
+  std::filesystem::create_directories(dir_ + "/maps");
   trajectory_ = std::fopen((dir_ + "/" + trajectoryName_).c_str(), "w");
   motion_ = std::fopen((dir_ + "/" + motionName_).c_str(), "w");
   if (!trajectory_ || !motion_) throw std::runtime_error("cannot write into '" + dir_ + "'");
@@ -75,8 +77,9 @@ void SingleRunRecorder::snapshot(const Mission& m) {
   if (nextSnapshot_ >= times_.size() || m.time() < times_[nextSnapshot_] - 0.5 * m.dt()) return;
   while (nextSnapshot_ < times_.size() && m.time() >= times_[nextSnapshot_] - 0.5 * m.dt())
     ++nextSnapshot_;
-  char stem[64];
-  std::snprintf(stem, sizeof stem, "map%s-t%04.0f", suffix_.c_str(), m.time());
+  // The data of the maps go to maps/, their pictures beside the other figures' data.
+  char stem[96];
+  std::snprintf(stem, sizeof stem, "maps/map%s-t%04.0f", suffix_.c_str(), m.time());
   std::vector<report::SnapshotAgent> agents;
   std::vector<int> assigned;
   for (std::size_t i = 0; i < m.agents().size(); ++i) {

@@ -3,6 +3,7 @@
 #include "../report/OutputFiles.h"
 #include "Experiment.h"
 
+#include <cov/objectives/ObjectiveSelector.h>
 #include <cov/scenario/Scenario.h>
 
 #include <algorithm>
@@ -149,6 +150,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  cov::useSerialImageProcessing();
   try {
     return run(argc, argv);
   } catch (const UsageError& e) {

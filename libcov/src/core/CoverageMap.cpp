@@ -75,6 +75,18 @@ void CoverageMap::advance(double dt) {
   if (scale_ < kRenormaliseBelow) renormalise();
 }
 
+void CoverageMap::advanceTo(double t) {
+  if (!(t >= time_)) {
+    std::ostringstream os;
+    os << "CoverageMap::advanceTo(): t=" << t << " is before the map's time " << time_;
+    throw std::invalid_argument(os.str());
+  }
+  scale_ *= std::exp(a_ * (t - time_));
+  invScale_ = 1.0 / scale_;
+  time_ = t;
+  if (scale_ < kRenormaliseBelow) renormalise();
+}
+
 void CoverageMap::renormalise() {
   // Folds s into M and recomputes the running sums exactly, which also clears the rounding
   // that the incremental updates of S1 and S2 accumulated. O(cells).
@@ -102,15 +114,31 @@ void CoverageMap::applyPatch(const CoveragePatch& patch) {
   const int y0 = std::max(0, patch.cy0);
   const int x1 = std::min(d.sizeX(), patch.cx0 + patch.width);
   const int y1 = std::min(d.sizeY(), patch.cy0 + patch.height);
+  // Branch-free rows (cells outside D_x weigh 0, zero increments change nothing) so the loop
+  // vectorises; the running sums of e follow every write (see addAt).
+  const double k = age * invScale_;
+  const double* phi = d.phiData();
+  const double* target = d.targetData();
+  const double* inside = d.insideWeightData();
+  double s1 = 0.0, s2 = 0.0;
   for (int cy = y0; cy < y1; ++cy) {
-    for (int cx = x0; cx < x1; ++cx) {
-      const double inc = patch.at(cx - patch.cx0, cy - patch.cy0);
-      if (inc == 0.0) continue;
-      const std::size_t i = d.linearIndex(cx, cy);
-      if (!d.inside(i)) continue;
-      addAt(i, inc * age);
+    const double* src = patch.increments.data() +
+                        static_cast<std::size_t>(cy - patch.cy0) * static_cast<std::size_t>(patch.width) +
+                        static_cast<std::size_t>(x0 - patch.cx0);
+    const std::size_t first = d.linearIndex(x0, cy);
+    const int n = x1 - x0;
+#pragma omp simd reduction(+ : s1, s2)
+    for (int c = 0; c < n; ++c) {
+      const std::size_t i = first + static_cast<std::size_t>(c);
+      const double dm = src[c] * k * inside[i];
+      const double m = cells_[i];
+      s1 += phi[i] * target[i] * dm;
+      s2 += phi[i] * (2.0 * m + dm) * dm;
+      cells_[i] = m + dm;
     }
   }
+  s1_ += s1;
+  s2_ += s2;
 }
 
 double CoverageMap::squaredError() const {

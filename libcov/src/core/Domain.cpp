@@ -120,7 +120,11 @@ void Domain::refreshSums() {
   insideCount_ = 0;
   phiIntegral_ = 0.0;
   invTarget_.resize(cellCount());
-  for (std::size_t i = 0; i < cellCount(); ++i) invTarget_[i] = 1.0 / target(i);
+  insideWeight_.resize(cellCount());
+  for (std::size_t i = 0; i < cellCount(); ++i) {
+    invTarget_[i] = 1.0 / target(i);
+    insideWeight_[i] = inside(i) ? 1.0 : 0.0;
+  }
   uncoveredError_ = 0.0;
   for (std::size_t i = 0; i < cellCount(); ++i) {
     if (!inside(i)) continue;

@@ -18,8 +18,10 @@ const AgentDecision& AgentController::decide(const CoverageMap& map, const Vec2&
   d.power = d.footprint.cells > 0 ? power_->power(d.footprint.weightedError) : 0.0;
   d.motion = motion_.command(d.footprint, position, objective);
 
-  // α = K·σ̃ held over the step, integrated exactly (MODEL-NOTES §4).
-  const double scale = d.power * map.depositGain(dt);
+  // α = K·σ̃ held over the step, integrated exactly (MODEL-NOTES §4); σ̃ = σ/normaliser.
+  const double scale = d.footprint.cells > 0
+                           ? d.power * map.depositGain(dt) / d.footprint.normaliser
+                           : 0.0;
   for (double& v : deposit_.increments) v *= scale;
   deposit_.stamp = map.time() + dt;
   return d;

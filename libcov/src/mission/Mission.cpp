@@ -63,6 +63,7 @@ Mission::Mission(const Scenario& scenario, std::shared_ptr<const Domain> domain,
   pathLengths_.assign(agents_.size(), 0.0);
   selector_ = makeObjectiveSelector(scenario_.objectives);
   assignments_.assign(agents_.size(), ObjectiveAssignment{});
+  startTime_ = map_.time();
   metrics_.start(map_, totalSteps_ + 1);
 }
 
@@ -76,7 +77,7 @@ void Mission::step() {
   double powerSum = 0.0;
   for (std::size_t i = 0; i < agents_.size(); ++i)
     powerSum += agents_[i].decide(map_, positions_[i], assignments_[i].point, dt_).power;
-  map_.advance(dt_);
+  map_.advanceTo(startTime_ + static_cast<double>(stepIndex_ + 1) * dt_);
   for (const AgentController& a : agents_) map_.applyPatch(a.deposit());
 
   for (std::size_t i = 0; i < agents_.size(); ++i) {

@@ -33,9 +33,13 @@ void accumulate(const CoverageMap& map, const Shape& shape, double radius, const
   const double* phi = d.phiData();
   const double* invTarget = d.inverseTargetData();
   const double* target = d.targetData();
-  const std::uint8_t* mask = d.maskData();
+  const double* inside = d.insideWeightData();
+  const double* m = map.storage();
+  const double scale = map.scale();
   // One pass over the disk's rows (≈ πR²/h² cells): the raw sums of σ, Φσ(Λ*−Λ),
-  // Φσ(Λ*−Λ)/Λ* and Φ(Λ*−Λ)·g(ρ²)·(x − p), and σ itself into the patch.
+  // Φσ(Λ*−Λ)/Λ* and Φ(Λ*−Λ)·g(ρ²)·(x − p), and σ itself into the patch. The row loop has no
+  // branch (cells outside D_x weigh 0), so it vectorises; ~25 flops a cell.
+  double sumSigma = 0.0, sumErr = 0.0, sumRel = 0.0, gx = 0.0, gy = 0.0, cells = 0.0;
   for (int cy = y0; cy <= y1; ++cy) {
     const double dy = g.yMin + (cy + 0.5) * h - p.y();
     const double half2 = r2max - dy * dy;
@@ -43,25 +47,36 @@ void accumulate(const CoverageMap& map, const Shape& shape, double radius, const
     const double half = std::sqrt(half2);
     int cxa = 0, cxb = -1;
     cellRange(p.x() - half, p.x() + half, g.xMin, h, d.sizeX(), cxa, cxb);
-    double* out = &sigma.at(0, cy - y0);
-    const std::size_t row = d.linearIndex(0, cy);
-    for (int cx = cxa; cx <= cxb; ++cx) {
-      const std::size_t i = row + static_cast<std::size_t>(cx);
-      if (!mask[i]) continue;
-      const double dx = g.xMin + (cx + 0.5) * h - p.x();
-      const double rho2 = std::min(1.0, (dx * dx + dy * dy) * invR2);
-      const double s = shape.value(rho2);
-      const double w = phi[i] * (target[i] - map.value(i));
-      acc.sigma += s;
-      acc.err += w * s;
-      acc.rel += w * s * invTarget[i];
-      const double gf = w * shape.gradientFactor(rho2);
-      acc.gx += gf * dx;
-      acc.gy += gf * dy;
-      out[cx - sigma.cx0] = s;
-      ++acc.cells;
+    double* out = &sigma.at(0, cy - y0) - sigma.cx0 + cxa;  // out[k] is cell cxa + k
+    const std::size_t first = d.linearIndex(cxa, cy);
+    const double dx0 = g.xMin + (cxa + 0.5) * h - p.x();
+    const double dy2 = dy * dy;
+    const int n = cxb - cxa + 1;
+#pragma omp simd reduction(+ : sumSigma, sumErr, sumRel, gx, gy, cells)
+    for (int k = 0; k < n; ++k) {
+      const std::size_t i = first + static_cast<std::size_t>(k);
+      const double dx = dx0 + k * h;
+      // ρ² ≤ 1 by the choice of the row's span, up to one rounding (no clamp: no branch).
+      const double rho2 = (dx * dx + dy2) * invR2;
+      const double in = inside[i];
+      const double sv = shape.value(rho2) * in;
+      const double w = phi[i] * (target[i] - scale * m[i]);
+      sumSigma += sv;
+      sumErr += w * sv;
+      sumRel += w * sv * invTarget[i];
+      const double gf = w * shape.gradientFactor(rho2) * in;
+      gx += gf * dx;
+      gy += gf * dy;
+      out[k] = sv;
+      cells += in;
     }
   }
+  acc.sigma = sumSigma;
+  acc.err = sumErr;
+  acc.rel = sumRel;
+  acc.gx = gx;
+  acc.gy = gy;
+  acc.cells = static_cast<int>(cells);
 }
 }  // namespace
 
@@ -127,10 +142,6 @@ FootprintIntegrals Footprint::evaluate(const CoverageMap& map, const ActionShape
     const double ds = 2.0 * kPi * radius / n;
     out.gradient += Vec2(rx, ry) * (rim * B * ds / (out.normaliser * kPi * r2max));
   }
-
-  // σ̃ = σ/∫σdμ in the patch, so that a deposit is one scaling by K·gain.
-  const double invNorm = 1.0 / out.normaliser;
-  for (double& v : sigma.increments) v *= invNorm;
   return out;
 }
 

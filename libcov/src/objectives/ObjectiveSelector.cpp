@@ -3,9 +3,14 @@
 #include <cov/objectives/NearestUncoveredSelector.h>
 #include <cov/objectives/ObjectiveSelector.h>
 
+#include <opencv2/core.hpp>
+
 #include <stdexcept>
 
 namespace cov {
+
+void useSerialImageProcessing() { cv::setNumThreads(0); }
+
 
 std::unique_ptr<ObjectiveSelector> makeObjectiveSelector(const ObjectiveParams& params) {
   // The assignment is checked for every rule: a typo must not pass silently just because the

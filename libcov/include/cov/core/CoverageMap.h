@@ -34,6 +34,10 @@ class CoverageMap {
   double B() const { return b_; }
   double time() const { return time_; }  //!< [time units]
 
+  /// The stored grid M and the scale s with Λ = s·M, for loops that read many cells.
+  const double* storage() const { return cells_; }
+  double scale() const { return scale_; }
+
   /// Λ at a cell (0 for cells outside D_x).
   double value(std::size_t index) const { return scale_ * cells_[index]; }
   double value(int cx, int cy) const { return value(domain_->linearIndex(cx, cy)); }
@@ -44,6 +48,9 @@ class CoverageMap {
 
   /// Decays Λ over dt (Λ ← Λ·e^{A·dt}) and advances the time. O(1), amortised.
   void advance(double dt);
+  /// The same up to the absolute time t ≥ time(): a caller that counts steps keeps its times
+  /// exact (t = t0 + k·dt) instead of accumulating dt's rounding.
+  void advanceTo(double t);
 
   /// Adds a patch, aged from its stamp to the map's time: ΔΛ = increment·e^{A·(t − stamp)}.
   /// Cells off the grid or outside D_x are skipped. Costs O(patch area).

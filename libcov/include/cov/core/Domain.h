@@ -69,6 +69,8 @@ class Domain {
   const double* targetData() const { return target_.data().data(); }
   const double* inverseTargetData() const { return invTarget_.data(); }  //!< 1/Λ*, for eq. (12)
   const std::uint8_t* maskData() const { return mask_.data().data(); }
+  /// 1.0 inside D_x, 0.0 outside: the mask as a weight, for loops without branches.
+  const double* insideWeightData() const { return insideWeight_.data(); }
 
   const ScalarGrid& phiGrid() const { return phi_; }
   const ScalarGrid& targetGrid() const { return target_; }
@@ -101,6 +103,7 @@ class Domain {
   ScalarGrid target_;
   MaskGrid mask_;
   std::vector<double> invTarget_;
+  std::vector<double> insideWeight_;
   std::size_t insideCount_{0};
   double phiIntegral_{0.0};
   double uncoveredError_{0.0};

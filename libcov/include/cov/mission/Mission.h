@@ -27,7 +27,8 @@ class Mission {
   Mission(const Scenario& scenario, std::shared_ptr<const Domain> domain,
           const Options& options = {});
 
-  /// Advances every agent, the map and the metrics by one dt; objectives are recomputed
+  /// Advances every agent, the map and the metrics by one dt (to the exact time t0 + k·dt);
+  /// objectives are recomputed
   /// first when the step starts on their period. Costs O(N·πR²/h²) plus, on an objective
   /// step, the selector's update; nothing allocates after the first step.
   void step();
@@ -70,6 +71,7 @@ class Mission {
   std::vector<ObjectiveAssignment> assignments_;
   MetricsTracker metrics_;
   std::size_t stepIndex_{0};
+  double startTime_{0.0};
 };
 
 /// Starts for a team: explicit ones where a class gives them, else uniform over D_x (cells

@@ -21,9 +21,9 @@ struct FootprintIntegrals {
 /// R of p (MODEL-NOTES §5), O(πR²/h²) — no work outside the disk's rows.
 class Footprint {
  public:
-  /// Integrals at p. Also writes σ (renormalised, before K) into `sigma`, a patch over the
-  /// footprint's bounding box, so that the deposit is one scaling of it; `sigma` keeps its
-  /// capacity between calls, so the hot path does not allocate.
+  /// Integrals at p. Also writes σ (before renormalising: σ̃ = σ/normaliser) into `sigma`, a
+  /// patch over the footprint's bounding box, so that the deposit K·σ̃·gain is one scaling of
+  /// it; `sigma` keeps its capacity between calls, so the hot path does not allocate.
   static FootprintIntegrals evaluate(const CoverageMap& map, const ActionShape& shape,
                                      double radius, const Vec2& p, CoveragePatch& sigma);
 };

@@ -35,6 +35,11 @@ class ObjectiveSelector {
   virtual const std::vector<Objective>& objectives() const = 0;
 };
 
+/// Makes OpenCV run its image operations on the calling thread. Its thread pool costs more
+/// than it saves on mission-sized grids (a 100×100 update went from 158 µs to under 80 µs) and
+/// spins on the cores that parallel runs need; programs call this once at start-up.
+void useSerialImageProcessing();
+
 /// @throw std::invalid_argument naming the rule or assignment when it is unknown.
 std::unique_ptr<ObjectiveSelector> makeObjectiveSelector(const ObjectiveParams& params);
 
