@@ -6,126 +6,332 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
-#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 namespace cov {
 
-// The images of Algorithm 1, one pixel per cell (row = cy, column = cx), and the small tables
-// that go with them. Kept between updates so that an update on the same grid reallocates
-// nothing but OpenCV's per-component stats.
+// The images of Algorithm 1, one pixel per cell (row = cy, column = cx), and the tables that go
+// with them, kept between updates.
+//
+// Π is stored by slot: owner holds a slot per cell, slotIndex maps a slot to its objective's
+// index in objectives_. Slots do not move when objectives before them are dropped, so the
+// owner image needs no renumbering pass; a dropped objective's cells are released by scanning
+// its bounding box, and its slot is free again.
+//
+// D_blob is handled as a list of pixels (padded indices) with a padded image (a zero frame of
+// one pixel: the zero border of the erosion, and neighbour tests without bounds checks). The
+// blob image is all zero between updates.
 struct BlobObjectiveSelector::Buffers {
+  struct Box {
+    int x0, y0, x1, y1;  // inclusive
+    void add(int x, int y) {
+      x0 = std::min(x0, x);
+      y0 = std::min(y0, y);
+      x1 = std::max(x1, x);
+      y1 = std::max(y1, y);
+    }
+    void add(const Box& o) {
+      x0 = std::min(x0, o.x0);
+      y0 = std::min(y0, o.y0);
+      x1 = std::max(x1, o.x1);
+      y1 = std::max(y1, o.y1);
+    }
+    static Box empty() {
+      return Box{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), -1, -1};
+    }
+  };
+
+  // A pixel of D_blob: its index in the padded images and its cell.
+  struct Px {
+    int p, x, y;
+  };
+
+  // One connected component of a blob pass.
+  struct Component {
+    std::size_t begin, end;  // its pixels in componentPixels
+    std::int64_t sumX, sumY;  // Σ of the pixels' coordinates relative to the pass's origin
+    std::int64_t key;         // first 2×2 block in raster order (see label())
+    int label;
+    Box box;
+  };
+
   std::shared_ptr<const Domain> domain;  // the images' geometry
-  cv::Mat owner;      // CV_32S: index into objectives_ of the π_j holding the cell, −1: none
-  cv::Mat uncovered;  // CV_8U: 1 inside D_x and outside π⁰
-  cv::Mat blob;       // CV_8U: D_blob (lines 14–24)
-  cv::Mat labels;     // CV_32S: connected components of D_blob
-  cv::Mat stats;      // CV_32S: per component, bounding box and area
-  cv::Mat centroids;  // CV_64F: per component, centroid in pixels
-  cv::Mat notClaimed;  // CV_8U: 0 on Π, 1 elsewhere: the distance transform's input (line 25)
-  cv::Mat distance;   // CV_32F: distance to the nearest Π pixel [pixels]
-  cv::Mat nearest;    // CV_32S: label of the nearest Π pixel
-  cv::Mat kernel;     // 3×3 rectangle for line 23
+  int rows{0}, cols{0}, stride{0};       // stride = cols + 2 (padded images)
 
-  std::vector<std::size_t> uncoveredInBlob;  // per objective: cells of π_j outside π⁰
-  std::vector<int> remap;                    // old objective index → new one, −1 dropped
-  std::vector<int> labelObjective;           // component label → objective index, −1
-  std::vector<int> pixelOwner;               // distance-transform label → objective index
-  std::vector<int> assigned;                 // per agent: objective index
-  std::vector<Objective> kept;               // Ψ after lines 1–13, swapped into objectives_
+  std::vector<int> owner;               // per cell: slot of the π_j holding it, −1: none
+  std::vector<std::uint8_t> uncovered;  // per cell: 1 inside D_x and outside π⁰
+  std::vector<std::uint8_t> blob;       // padded: D_blob (lines 14–24)
+  std::vector<int> label;               // padded: component label of the current pass
+  int nextLabel{1};                     // labels only grow: an older label means "unvisited"
 
-  void assignErodedPoints(const cv::Rect& erodedBox);
-  bool assignErodedPointsIn(const cv::Rect& erodedBox, const cv::Rect& window, bool whole);
+  // Per slot.
+  std::vector<int> slotIndex;  // objective index, −1: free
+  std::vector<int> freeSlots;
+  std::vector<std::size_t> slotCells, slotUncovered;
+  std::vector<double> slotError;  // Σ Φ (Λ* − Λ)² over the slot's cells, without h²
+  // Per objective (parallel to objectives_).
+  std::vector<int> objSlot;
+  std::vector<Box> objBox;  // bounding box of π_j
+  std::vector<double> objError;
+  // The same, being rebuilt (swapped in).
+  std::vector<int> keptSlot;
+  std::vector<Box> keptBox;
+  std::vector<double> keptError;
+  std::vector<Objective> kept;
+
+  std::vector<Px> pixels, nextPixels;  // D_blob of this pass, of the next
+  std::vector<Px> eroded;              // points removed by line 23
+  std::vector<int> erodedOwner;         // their objective index, line 25
+  std::vector<int> blockCount;          // line 25: points of Π per block
+  std::vector<Px> componentPixels;
+  std::vector<Component> components;
+  std::vector<std::size_t> order;
+  std::vector<std::size_t> rejected;
+  std::vector<int> assigned;  // per agent: objective index
+
+  std::size_t cellOf(const Px& q) const {
+    return static_cast<std::size_t>(q.y) * static_cast<std::size_t>(cols) +
+           static_cast<std::size_t>(q.x);
+  }
+  int padded(int x, int y) const { return (y + 1) * stride + (x + 1); }
+
+  void reset(const std::shared_ptr<const Domain>& d) {
+    domain = d;
+    rows = d->sizeY();
+    cols = d->sizeX();
+    stride = cols + 2;
+    const auto n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
+    const auto np = static_cast<std::size_t>(rows + 2) * static_cast<std::size_t>(stride);
+    owner.assign(n, -1);
+    uncovered.assign(n, 0);
+    blob.assign(np, 0);
+    label.assign(np, 0);
+    nextLabel = 1;
+    slotIndex.clear();
+    freeSlots.clear();
+    slotCells.clear();
+    slotUncovered.clear();
+    slotError.clear();
+    objSlot.clear();
+    objBox.clear();
+    objError.clear();
+  }
+
+  int allocateSlot(int index) {
+    if (freeSlots.empty()) {
+      slotIndex.push_back(index);
+      slotCells.push_back(0);
+      slotUncovered.push_back(0);
+      slotError.push_back(0.0);
+      return static_cast<int>(slotIndex.size()) - 1;
+    }
+    const int s = freeSlots.back();
+    freeSlots.pop_back();
+    slotIndex[static_cast<std::size_t>(s)] = index;
+    return s;
+  }
+
+  void labelComponents(int originX, int originY);
+  void erodeRejected();
+  void assignErodedPoints();
 };
 
-namespace {
-
-// Margin of the distance transform's window around the eroded points [pixels]: their nearest
-// objective point is nearly always within their own blob's box, a little more is cheap.
-constexpr int kNearestMargin = 16;
-
-}  // namespace
-
-// Line 25 of Algorithm 1. A distance transform labelled by the nearest Π pixel gives every
-// eroded point its nearest objective point at once (OpenCV's approximate L2 with a 5×5 mask:
-// within about 2 % of the Euclidean distance, so near-ties may go either way). It runs on a
-// window around the eroded points, widened until the answer is the whole image's.
-void BlobObjectiveSelector::Buffers::assignErodedPoints(const cv::Rect& erodedBox) {
-  const cv::Rect image(0, 0, owner.cols, owner.rows);
-  for (int margin = kNearestMargin;; margin *= 2) {
-    const cv::Rect window = cv::Rect(erodedBox.x - margin, erodedBox.y - margin,
-                                     erodedBox.width + 2 * margin,
-                                     erodedBox.height + 2 * margin) &
-                            image;
-    const bool whole = window == image;
-    if (assignErodedPointsIn(erodedBox, window, whole) || whole) return;
+// Line 16: the 8-connected components of the pixels listed in `pixels`, by a flood fill that
+// visits those pixels only. They are numbered as cv::connectedComponentsWithStats numbers
+// them on the image whose top-left pixel is (originX, originY) — OpenCV's 8-way labelling
+// (Spaghetti, BBDT) scans 2×2 blocks in raster order and numbers a component by the first
+// block holding one of its pixels — so that objectives are created, and get their ids, in the
+// same order as with OpenCV. Centroids are those of OpenCV too: integer sums over the pixels
+// relative to the origin, divided by the area.
+void BlobObjectiveSelector::Buffers::labelComponents(int originX, int originY) {
+  if (nextLabel > std::numeric_limits<int>::max() - static_cast<int>(pixels.size()) - 1) {
+    std::fill(label.begin(), label.end(), 0);
+    nextLabel = 1;
   }
-}
-
-// false, and nothing changed, when some eroded point could have a nearer Π point outside the
-// window than the one found inside it.
-bool BlobObjectiveSelector::Buffers::assignErodedPointsIn(const cv::Rect& erodedBox,
-                                                         const cv::Rect& window, bool whole) {
-  std::size_t claimed = 0;
-  for (int r = window.y; r < window.y + window.height; ++r) {
-    const int* own = owner.ptr<int>(r);
-    std::uint8_t* nc = notClaimed.ptr<std::uint8_t>(r);
-    for (int c = window.x; c < window.x + window.width; ++c) {
-      nc[c] = own[c] < 0 ? 1 : 0;
-      claimed += own[c] >= 0 ? 1 : 0;
-    }
-  }
-  if (claimed == 0) return false;  // no objective point in sight: widen
-
-  // ROI headers of the full-size buffers: OpenCV writes into them without reallocating.
-  cv::Mat notClaimedWin = notClaimed(window);
-  cv::Mat distanceWin = distance(window);
-  cv::Mat nearestWin = nearest(window);
-  cv::distanceTransform(notClaimedWin, distanceWin, nearestWin, cv::DIST_L2, cv::DIST_MASK_5,
-                        cv::DIST_LABEL_PIXEL);
-
-  const auto isEroded = [&](int c, int r) {
-    return uncovered.at<std::uint8_t>(r, c) != 0 && owner.at<int>(r, c) < 0;
-  };
-  if (!whole) {
-    // A Π point outside the window is at least as far as the window's edge (edges on the
-    // image's border hide nothing). 5 % covers the mask's approximation.
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    const int x1 = window.x + window.width;
-    const int y1 = window.y + window.height;
-    for (int r = erodedBox.y; r < erodedBox.y + erodedBox.height; ++r) {
-      for (int c = erodedBox.x; c < erodedBox.x + erodedBox.width; ++c) {
-        if (!isEroded(c, r)) continue;
-        const double edge =
-            std::min(std::min(window.x > 0 ? c - window.x + 1.0 : kInf,
-                              x1 < owner.cols ? static_cast<double>(x1 - c) : kInf),
-                     std::min(window.y > 0 ? r - window.y + 1.0 : kInf,
-                              y1 < owner.rows ? static_cast<double>(y1 - r) : kInf));
-        if (1.05 * static_cast<double>(distance.at<float>(r, c)) >= edge) return false;
+  const int first = nextLabel;
+  const int s = stride;
+  const int offsets[8] = {-s - 1, -s, -s + 1, -1, 1, s - 1, s, s + 1};
+  const std::int64_t blocksPerRow = cols / 2 + 1;
+  componentPixels.clear();
+  components.clear();
+  const int dxs[8] = {-1, 0, 1, -1, 1, -1, 0, 1};
+  const int dys[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
+  for (const Px& seed : pixels) {
+    if (label[static_cast<std::size_t>(seed.p)] >= first) continue;
+    Component c{};
+    c.begin = componentPixels.size();
+    c.label = nextLabel++;
+    c.box = Box::empty();
+    c.key = std::numeric_limits<std::int64_t>::max();
+    label[static_cast<std::size_t>(seed.p)] = c.label;
+    componentPixels.push_back(seed);
+    // Breadth first, the component's pixels being the queue.
+    for (std::size_t head = c.begin; head < componentPixels.size(); ++head) {
+      const Px px = componentPixels[head];
+      const int x = px.x;
+      const int y = px.y;
+      c.sumX += x - originX;
+      c.sumY += y - originY;
+      c.key = std::min(c.key, ((y - originY) >> 1) * blocksPerRow + ((x - originX) >> 1));
+      c.box.add(x, y);
+      for (int k = 0; k < 8; ++k) {
+        const int q = px.p + offsets[k];
+        if (blob[static_cast<std::size_t>(q)] == 0 || label[static_cast<std::size_t>(q)] >= first) {
+          continue;
+        }
+        label[static_cast<std::size_t>(q)] = c.label;
+        componentPixels.push_back(Px{q, x + dxs[k], y + dys[k]});
       }
     }
+    c.end = componentPixels.size();
+    components.push_back(c);
   }
+  order.resize(components.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return components[a].key < components[b].key;
+  });
+}
 
-  // Each Π pixel has its own label: map labels back to the objective owning the pixel.
-  pixelOwner.assign(claimed + 1, -1);
-  for (int r = window.y; r < window.y + window.height; ++r) {
-    const int* own = owner.ptr<int>(r);
-    const int* lab = nearest.ptr<int>(r);
-    for (int c = window.x; c < window.x + window.width; ++c) {
-      if (own[c] < 0) continue;
-      const auto label = static_cast<std::size_t>(lab[c]);
-      if (label >= pixelOwner.size()) pixelOwner.resize(label + 1, -1);
-      pixelOwner[label] = own[c];
+// Line 23 on what is left of D_blob, the rejected components: a pixel stays when its 3×3
+// neighbourhood is in D_blob, the image's outside counting as empty (the zero border: OpenCV's
+// default border never erodes a blob that touches the image edge, PLATFORM-NOTES, OpenCV).
+void BlobObjectiveSelector::Buffers::erodeRejected() {
+  const int s = stride;
+  const int offsets[8] = {-s - 1, -s, -s + 1, -1, 1, s - 1, s, s + 1};
+  nextPixels.clear();
+  const std::size_t firstEroded = eroded.size();
+  for (const std::size_t k : rejected) {
+    const Component& c = components[k];
+    for (std::size_t i = c.begin; i < c.end; ++i) {
+      const Px& q = componentPixels[i];
+      bool keep = true;
+      for (const int o : offsets) keep = keep && blob[static_cast<std::size_t>(q.p + o)] != 0;
+      (keep ? nextPixels : eroded).push_back(q);
     }
   }
-  for (int r = erodedBox.y; r < erodedBox.y + erodedBox.height; ++r) {
-    for (int c = erodedBox.x; c < erodedBox.x + erodedBox.width; ++c) {
-      if (!isEroded(c, r)) continue;
-      const auto label = static_cast<std::size_t>(nearest.at<int>(r, c));
-      if (label < pixelOwner.size()) owner.at<int>(r, c) = pixelOwner[label];
-    }
+  for (std::size_t i = firstEroded; i < eroded.size(); ++i) {
+    blob[static_cast<std::size_t>(eroded[i].p)] = 0;
   }
-  return true;
+  pixels.swap(nextPixels);
+}
+
+// Line 25: each eroded point goes to the blob of its nearest point of Π, nearest in the exact
+// Euclidean distance between cell centres, ties to the oldest objective (lowest index). Points
+// are compared against Π as it was before any of them joined it.
+//
+// An eroded point nearly always touches Π: square rings of pixels around it, stopped once a
+// ring's nearest possible point is farther than the best found, settle it in one or two rings.
+// Past kPixelRings rings the search goes on over blocks of kBlock² pixels that know how many
+// points of Π they hold, so that a point far from every blob costs blocks, not pixels.
+namespace {
+constexpr int kPixelRings = 4;
+constexpr int kBlockShift = 3;
+constexpr int kBlock = 1 << kBlockShift;
+}  // namespace
+
+void BlobObjectiveSelector::Buffers::assignErodedPoints() {
+  erodedOwner.resize(eroded.size());
+  bool blocksReady = false;
+  const int blockCols = (cols + kBlock - 1) >> kBlockShift;
+  const int blockRows = (rows + kBlock - 1) >> kBlockShift;
+  for (std::size_t k = 0; k < eroded.size(); ++k) {
+    const int x = eroded[k].x;
+    const int y = eroded[k].y;
+    int best = std::numeric_limits<int>::max();
+    int bestIndex = -1;
+    const auto consider = [&](int cx, int cy) {
+      const int sl = owner[static_cast<std::size_t>(cy * cols + cx)];
+      if (sl < 0) return;
+      const int d2 = (cx - x) * (cx - x) + (cy - y) * (cy - y);
+      const int j = slotIndex[static_cast<std::size_t>(sl)];
+      if (d2 < best || (d2 == best && j < bestIndex)) {
+        best = d2;
+        bestIndex = j;
+      }
+    };
+    bool settled = false;
+    for (int r = 1; r <= kPixelRings; ++r) {
+      if (r * r > best) {
+        settled = true;
+        break;
+      }
+      if (x - r < 0 && y - r < 0 && x + r >= cols && y + r >= rows) {
+        settled = true;  // the whole image seen
+        break;
+      }
+      const int cx0 = std::max(x - r, 0);
+      const int cx1 = std::min(x + r, cols - 1);
+      if (y - r >= 0) {
+        for (int cx = cx0; cx <= cx1; ++cx) consider(cx, y - r);
+      }
+      if (y + r < rows) {
+        for (int cx = cx0; cx <= cx1; ++cx) consider(cx, y + r);
+      }
+      const int cy0 = std::max(y - r + 1, 0);
+      const int cy1 = std::min(y + r - 1, rows - 1);
+      if (x - r >= 0) {
+        for (int cy = cy0; cy <= cy1; ++cy) consider(x - r, cy);
+      }
+      if (x + r < cols) {
+        for (int cy = cy0; cy <= cy1; ++cy) consider(x + r, cy);
+      }
+    }
+    if (!settled && (kPixelRings + 1) * (kPixelRings + 1) > best) settled = true;
+    if (!settled) {
+      if (!blocksReady) {
+        // How many points of Π each block holds (eroded points are not in Π yet).
+        blockCount.assign(static_cast<std::size_t>(blockCols) * static_cast<std::size_t>(blockRows),
+                          0);
+        for (int cy = 0; cy < rows; ++cy) {
+          const int* own = owner.data() + static_cast<std::size_t>(cy) * static_cast<std::size_t>(cols);
+          int* counts = blockCount.data() + static_cast<std::size_t>(cy >> kBlockShift) *
+                                                static_cast<std::size_t>(blockCols);
+          for (int cx = 0; cx < cols; ++cx) counts[cx >> kBlockShift] += own[cx] >= 0 ? 1 : 0;
+        }
+        blocksReady = true;
+      }
+      // The blocks are searched afresh (the pixel rings' best is kept, a valid bound): ring R
+      // of blocks around the point's block holds no pixel nearer than (R − 1)·kBlock + 1.
+      const int bx = x >> kBlockShift;
+      const int by = y >> kBlockShift;
+      const auto scanBlock = [&](int i, int jb) {
+        if (blockCount[static_cast<std::size_t>(jb * blockCols + i)] == 0) return;
+        const int px0 = i << kBlockShift;
+        const int py0 = jb << kBlockShift;
+        const int px1 = std::min(px0 + kBlock, cols) - 1;
+        const int py1 = std::min(py0 + kBlock, rows) - 1;
+        const int dx = std::max({px0 - x, 0, x - px1});
+        const int dy = std::max({py0 - y, 0, y - py1});
+        if (dx * dx + dy * dy > best) return;
+        for (int cy = py0; cy <= py1; ++cy) {
+          for (int cx = px0; cx <= px1; ++cx) consider(cx, cy);
+        }
+      };
+      for (int R = 0;; ++R) {
+        const std::int64_t near = R == 0 ? 0 : static_cast<std::int64_t>(R - 1) * kBlock + 1;
+        if (near * near > best) break;
+        if (bx - R < 0 && by - R < 0 && bx + R >= blockCols && by + R >= blockRows) break;
+        const int i0 = std::max(bx - R, 0);
+        const int i1 = std::min(bx + R, blockCols - 1);
+        if (by - R >= 0) {
+          for (int i = i0; i <= i1; ++i) scanBlock(i, by - R);
+        }
+        if (R > 0 && by + R < blockRows) {
+          for (int i = i0; i <= i1; ++i) scanBlock(i, by + R);
+        }
+        const int j0 = std::max(by - R + 1, 0);
+        const int j1 = std::min(by + R - 1, blockRows - 1);
+        if (R > 0 && bx - R >= 0) {
+          for (int jb = j0; jb <= j1; ++jb) scanBlock(bx - R, jb);
+        }
+        if (R > 0 && bx + R < blockCols) {
+          for (int jb = j0; jb <= j1; ++jb) scanBlock(bx + R, jb);
+        }
+      }
+    }
+    erodedOwner[k] = bestIndex;
+  }
 }
 
 BlobObjectiveSelector::BlobObjectiveSelector(const ObjectiveParams& params)
@@ -140,199 +346,196 @@ BlobObjectiveSelector::BlobObjectiveSelector(const ObjectiveParams& params)
     throw std::invalid_argument("BlobObjectiveSelector: mergeDistance=" +
                                 std::to_string(params.mergeDistance) + " is negative");
   }
-  buffers_->kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
 }
 
 BlobObjectiveSelector::~BlobObjectiveSelector() = default;
 
 int BlobObjectiveSelector::ownerOf(int cx, int cy) const {
-  const cv::Mat& owner = buffers_->owner;
-  if (cx < 0 || cy < 0 || cx >= owner.cols || cy >= owner.rows) return -1;
-  return owner.at<int>(cy, cx);
+  const Buffers& b = *buffers_;
+  if (cx < 0 || cy < 0 || cx >= b.cols || cy >= b.rows) return -1;
+  const int s = b.owner[static_cast<std::size_t>(cy * b.cols + cx)];
+  return s < 0 ? -1 : b.slotIndex[static_cast<std::size_t>(s)];
 }
 
 void BlobObjectiveSelector::update(const CoverageMap& map, const std::vector<Vec2>& agents,
                                    std::vector<ObjectiveAssignment>& out) {
   Buffers& b = *buffers_;
   const Domain& d = map.domain();
-  const int rows = d.sizeY();
-  const int cols = d.sizeX();
-  const std::size_t n = d.cellCount();
   const double h = d.resolution();
   const double cellArea = d.cellArea();
   const double tolerance = params_.tolerance;
 
   if (b.domain != map.domainPtr()) {
     // π_j are cells of one grid: they mean nothing on another. Ids keep increasing.
-    b.domain = map.domainPtr();
+    b.reset(map.domainPtr());
     objectives_.clear();
-    b.owner.create(rows, cols, CV_32S);
-    b.owner.setTo(cv::Scalar(-1));
-    b.uncovered.create(rows, cols, CV_8U);
-    b.blob.create(rows, cols, CV_8U);
-    b.labels.create(rows, cols, CV_32S);
-    b.notClaimed.create(rows, cols, CV_8U);
-    b.distance.create(rows, cols, CV_32F);
-    b.nearest.create(rows, cols, CV_32S);
   }
-  // create() gives continuous images: index = cx + cy·sizeX, as the Domain's grids.
-  int* owner = b.owner.ptr<int>(0);
-  std::uint8_t* uncovered = b.uncovered.ptr<std::uint8_t>(0);
-
-  // π⁰ (Section III): covered when (Λ* − Λ) ≤ 𝔗·Λ*. Count what is still uncovered in each π_j.
-  b.uncoveredInBlob.assign(objectives_.size(), 0);
-  std::size_t uncoveredCount = 0;
+  const int rows = b.rows;
+  const int cols = b.cols;
+  int* owner = b.owner.data();
+  std::uint8_t* uncovered = b.uncovered.data();
+  std::uint8_t* blob = b.blob.data();
   const std::uint8_t* mask = d.maskData();
   const double* target = d.targetData();
-  for (std::size_t i = 0; i < n; ++i) {
-    // As isUncovered(), with the domain's arrays hoisted out of the loop.
-    const bool u = mask[i] != 0 && target[i] - map.value(i) > tolerance * target[i];
-    uncovered[i] = u ? 1 : 0;
-    if (!u) continue;
-    ++uncoveredCount;
-    if (owner[i] >= 0) ++b.uncoveredInBlob[static_cast<std::size_t>(owner[i])];
+  const double* phi = d.phiData();
+
+  // π⁰ (Section III): covered when (Λ* − Λ) ≤ 𝔗·Λ*. In the same pass: per slot, its cells, how
+  // many are still uncovered and their error; the uncovered cells in no π_j start D_blob.
+  std::fill(b.slotCells.begin(), b.slotCells.end(), 0);
+  std::fill(b.slotUncovered.begin(), b.slotUncovered.end(), 0);
+  std::fill(b.slotError.begin(), b.slotError.end(), 0.0);
+  b.pixels.clear();
+  std::size_t uncoveredCount = 0;
+  for (int r = 0; r < rows; ++r) {
+    const std::size_t row = static_cast<std::size_t>(r) * static_cast<std::size_t>(cols);
+    const int prow = b.padded(0, r);
+    for (int c = 0; c < cols; ++c) {
+      const std::size_t i = row + static_cast<std::size_t>(c);
+      // As isUncovered(), with the domain's arrays hoisted out of the loop.
+      const double e = target[i] - map.value(i);
+      const bool u = mask[i] != 0 && e > tolerance * target[i];
+      uncovered[i] = u ? 1 : 0;
+      uncoveredCount += u ? 1 : 0;
+      const int s = owner[i];
+      if (s >= 0) {
+        const auto si = static_cast<std::size_t>(s);
+        ++b.slotCells[si];
+        b.slotUncovered[si] += u ? 1 : 0;
+        b.slotError[si] += phi[i] * e * e;
+      } else if (u) {
+        b.pixels.push_back(Buffers::Px{prow + c, c, r});
+      }
+    }
   }
 
   // Lines 1–5: drop ψ_j ∈ π⁰, and (MODEL-NOTES §6) objectives with nothing left to cover.
   // Lines 6–13: of two objectives closer than R, drop the younger (MODEL-NOTES §6; the paper's
   // loop as printed drops both). Oldest first, so an objective is dropped only for one that
-  // stays.
-  b.remap.assign(objectives_.size(), -1);
+  // stays. A dropped objective's points are released: the uncovered ones join D_blob.
   b.kept.clear();
+  b.keptSlot.clear();
+  b.keptBox.clear();
+  b.keptError.clear();
   const double merge2 = params_.mergeDistance * params_.mergeDistance;
   for (std::size_t j = 0; j < objectives_.size(); ++j) {
     const Objective& o = objectives_[j];
-    if (!uncovered[d.linearIndex(o.cell.cx, o.cell.cy)] || b.uncoveredInBlob[j] == 0) continue;
-    const bool tooClose = std::any_of(b.kept.begin(), b.kept.end(), [&](const Objective& k) {
-      return (k.position - o.position).squaredNorm() < merge2;
-    });
-    if (tooClose) continue;
-    b.remap[j] = static_cast<int>(b.kept.size());
+    const int s = b.objSlot[j];
+    const auto si = static_cast<std::size_t>(s);
+    bool drop = !uncovered[d.linearIndex(o.cell.cx, o.cell.cy)] || b.slotUncovered[si] == 0;
+    drop = drop || std::any_of(b.kept.begin(), b.kept.end(), [&](const Objective& k) {
+             return (k.position - o.position).squaredNorm() < merge2;
+           });
+    if (drop) {
+      const Buffers::Box& box = b.objBox[j];
+      for (int y = box.y0; y <= box.y1; ++y) {
+        for (int x = box.x0; x <= box.x1; ++x) {
+          const std::size_t i = static_cast<std::size_t>(y * cols + x);
+          if (owner[i] != s) continue;
+          owner[i] = -1;
+          if (uncovered[i]) b.pixels.push_back(Buffers::Px{b.padded(x, y), x, y});
+        }
+      }
+      b.slotIndex[si] = -1;
+      b.freeSlots.push_back(s);
+      continue;
+    }
+    b.slotIndex[si] = static_cast<int>(b.kept.size());
     b.kept.push_back(o);
+    b.kept.back().cells = b.slotCells[si];
+    b.keptSlot.push_back(s);
+    b.keptBox.push_back(b.objBox[j]);
+    b.keptError.push_back(b.slotError[si]);
   }
   objectives_.swap(b.kept);
+  b.objSlot.swap(b.keptSlot);
+  b.objBox.swap(b.keptBox);
+  b.objError.swap(b.keptError);
 
-  // Release the dropped objectives' points; line 14: D_blob = D_x − Π − π⁰.
-  int x0 = cols, x1 = -1, y0 = rows, y1 = -1;  // the bounding box of D_blob
-  for (int r = 0; r < rows; ++r) {
-    int* own = b.owner.ptr<int>(r);
-    const std::uint8_t* unc = b.uncovered.ptr<std::uint8_t>(r);
-    std::uint8_t* m = b.blob.ptr<std::uint8_t>(r);
-    for (int c = 0; c < cols; ++c) {
-      int o = own[c];
-      if (o >= 0) own[c] = o = b.remap[static_cast<std::size_t>(o)];
-      m[c] = (unc[c] && o < 0) ? 1 : 0;
-      if (!m[c]) continue;
-      x0 = std::min(x0, c);
-      x1 = std::max(x1, c);
-      y0 = std::min(y0, r);
-      y1 = std::max(y1, r);
-    }
+  // Line 14: D_blob = D_x − Π − π⁰; the first blob pass sees its bounding box.
+  Buffers::Box roi = Buffers::Box::empty();
+  for (const Buffers::Px& q : b.pixels) {
+    blob[static_cast<std::size_t>(q.p)] = 1;
+    roi.add(q.x, q.y);
   }
-  cv::Rect roi = x1 < 0 ? cv::Rect() : cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
 
-  // Lines 15–24, on the bounding box of what is left of D_blob: after the first pass only the
-  // components whose centroid fell outside them remain, usually a small part of the grid.
+  // Lines 15–24. Each pass labels what is left of D_blob as OpenCV would on the bounding box
+  // of the previous pass's rejected components (the box the original implementation eroded
+  // and labelled), so that the components come in the same order.
   lastBlobPasses_ = 0;
-  cv::Rect erodedBox;  // where erosion removed points: within the first rejected box
-  while (roi.area() > 0) {
-    cv::Mat blobRoi = b.blob(roi);
-    cv::Mat labelsRoi = b.labels(roi);
-    const int count =
-        cv::connectedComponentsWithStats(blobRoi, labelsRoi, b.stats, b.centroids, 8, CV_32S);
+  b.eroded.clear();
+  bool more = !b.pixels.empty();
+  while (more) {
+    b.labelComponents(roi.x0, roi.y0);
     ++lastBlobPasses_;
-
-    b.labelObjective.assign(static_cast<std::size_t>(count), -1);
-    bool anyNew = false;
-    cv::Rect rejected;
-    for (int l = 1; l < count; ++l) {  // label 0 is the background
-      const double px = b.centroids.at<double>(l, 0);
-      const double py = b.centroids.at<double>(l, 1);
-      // Pixel c spans [c − ½, c + ½) in OpenCV's centroid coordinates.
+    b.rejected.clear();
+    Buffers::Box rejectedBox = Buffers::Box::empty();
+    for (const std::size_t k : b.order) {
+      const Buffers::Component& c = b.components[k];
+      const double area = static_cast<double>(c.end - c.begin);
+      const double px = static_cast<double>(c.sumX) / area;
+      const double py = static_cast<double>(c.sumY) / area;
+      // Pixel c spans [c − ½, c + ½) in the centroid's coordinates.
       const int col = static_cast<int>(std::floor(px + 0.5));
       const int row = static_cast<int>(std::floor(py + 0.5));
-      const bool centroidInside = col >= 0 && row >= 0 && col < roi.width && row < roi.height &&
-                                  labelsRoi.at<int>(row, col) == l;
+      const bool centroidInside =
+          b.label[static_cast<std::size_t>(b.padded(roi.x0 + col, roi.y0 + row))] == c.label;
       if (!centroidInside) {
-        const cv::Rect box(
-            b.stats.at<int>(l, cv::CC_STAT_LEFT), b.stats.at<int>(l, cv::CC_STAT_TOP),
-            b.stats.at<int>(l, cv::CC_STAT_WIDTH), b.stats.at<int>(l, cv::CC_STAT_HEIGHT));
-        rejected = rejected.area() > 0 ? (rejected | box) : box;
+        b.rejected.push_back(k);
+        rejectedBox.add(c.box);
         continue;
       }
       // Lines 18–19: ψ^f ∈ π^f, a new objective at the centroid (cell-centre convention:
-      // pixel c is the cell whose centre is at xMin + (c + ½)·h).
+      // pixel c is the cell whose centre is at xMin + (c + ½)·h); line 20: D_blob −= π^f.
+      const int index = static_cast<int>(objectives_.size());
+      const int slot = b.allocateSlot(index);
       Objective o;
       o.id = nextId_++;
-      o.position = Vec2(d.geometry().xMin + (roi.x + px + 0.5) * h,
-                        d.geometry().yMin + (roi.y + py + 0.5) * h);
-      o.cell = CellIndex{roi.x + col, roi.y + row};
+      o.position = Vec2(d.geometry().xMin + (roi.x0 + px + 0.5) * h,
+                        d.geometry().yMin + (roi.y0 + py + 0.5) * h);
+      o.cell = CellIndex{roi.x0 + col, roi.y0 + row};
       o.born = map.time();
-      b.labelObjective[static_cast<std::size_t>(l)] = static_cast<int>(objectives_.size());
-      objectives_.push_back(o);
-      anyNew = true;
-    }
-    if (anyNew) {
-      // Line 19: π_{M+1} = π^f; line 20: D_blob = D_blob − π^f.
-      for (int r = 0; r < roi.height; ++r) {
-        const int* lab = labelsRoi.ptr<int>(r);
-        std::uint8_t* m = blobRoi.ptr<std::uint8_t>(r);
-        int* own = b.owner.ptr<int>(roi.y + r) + roi.x;
-        for (int c = 0; c < roi.width; ++c) {
-          const int j = b.labelObjective[static_cast<std::size_t>(lab[c])];
-          if (j < 0) continue;
-          own[c] = j;
-          m[c] = 0;
-        }
+      o.cells = c.end - c.begin;
+      double error = 0.0;
+      for (std::size_t q = c.begin; q < c.end; ++q) {
+        const Buffers::Px& cell = b.componentPixels[q];
+        blob[static_cast<std::size_t>(cell.p)] = 0;
+        const std::size_t i = b.cellOf(cell);
+        owner[i] = slot;
+        const double e = target[i] - map.value(i);
+        error += phi[i] * e * e;
       }
+      objectives_.push_back(o);
+      b.objSlot.push_back(slot);
+      b.objBox.push_back(c.box);
+      b.objError.push_back(error);
     }
-    if (rejected.area() == 0) break;  // D_blob is empty
-    // Line 23. Everything left of D_blob lies in the rejected components' box, so eroding
-    // that box is eroding D_blob. The zero border matters: OpenCV's default border value
-    // never erodes a blob that touches the image edge, and the loop would never end
-    // (PLATFORM-NOTES, OpenCV).
-    roi = cv::Rect(roi.x + rejected.x, roi.y + rejected.y, rejected.width, rejected.height);
-    if (erodedBox.area() == 0) erodedBox = roi;  // later boxes lie inside this one
-    cv::Mat erodeRoi = b.blob(roi);
-    cv::erode(erodeRoi, erodeRoi, b.kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT,
-              cv::Scalar(0));
+    more = !b.rejected.empty();
+    if (!more) break;  // D_blob is empty
+    b.erodeRejected();
+    roi = rejectedBox;
   }
 
-  // Line 25: the eroded points, uncovered and in no π_j, go to the blob of the nearest
-  // objective's point. They all lie in erodedBox.
-  if (!objectives_.empty() && erodedBox.area() > 0) b.assignErodedPoints(erodedBox);
-
-  // |π_j| and the error of eq. (2) over π_j, for the assignment. Runs of one owner are summed
-  // locally: writing each cell's share straight into objectives_ chains every cell on the
-  // previous one's store.
-  for (Objective& o : objectives_) {
-    o.cells = 0;
-    o.error = 0.0;
-  }
-  const double* phi = d.phiData();
-  int runOwner = -1;
-  std::size_t runCells = 0;
-  double runError = 0.0;
-  const auto flush = [&]() {
-    if (runOwner < 0) return;
-    Objective& o = objectives_[static_cast<std::size_t>(runOwner)];
-    o.cells += runCells;
-    o.error += runError * cellArea;
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    const int j = owner[i];
-    if (j != runOwner) {
-      flush();
-      runOwner = j;
-      runCells = 0;
-      runError = 0.0;
+  // Line 25: the eroded points go to the blob of the nearest objective's point.
+  if (!objectives_.empty() && !b.eroded.empty()) {
+    b.assignErodedPoints();
+    for (std::size_t k = 0; k < b.eroded.size(); ++k) {
+      const int j = b.erodedOwner[k];
+      if (j < 0) continue;
+      const auto ju = static_cast<std::size_t>(j);
+      const Buffers::Px& px = b.eroded[k];
+      const std::size_t i = b.cellOf(px);
+      owner[i] = b.objSlot[ju];
+      ++objectives_[ju].cells;
+      const double e = target[i] - map.value(i);
+      b.objError[ju] += phi[i] * e * e;
+      b.objBox[ju].add(px.x, px.y);
     }
-    if (j < 0) continue;
-    const double e = target[i] - map.value(i);
-    ++runCells;
-    runError += phi[i] * e * e;
   }
-  flush();
+
+  // The error of eq. (2) over π_j, for the assignment.
+  for (std::size_t j = 0; j < objectives_.size(); ++j) {
+    objectives_[j].error = b.objError[j] * cellArea;
+  }
 
   out.assign(agents.size(), ObjectiveAssignment{});
   if (objectives_.empty()) {

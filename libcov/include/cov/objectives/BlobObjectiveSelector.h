@@ -14,9 +14,11 @@ namespace cov {
 /// update to the next with the cells π_j they stand for, then handed to the agents by the
 /// rule named in ObjectiveParams::assignment (MODEL-NOTES §6).
 ///
-/// The image work is OpenCV's, kept out of this header (libcov links OpenCV privately). Images
-/// follow the grid: row = cy, column = cx, one pixel per cell. The buffers are kept between
-/// updates, so an update on a map of the same size allocates no image.
+/// The image work (labelling, erosion, nearest blob) is done here on the pixels of D_blob only,
+/// not on whole images: after one pass over the grid for π⁰, the cost follows what is
+/// uncovered and unclaimed. Images follow the grid: row = cy, column = cx, one pixel per cell.
+/// The buffers are kept between updates, so an update on a map of the same size allocates
+/// nothing once they have grown.
 class BlobObjectiveSelector : public ObjectiveSelector {
  public:
   /// @throw std::invalid_argument on an unknown assignment, a tolerance outside [0, 1] or a
@@ -46,7 +48,7 @@ class BlobObjectiveSelector : public ObjectiveSelector {
   int lastBlobPasses() const { return lastBlobPasses_; }
 
  private:
-  struct Buffers;  // the OpenCV images, in the .cpp
+  struct Buffers;  // the images and tables, in the .cpp
 
   ObjectiveParams params_;
   AssignmentRule rule_;
