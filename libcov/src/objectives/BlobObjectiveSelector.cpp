@@ -1,6 +1,8 @@
 #include <cov/objectives/BlobObjectiveSelector.h>
 #include <cov/objectives/NearestUncoveredSelector.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -18,9 +20,19 @@ namespace cov {
 // owner image needs no renumbering pass; a dropped objective's cells are released by scanning
 // its bounding box, and its slot is free again.
 //
-// D_blob is handled as a list of pixels (padded indices) with a padded image (a zero frame of
-// one pixel: the zero border of the erosion, and neighbour tests without bounds checks). The
-// blob image is all zero between updates.
+// D_blob is a padded image (a zero frame of one pixel: the zero border of the erosion, and
+// neighbour tests without bounds checks), all zero between updates. A pass on a sparse D_blob
+// (few pixels for their bounding box, the incremental case) works from the list of its pixels
+// (padded indices) by a flood fill; a pass on a dense one labels the box with OpenCV and works
+// row by row, where OpenCV's block-based labelling beats the flood fill's scattered access.
+// Both give the same components in the same order (see labelComponents()).
+namespace {
+// A blob pass labels with OpenCV when D_blob fills at least 1/kDenseFraction of a bounding box
+// of at least kDenseMinArea pixels, and by a flood fill over its listed pixels otherwise.
+constexpr std::size_t kDenseFraction = 4;
+constexpr std::size_t kDenseMinArea = 4096;
+}  // namespace
+
 struct BlobObjectiveSelector::Buffers {
   struct Box {
     int x0, y0, x1, y1;  // inclusive
@@ -48,7 +60,8 @@ struct BlobObjectiveSelector::Buffers {
 
   // One connected component of a blob pass.
   struct Component {
-    std::size_t begin, end;  // its pixels in componentPixels
+    std::size_t begin, end;  // its pixels in componentPixels (sparse passes only)
+    std::size_t area;
     std::int64_t sumX, sumY;  // Σ of the pixels' coordinates relative to the pass's origin
     std::int64_t key;         // first 2×2 block in raster order (see label())
     int label;
@@ -88,6 +101,10 @@ struct BlobObjectiveSelector::Buffers {
   std::vector<std::size_t> order;
   std::vector<std::size_t> rejected;
   std::vector<int> assigned;  // per agent: objective index
+  // Dense passes, per OpenCV label: the slot of its new objective (−1: rejected), the objective's
+  // index and its error.
+  std::vector<int> labelSlot, labelIndex;
+  std::vector<double> labelError;
 
   std::size_t cellOf(const Px& q) const {
     return static_cast<std::size_t>(q.y) * static_cast<std::size_t>(cols) +
@@ -132,7 +149,11 @@ struct BlobObjectiveSelector::Buffers {
   }
 
   void labelComponents(int originX, int originY);
+  void labelDense(const Box& roi);
   void erodeRejected();
+  void claimAndErodeDense(const Box& roi, const double* target, const CoverageMap& map,
+                          const double* phi);
+  void sortComponents();
   void assignErodedPoints();
 };
 
@@ -184,8 +205,13 @@ void BlobObjectiveSelector::Buffers::labelComponents(int originX, int originY) {
       }
     }
     c.end = componentPixels.size();
+    c.area = c.end - c.begin;
     components.push_back(c);
   }
+  sortComponents();
+}
+
+void BlobObjectiveSelector::Buffers::sortComponents() {
   order.resize(components.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -196,6 +222,97 @@ void BlobObjectiveSelector::Buffers::labelComponents(int originX, int originY) {
 // Line 23 on what is left of D_blob, the rejected components: a pixel stays when its 3×3
 // neighbourhood is in D_blob, the image's outside counting as empty (the zero border: OpenCV's
 // default border never erodes a blob that touches the image edge, PLATFORM-NOTES, OpenCV).
+// Line 16 on a dense D_blob: cv::connectedComponents on the box `roi` of the padded images,
+// its labels written into the label image; then, row by row over runs of one label, each
+// component's area, box, coordinate sums relative to the box's origin and key, as in
+// labelComponents(). Components are ordered by key, not by OpenCV's numbering, so the order
+// does not depend on which labelling algorithm OpenCV picks.
+void BlobObjectiveSelector::Buffers::labelDense(const Box& roi) {
+  const int w = roi.x1 - roi.x0 + 1;
+  const int hgt = roi.y1 - roi.y0 + 1;
+  const auto step = static_cast<std::size_t>(stride);
+  const std::size_t origin = static_cast<std::size_t>(padded(roi.x0, roi.y0));
+  cv::Mat image(hgt, w, CV_8U, blob.data() + origin, step);
+  cv::Mat labels(hgt, w, CV_32S, label.data() + origin, step * sizeof(int));
+  const int n = cv::connectedComponents(image, labels, 8, CV_32S);  // 0: the background
+  CV_Assert(labels.data == reinterpret_cast<uchar*>(label.data() + origin));
+  const std::int64_t blocksPerRow = cols / 2 + 1;
+  components.assign(static_cast<std::size_t>(std::max(n - 1, 0)), Component{});
+  for (std::size_t k = 0; k < components.size(); ++k) {
+    Component& c = components[k];
+    c.label = static_cast<int>(k) + 1;
+    c.box = Box::empty();
+    c.key = std::numeric_limits<std::int64_t>::max();
+  }
+  for (int y = 0; y < hgt; ++y) {
+    const int* row = label.data() + origin + static_cast<std::size_t>(y) * step;
+    const std::int64_t rowKey = static_cast<std::int64_t>(y >> 1) * blocksPerRow;
+    int x = 0;
+    while (x < w) {
+      const int l = row[x];
+      if (l == 0) {
+        ++x;
+        continue;
+      }
+      const int a = x;
+      while (x < w && row[x] == l) ++x;
+      const std::int64_t len = x - a;  // the run [a, x)
+      Component& c = components[static_cast<std::size_t>(l - 1)];
+      c.area += static_cast<std::size_t>(len);
+      c.sumX += len * (a + x - 1) / 2;
+      c.sumY += len * y;
+      c.key = std::min(c.key, rowKey + (a >> 1));
+      c.box.add(roi.x0 + a, roi.y0 + y);
+      c.box.add(roi.x0 + x - 1, roi.y0 + y);
+    }
+  }
+  // Labels only grow: the next sparse pass must see these as older.
+  nextLabel = std::max(nextLabel, n);
+  sortComponents();
+}
+
+// Lines 20 and 23 after a dense pass, row by row over the box `roi`: the pixels of the new
+// objectives (labelSlot ≥ 0) leave D_blob for their π_j (their error summed on the way), those
+// of the rejected components are eroded as in erodeRejected(). An accepted component never
+// touches a rejected one (they would be one component), so clearing the first on the way does
+// not change the erosion of the second.
+void BlobObjectiveSelector::Buffers::claimAndErodeDense(const Box& roi, const double* target,
+                                                        const CoverageMap& map,
+                                                        const double* phi) {
+  const int s = stride;
+  const int offsets[8] = {-s - 1, -s, -s + 1, -1, 1, s - 1, s, s + 1};
+  nextPixels.clear();
+  const std::size_t firstEroded = eroded.size();
+  std::fill(labelError.begin(), labelError.end(), 0.0);
+  std::uint8_t* bl = blob.data();
+  for (int y = roi.y0; y <= roi.y1; ++y) {
+    const int prow = padded(0, y);
+    const int* lrow = label.data() + prow;
+    std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(cols) +
+                    static_cast<std::size_t>(roi.x0);
+    for (int x = roi.x0; x <= roi.x1; ++x, ++i) {
+      const int l = lrow[x];
+      if (l == 0) continue;
+      const int sl = labelSlot[static_cast<std::size_t>(l)];
+      const int p = prow + x;
+      if (sl >= 0) {
+        bl[p] = 0;
+        owner[i] = sl;
+        const double e = target[i] - map.value(i);
+        labelError[static_cast<std::size_t>(l)] += phi[i] * e * e;
+        continue;
+      }
+      bool keep = true;
+      for (const int o : offsets) keep = keep && bl[p + o] != 0;
+      (keep ? nextPixels : eroded).push_back(Px{p, x, y});
+    }
+  }
+  for (std::size_t k = firstEroded; k < eroded.size(); ++k) {
+    bl[static_cast<std::size_t>(eroded[k].p)] = 0;
+  }
+  pixels.swap(nextPixels);
+}
+
 void BlobObjectiveSelector::Buffers::erodeRejected() {
   const int s = stride;
   const int offsets[8] = {-s - 1, -s, -s + 1, -1, 1, s - 1, s, s + 1};
@@ -380,15 +497,21 @@ void BlobObjectiveSelector::update(const CoverageMap& map, const std::vector<Vec
   const double* phi = d.phiData();
 
   // π⁰ (Section III): covered when (Λ* − Λ) ≤ 𝔗·Λ*. In the same pass: per slot, its cells, how
-  // many are still uncovered and their error; the uncovered cells in no π_j start D_blob.
+  // many are still uncovered and their error; the uncovered cells in no π_j start D_blob (line
+  // 14: D_blob = D_x − Π − π⁰), in the blob image, with their count and bounding box.
   std::fill(b.slotCells.begin(), b.slotCells.end(), 0);
   std::fill(b.slotUncovered.begin(), b.slotUncovered.end(), 0);
   std::fill(b.slotError.begin(), b.slotError.end(), 0.0);
   b.pixels.clear();
   std::size_t uncoveredCount = 0;
+  std::size_t blobCount = 0;
+  Buffers::Box roi = Buffers::Box::empty();
   for (int r = 0; r < rows; ++r) {
     const std::size_t row = static_cast<std::size_t>(r) * static_cast<std::size_t>(cols);
-    const int prow = b.padded(0, r);
+    std::uint8_t* brow = blob + b.padded(0, r);
+    const std::size_t before = blobCount;
+    int first = cols;
+    int last = -1;
     for (int c = 0; c < cols; ++c) {
       const std::size_t i = row + static_cast<std::size_t>(c);
       // As isUncovered(), with the domain's arrays hoisted out of the loop.
@@ -403,7 +526,33 @@ void BlobObjectiveSelector::update(const CoverageMap& map, const std::vector<Vec
         b.slotUncovered[si] += u ? 1 : 0;
         b.slotError[si] += phi[i] * e * e;
       } else if (u) {
-        b.pixels.push_back(Buffers::Px{prow + c, c, r});
+        brow[c] = 1;
+        ++blobCount;
+        first = std::min(first, c);
+        last = c;
+      }
+    }
+    if (blobCount != before) {
+      roi.add(first, r);
+      roi.add(last, r);
+    }
+  }
+  // A sparse D_blob is worked on as a list of its pixels, in raster order.
+  const auto boxArea = [](const Buffers::Box& box) {
+    return box.x1 < box.x0 ? std::size_t{0}
+                           : static_cast<std::size_t>(box.x1 - box.x0 + 1) *
+                                 static_cast<std::size_t>(box.y1 - box.y0 + 1);
+  };
+  const auto isDense = [&](std::size_t count, const Buffers::Box& box) {
+    const std::size_t area = boxArea(box);
+    return area >= kDenseMinArea && count * kDenseFraction >= area;
+  };
+  const bool listed = !isDense(blobCount, roi);
+  if (listed && blobCount > 0) {
+    for (int y = roi.y0; y <= roi.y1; ++y) {
+      const std::uint8_t* brow = blob + b.padded(0, y);
+      for (int x = roi.x0; x <= roi.x1; ++x) {
+        if (brow[x] != 0) b.pixels.push_back(Buffers::Px{b.padded(x, y), x, y});
       }
     }
   }
@@ -432,7 +581,12 @@ void BlobObjectiveSelector::update(const CoverageMap& map, const std::vector<Vec
           const std::size_t i = static_cast<std::size_t>(y * cols + x);
           if (owner[i] != s) continue;
           owner[i] = -1;
-          if (uncovered[i]) b.pixels.push_back(Buffers::Px{b.padded(x, y), x, y});
+          if (!uncovered[i]) continue;
+          const int pi = b.padded(x, y);
+          blob[static_cast<std::size_t>(pi)] = 1;
+          ++blobCount;
+          roi.add(x, y);
+          if (listed) b.pixels.push_back(Buffers::Px{pi, x, y});
         }
       }
       b.slotIndex[si] = -1;
@@ -451,27 +605,30 @@ void BlobObjectiveSelector::update(const CoverageMap& map, const std::vector<Vec
   b.objBox.swap(b.keptBox);
   b.objError.swap(b.keptError);
 
-  // Line 14: D_blob = D_x − Π − π⁰; the first blob pass sees its bounding box.
-  Buffers::Box roi = Buffers::Box::empty();
-  for (const Buffers::Px& q : b.pixels) {
-    blob[static_cast<std::size_t>(q.p)] = 1;
-    roi.add(q.x, q.y);
-  }
+  // Line 14 is done (D_blob in the blob image); the first blob pass sees its bounding box.
+  bool dense = !listed;
 
   // Lines 15–24. Each pass labels what is left of D_blob as OpenCV would on the bounding box
   // of the previous pass's rejected components (the box the original implementation eroded
   // and labelled), so that the components come in the same order.
   lastBlobPasses_ = 0;
   b.eroded.clear();
-  bool more = !b.pixels.empty();
+  bool more = blobCount > 0;
   while (more) {
-    b.labelComponents(roi.x0, roi.y0);
+    if (dense) {
+      b.labelDense(roi);
+      b.labelSlot.assign(b.components.size() + 1, -1);
+      b.labelIndex.assign(b.components.size() + 1, -1);
+      b.labelError.resize(b.components.size() + 1);
+    } else {
+      b.labelComponents(roi.x0, roi.y0);
+    }
     ++lastBlobPasses_;
     b.rejected.clear();
     Buffers::Box rejectedBox = Buffers::Box::empty();
     for (const std::size_t k : b.order) {
       const Buffers::Component& c = b.components[k];
-      const double area = static_cast<double>(c.end - c.begin);
+      const double area = static_cast<double>(c.area);
       const double px = static_cast<double>(c.sumX) / area;
       const double py = static_cast<double>(c.sumY) / area;
       // Pixel c spans [c − ½, c + ½) in the centroid's coordinates.
@@ -494,9 +651,13 @@ void BlobObjectiveSelector::update(const CoverageMap& map, const std::vector<Vec
                         d.geometry().yMin + (roi.y0 + py + 0.5) * h);
       o.cell = CellIndex{roi.x0 + col, roi.y0 + row};
       o.born = map.time();
-      o.cells = c.end - c.begin;
+      o.cells = c.area;
       double error = 0.0;
-      for (std::size_t q = c.begin; q < c.end; ++q) {
+      if (dense) {  // its pixels are claimed by claimAndErodeDense()
+        b.labelSlot[static_cast<std::size_t>(c.label)] = slot;
+        b.labelIndex[static_cast<std::size_t>(c.label)] = index;
+      }
+      for (std::size_t q = c.begin; !dense && q < c.end; ++q) {
         const Buffers::Px& cell = b.componentPixels[q];
         blob[static_cast<std::size_t>(cell.p)] = 0;
         const std::size_t i = b.cellOf(cell);
@@ -509,10 +670,18 @@ void BlobObjectiveSelector::update(const CoverageMap& map, const std::vector<Vec
       b.objBox.push_back(c.box);
       b.objError.push_back(error);
     }
+    if (dense) {
+      b.claimAndErodeDense(roi, target, map, phi);
+      for (std::size_t l = 1; l < b.labelIndex.size(); ++l) {
+        const int j = b.labelIndex[l];
+        if (j >= 0) b.objError[static_cast<std::size_t>(j)] = b.labelError[l];
+      }
+    }
     more = !b.rejected.empty();
     if (!more) break;  // D_blob is empty
-    b.erodeRejected();
+    if (!dense) b.erodeRejected();
     roi = rejectedBox;
+    dense = isDense(b.pixels.size(), roi);
   }
 
   // Line 25: the eroded points go to the blob of the nearest objective's point.
