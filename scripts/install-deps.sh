@@ -9,6 +9,7 @@ packages=(
   libmrpt-containers-dev libmrpt-config-dev libmrpt-maps-dev libmrpt-poses-dev
   liblcm-dev liblcm-bin libglib2.0-dev
   gnuplot-nox nlohmann-json3-dev
+  iproute2
 )
 
 missing=()

@@ -13,3 +13,17 @@ find_package(Threads REQUIRED)
 add_executable(cov-run run/main.cpp run/Experiment.cpp run/Progress.cpp)
 cov_target_settings(cov-run)
 target_link_libraries(cov-run PRIVATE cov::report Threads::Threads)
+
+# The team over LCM (issue 4): what cov-launch and the memq in-process run share (the metrics
+# collector, the outputs, runMemqMission), and cov-launch.
+add_library(cov_team STATIC launch/RunCollector.cpp launch/RunOutputs.cpp launch/MemqMission.cpp
+                            launch/ChildProcess.cpp)
+add_library(cov::team ALIAS cov_team)
+cov_target_settings(cov_team)
+target_include_directories(cov_team PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/launch)
+target_link_libraries(cov_team PUBLIC cov::report cov::sim_node cov::agent_node
+                                      cov::coordinator_node)
+
+add_executable(cov-launch launch/main.cpp)
+cov_target_settings(cov-launch)
+target_link_libraries(cov-launch PRIVATE cov::team)

@@ -1,0 +1,206 @@
+#include "CoordinatorNode.h"
+
+#include <cov/net/Channels.h>
+#include <cov/net/Clock.h>
+#include <cov/net/Team.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace cov {
+
+namespace {
+constexpr double kHeartbeatWaiting = 0.05;  // [s]
+constexpr double kHeartbeatRunning = 0.5;   // [s]
+}  // namespace
+
+CoordinatorNode::CoordinatorNode(lcm::LCM& lcm, const Scenario& scenario,
+                                 const net::NodeOptions& options)
+    : scenario_(scenario),
+      options_(options),
+      agents_(scenario.agentCount()),
+      periodSteps_(net::objectivePeriodSteps(scenario)),
+      keyframeSteps_(net::stepsOf(options.keyframeEvery, scenario.dt)),
+      endpoint_(lcm, options.mission, net::kCoordinatorName, options.queueCapacity),
+      replica_(scenario.buildDomain(), scenario.A, scenario.B, scenario.dt, scenario.agentCount(),
+               options.mode),
+      selector_(makeObjectiveSelector(scenario.objectives)),
+      assignments_(static_cast<std::size_t>(scenario.agentCount())),
+      positions_(static_cast<std::size_t>(scenario.agentCount()), Vec2(0, 0)) {
+  limits_ = {agents_, replica_.map().domain().sizeX(), replica_.map().domain().sizeY()};
+  endpoint_.subscribe<tick_t>(net::kTickChannel, &CoordinatorNode::onTick, this,
+                              [this](const tick_t& m) { return net::isValid(m, limits_); });
+  endpoint_.subscribe<coverage_delta_t>(
+      net::kDeltaChannel, &CoordinatorNode::onDelta, this,
+      [this](const coverage_delta_t& m) { return net::isValid(m, limits_); });
+  endpoint_.subscribe<status_t>(net::kStatusChannel, &CoordinatorNode::onStatus, this,
+                                [this](const status_t& m) { return net::isValid(m, limits_); });
+  // A restarted coordinator has no keyframe to learn from: it starts from the first tick it
+  // sees with an empty map (documented limitation; the agents keep theirs).
+  objectivesMsg_.n_agents = agents_;
+}
+
+void CoordinatorNode::onTick(const tick_t& m) {
+  if (!firstTickSeen_) {
+    firstTickSeen_ = true;
+    if (m.tick != 0)
+      std::fprintf(stderr, "cov-coordinator: warning: started at tick %lld, map from empty\n",
+                   static_cast<long long>(m.tick));
+    replica_.startEmpty();
+  }
+  ticks_.push_back(m);
+  process();
+}
+
+void CoordinatorNode::onDelta(const coverage_delta_t& m) {
+  replica_.addDelta(m);
+  if (ended_) replica_.applyDue();
+  else process();
+}
+
+void CoordinatorNode::onStatus(const status_t& m) {
+  if (m.process == "cov-sim" && (m.state == status_t::DONE || m.state == status_t::STOPPED) &&
+      !ended_) {
+    ended_ = true;
+    endedAt_ = net::nowSeconds();
+  }
+}
+
+void CoordinatorNode::process() {
+  while (!ticks_.empty()) {
+    const tick_t& m = ticks_.front();
+    if (m.tick < replica_.tick()) {
+      ticks_.pop_front();
+      continue;
+    }
+    // Lockstep: wait for the previous step's deltas, at most the deadline (then the delta
+    // was lost on the bus: go on without it, counted).
+    if (!replica_.advanceTo(m, forceEnd_ || waitedTooLong(m.tick))) return;
+    const auto k = static_cast<std::size_t>(m.tick);
+    if (m.tick >= m.total_ticks) {
+      if (m.tick > lastKeyframeTick_) publishKeyframe();  // the final map, for logs and checks
+      ticks_.clear();
+      if (!ended_) {
+        ended_ = true;
+        endedAt_ = net::nowSeconds();
+      }
+      return;
+    }
+    if (k % periodSteps_ == 0 && m.tick > objectivesTick_) publishObjectives(m);
+    if (k % keyframeSteps_ == 0 && m.tick > lastKeyframeTick_) publishKeyframe();
+    ticks_.pop_front();
+  }
+}
+
+void CoordinatorNode::publishObjectives(const tick_t& m) {
+  // Algorithm 1 on Λ(t_k) and the poses of tick k, as Mission::step does at its start.
+  for (std::size_t i = 0; i < positions_.size(); ++i)
+    positions_[i] = Vec2(m.poses[i].x, m.poses[i].y);
+  selector_->update(replica_.map(), positions_, assignments_);
+  objectivesTick_ = m.tick;
+  objectives_t& o = objectivesMsg_;
+  o.tick = m.tick;
+  o.t = m.t;
+  const auto n = static_cast<std::size_t>(agents_);
+  o.objective_id.resize(n);
+  o.has_point.resize(n);
+  o.point_x.resize(n);
+  o.point_y.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const ObjectiveAssignment& a = assignments_[i];
+    o.objective_id[i] = a.objectiveId;
+    o.has_point[i] = a.point.has_value();
+    o.point_x[i] = a.point ? a.point->x() : 0.0;
+    o.point_y[i] = a.point ? a.point->y() : 0.0;
+  }
+  const auto& objs = selector_->objectives();
+  o.n_blobs = static_cast<std::int32_t>(objs.size());
+  o.blob_id.clear();
+  o.blob_x.clear();
+  o.blob_y.clear();
+  o.blob_cells.clear();
+  o.blob_error.clear();
+  o.blob_born.clear();
+  for (const Objective& b : objs) {
+    o.blob_id.push_back(b.id);
+    o.blob_x.push_back(b.position.x());
+    o.blob_y.push_back(b.position.y());
+    o.blob_cells.push_back(static_cast<std::int32_t>(b.cells));
+    o.blob_error.push_back(b.error);
+    o.blob_born.push_back(b.born);
+  }
+  endpoint_.publish(net::kObjectivesChannel, o);
+}
+
+void CoordinatorNode::publishKeyframe() {
+  lastKeyframeTick_ = replica_.tick();
+  for (map_tile_t& t : replica_.keyframe(keyframes_, options_.tileSize))
+    endpoint_.publish(net::kMapTileChannel, t);
+  ++keyframes_;
+}
+
+bool CoordinatorNode::waitedTooLong(std::int64_t tick) {
+  // Lockstep: the deltas of a step that have not come after the deadline were lost.
+  const double now = net::nowSeconds();
+  if (tick != waitTick_) {
+    waitTick_ = tick;
+    waitSince_ = now;
+    return false;
+  }
+  return now - waitSince_ > options_.deadline;
+}
+
+void CoordinatorNode::poll() {
+  const double now = net::nowSeconds();
+  if (!ticks_.empty() && !ended_) process();  // a wait may have run out
+  const double beat = firstTickSeen_ ? kHeartbeatRunning : kHeartbeatWaiting;
+  if (now - lastHeartbeat_ >= beat)
+    publishStatus(firstTickSeen_ ? status_t::RUNNING : status_t::READY);
+  if (ended_) {
+    // Lockstep ends with the last tick applied (a process still catching up gets the deadline
+    // to do so, then goes on without what is missing); realtime waits a little for late deltas.
+    const bool lockstep = options_.mode == net::Mode::kLockstep;
+    const bool atEnd = replica_.tick() >= static_cast<std::int64_t>(scenario_.steps());
+    if (lockstep && atEnd) {
+      done_ = true;
+    } else if (now - endedAt_ >= (lockstep ? std::max(options_.drain, options_.deadline)
+                                           : options_.drain)) {
+      if (lockstep) {
+        forceEnd_ = true;
+        process();
+      }
+      replica_.applyDue();
+      done_ = true;
+    }
+  }
+}
+
+void CoordinatorNode::publishStatus(std::int8_t state) {
+  status_t s;
+  s.process = "cov-coordinator";
+  s.agent = -1;
+  s.state = state;
+  s.tick = replica_.tick();
+  const net::Counters& c = endpoint_.counters();
+  s.received = c.received;
+  s.dropped = c.dropped;
+  s.rejected = c.rejected();
+  endpoint_.publish(net::kStatusChannel, s);
+  lastHeartbeat_ = net::nowSeconds();
+}
+
+void CoordinatorNode::finish(bool interrupted) {
+  publishStatus(interrupted ? status_t::STOPPED : status_t::DONE);
+  if (!options_.dumpMap.empty()) net::writeMapFile(options_.dumpMap, replica_.map());
+  std::fprintf(stderr,
+               "cov-coordinator: %s at tick %lld, %lld keyframes, map rms error %.6g, late "
+               "deltas discarded %lld applied %lld missing %lld\n",
+               interrupted ? "stopped" : "done", static_cast<long long>(replica_.tick()),
+               static_cast<long long>(keyframes_), replica_.map().rmsError(),
+               static_cast<long long>(replica_.lateDiscarded()),
+               static_cast<long long>(replica_.lateApplied()),
+               static_cast<long long>(replica_.missingDeltas()));
+  std::fprintf(stderr, "cov-coordinator: counters: %s\n", endpoint_.counters().line().c_str());
+}
+
+}  // namespace cov

@@ -1,0 +1,8 @@
+// cov-coordinator: objectives and keyframes of a mission over LCM (CoordinatorNode).
+#include "CoordinatorNode.h"
+
+#include <cov/net/NodeMain.h>
+
+int main(int argc, char** argv) {
+  return cov::net::runNodeMain<cov::CoordinatorNode>(argc, argv, "cov-coordinator", false);
+}

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+namespace cov::net {
+
+/// What one process counted on the bus: the figures every process prints on exit.
+struct Counters {
+  std::int64_t received{0};         //!< messages accepted (decoded, valid, this mission)
+  std::int64_t dropped{0};          //!< sequence gaps, summed over the sender streams
+  std::int64_t reordered{0};        //!< a sequence number at or below the last seen (late/dup)
+  std::int64_t rejectedDecode{0};   //!< undecodable bytes (bad fingerprint, short, bad count)
+  std::int64_t rejectedInvalid{0};  //!< decoded, but a field out of range
+  std::int64_t rejectedMission{0};  //!< another mission's message
+  std::int64_t publishFailures{0};  //!< lcm publish returned an error
+
+  std::int64_t rejected() const { return rejectedDecode + rejectedInvalid + rejectedMission; }
+  /// "received 10 dropped 0 rejected 2 (decode 1 invalid 0 mission 1) reordered 0 publish_failures 0"
+  std::string line() const;
+};
+
+/// Per-stream sequence tracking: a stream is (channel, sender). The first message of a stream
+/// sets its base (a process that starts late has lost nothing).
+class SequenceTracker {
+ public:
+  /// Records seq on the stream; adds a gap to `c.dropped`, an old number to `c.reordered`.
+  void record(const std::string& channel, const std::string& sender, std::int64_t seq,
+              Counters& c);
+
+ private:
+  std::map<std::string, std::int64_t> last_;
+};
+
+}  // namespace cov::net

@@ -1,0 +1,114 @@
+#pragma once
+
+#include <cov/net/Clock.h>
+#include <cov/net/Counters.h>
+#include <cov/net/Messages.h>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <exception>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace cov::net {
+
+/// One process's side of the bus, the LCM boundary in one place: it stamps what it publishes
+/// (utime, mission, sender, a sequence number per channel) and it decodes what it receives
+/// with validation, so that a malformed message or another mission's is counted and never
+/// reaches a handler, and never crashes the process.
+class Endpoint {
+ public:
+  /// @param queueCapacity messages each subscription holds (LCM's default, 30, drops bursts)
+  Endpoint(lcm::LCM& lcm, std::string mission, std::string sender, int queueCapacity);
+  ~Endpoint();
+  Endpoint(const Endpoint&) = delete;
+  Endpoint& operator=(const Endpoint&) = delete;
+
+  const std::string& mission() const { return mission_; }
+  const std::string& sender() const { return sender_; }
+  lcm::LCM& lcm() { return lcm_; }
+  const Counters& counters() const { return counters_; }
+
+  /// Fills the header fields of `msg` and publishes it.
+  template <class Msg>
+  void publish(const char* channel, Msg& msg) {
+    msg.utime = nowUtime();
+    msg.mission = mission_;
+    msg.sender = sender_;
+    msg.seq = nextSeq_[channel]++;
+    if (lcm_.publish(channel, &msg) != 0) ++counters_.publishFailures;
+  }
+
+  /// Calls (obj->*handler)(msg) for every message on `channel` that decodes, belongs to this
+  /// mission and passes `valid` (when given). Everything else is counted, never thrown.
+  template <class Msg, class Obj>
+  void subscribe(const char* channel, void (Obj::*handler)(const Msg&), Obj* obj,
+                 std::function<bool(const Msg&)> valid = {}) {
+    auto sub = std::make_unique<Typed<Msg, Obj>>();
+    sub->endpoint = this;
+    sub->obj = obj;
+    sub->handler = handler;
+    sub->valid = std::move(valid);
+    sub->subscription = lcm_.subscribe(channel, &Typed<Msg, Obj>::onRaw, sub.get());
+    if (sub->subscription) sub->subscription->setQueueCapacity(queueCapacity_);
+    subs_.push_back(std::move(sub));
+  }
+
+ private:
+  struct Subscription {
+    virtual ~Subscription() = default;
+    lcm::Subscription* subscription{nullptr};
+  };
+  template <class Msg, class Obj>
+  struct Typed final : Subscription {
+    Endpoint* endpoint{nullptr};
+    Obj* obj{nullptr};
+    void (Obj::*handler)(const Msg&){nullptr};
+    std::function<bool(const Msg&)> valid;
+    Msg msg;  // reused: decoding keeps the vectors' capacity
+
+    void onRaw(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+      Counters& c = endpoint->counters_;
+      int used = -1;
+      // PLATFORM-NOTES: decode returns -1 on a bad fingerprint or short buffer, throws
+      // std::length_error on a negative count and may throw std::bad_alloc on a huge one.
+      const int size = static_cast<int>(rbuf->data_size);
+      try {
+        if (arraysFit(static_cast<const Msg*>(nullptr), rbuf->data, size))
+          used = msg.decode(rbuf->data, 0, size);
+      } catch (const std::exception&) {
+        used = -1;
+      }
+      if (used < 0) {
+        ++c.rejectedDecode;
+        msg = Msg();  // drop whatever a failed decode allocated
+        return;
+      }
+      if (msg.mission != endpoint->mission_) {
+        ++c.rejectedMission;
+        return;
+      }
+      if (msg.sender.empty() || msg.seq < 0 || (valid && !valid(msg))) {
+        ++c.rejectedInvalid;
+        return;
+      }
+      endpoint->tracker_.record(channel, msg.sender, msg.seq, c);
+      ++c.received;
+      (obj->*handler)(msg);
+    }
+  };
+
+  lcm::LCM& lcm_;
+  std::string mission_;
+  std::string sender_;
+  int queueCapacity_;
+  Counters counters_;
+  SequenceTracker tracker_;
+  std::map<std::string, std::int64_t> nextSeq_;
+  std::vector<std::unique_ptr<Subscription>> subs_;
+};
+
+}  // namespace cov::net

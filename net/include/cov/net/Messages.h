@@ -1,0 +1,53 @@
+// Conversions between lcmtypes and libcov types, and the checks a received message must pass
+// before a handler sees it (Endpoint::subscribe's validators).
+#pragma once
+
+#include <cov/core/CoveragePatch.h>
+#include <cov/core/Domain.h>
+
+#include <cov/command_t.hpp>
+#include <cov/coverage_delta_t.hpp>
+#include <cov/map_tile_t.hpp>
+#include <cov/metrics_t.hpp>
+#include <cov/objectives_t.hpp>
+#include <cov/status_t.hpp>
+#include <cov/tick_t.hpp>
+
+#include <cstdint>
+
+namespace cov::net {
+
+/// A deposit as a delta message (header fields are the Endpoint's).
+void toMessage(const CoveragePatch& patch, int agent, std::int64_t tick, coverage_delta_t& out);
+/// The patch of a delta message (already validated).
+void fromMessage(const coverage_delta_t& msg, CoveragePatch& out);
+
+/// The largest patch side accepted [cells] (a footprint is 2R/h + 1 wide).
+inline constexpr int kMaxPatchSide = 4096;
+
+/// What the receivers check, given the team size and the grid.
+struct MessageLimits {
+  int agents{0};
+  int sizeX{0};
+  int sizeY{0};
+};
+bool isValid(const tick_t& m, const MessageLimits& l);
+bool isValid(const command_t& m, const MessageLimits& l);
+bool isValid(const coverage_delta_t& m, const MessageLimits& l);
+bool isValid(const objectives_t& m, const MessageLimits& l);
+bool isValid(const map_tile_t& m, const MessageLimits& l);
+bool isValid(const metrics_t& m, const MessageLimits& l);
+bool isValid(const status_t& m, const MessageLimits& l);
+
+/// Checks, before decoding, that every array count of an encoded message fits in its bytes.
+/// LCM's generated decode resizes a vector to the count it reads before it checks the buffer,
+/// so a forged count of 2^31 would allocate and zero 16 GiB (PLATFORM-NOTES "LCM"): a
+/// receiver must refuse it first. Messages without arrays always pass.
+bool arraysFit(const tick_t*, const void* data, int size);
+bool arraysFit(const coverage_delta_t*, const void* data, int size);
+bool arraysFit(const objectives_t*, const void* data, int size);
+bool arraysFit(const map_tile_t*, const void* data, int size);
+bool arraysFit(const metrics_t*, const void* data, int size);
+inline bool arraysFit(const void*, const void*, int) { return true; }
+
+}  // namespace cov::net

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cov/action/PowerLaw.h>
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace cov::net {
+
+/// How the team keeps time (DESIGN.md "Time").
+enum class Mode {
+  kLockstep,  //!< cov-sim advances a tick when every live agent has answered it: deterministic
+  kRealtime,  //!< wall clock × real-time factor; late deltas applied with their age
+};
+Mode modeFromName(const std::string& name);  //!< "lockstep" or "realtime"; @throw UsageError
+std::string modeName(Mode mode);
+
+/// A command line that cannot be used.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// What cov-sim, cov-agent and cov-coordinator are told (the same flags for all three).
+struct NodeOptions {
+  std::string scenarioPath;
+  std::vector<std::string> overrides;  //!< --set section.key=value, as cov-run
+  std::string url;                     //!< resolved (resolveLcmUrl): never empty after parsing
+  std::string mission{"cov"};          //!< --mission ID
+  Mode mode{Mode::kLockstep};
+  std::optional<std::uint64_t> seed;   //!< --seed: replaces the scenario's
+  std::optional<PowerParams> power;    //!< --power variable|K: replaces every class's law
+  double rtf{1.0};                     //!< --rtf: mission time units per wall second (realtime)
+  double deadline{2.0};                //!< --deadline: wall s before an agent is marked absent
+  double startTimeout{15.0};           //!< --start-timeout: cov-sim waits this for the team [s]
+  double keyframeEvery{10.0};          //!< --keyframe-every: between keyframes [time units]
+  int tileSize{64};                    //!< --tile: keyframe tiles are tile×tile cells
+  double sampleEvery{5.0};             //!< --sample-every: Λ quantiles in metrics_t [time units]
+  double drain{0.3};                   //!< --drain: realtime, wall s to wait for late deltas
+  int queueCapacity{10000};            //!< --queue: per subscription
+  int agentId{-1};                     //!< --id (cov-agent)
+  std::vector<int> lateAgents;         //!< --late-agent ID (cov-sim: do not wait for it)
+  std::string dumpMap;                 //!< --dump-map FILE: the final map, as text
+  bool quiet{false};                   //!< --quiet
+};
+
+/// The usage text of the common flags.
+const char* nodeOptionsHelp();
+
+/// Parses argv[1..]. `needsId`: --id is required (cov-agent).
+/// @throw UsageError naming the flag and the value.
+NodeOptions parseNodeOptions(int argc, char** argv, bool needsId);
+
+/// Power settings from a --power value: "variable" (the classes' own C, q, K bounds are kept
+/// only when no override is given) or a constant K. @throw UsageError
+PowerParams powerFromName(const std::string& value);
+
+/// The command-line flags that reproduce `o` (for cov-launch to hand to its children).
+std::vector<std::string> nodeArguments(const NodeOptions& o);
+
+}  // namespace cov::net

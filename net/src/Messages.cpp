@@ -1,0 +1,199 @@
+#include <cov/net/Messages.h>
+
+#include <cmath>
+
+namespace cov::net {
+
+void toMessage(const CoveragePatch& patch, int agent, std::int64_t tick, coverage_delta_t& out) {
+  out.agent = agent;
+  out.tick = tick;
+  out.stamp = patch.stamp;
+  out.cx0 = patch.cx0;
+  out.cy0 = patch.cy0;
+  out.width = patch.width;
+  out.height = patch.height;
+  out.n = static_cast<std::int32_t>(patch.increments.size());
+  out.increments = patch.increments;
+}
+
+void fromMessage(const coverage_delta_t& msg, CoveragePatch& out) {
+  out.stamp = msg.stamp;
+  out.cx0 = msg.cx0;
+  out.cy0 = msg.cy0;
+  out.width = msg.width;
+  out.height = msg.height;
+  out.increments = msg.increments;
+}
+
+namespace {
+bool finite(double x) { return std::isfinite(x); }
+bool agentOk(int a, const MessageLimits& l) { return a >= 0 && a < l.agents; }
+template <class V>
+bool allFinite(const V& v) {
+  for (double x : v)
+    if (!finite(x)) return false;
+  return true;
+}
+}  // namespace
+
+namespace {
+
+// Walks an LCM encoding (big-endian; a string is an int32 length, NUL included, then bytes).
+class Reader {
+ public:
+  Reader(const void* data, int size)
+      : p_(static_cast<const std::uint8_t*>(data)), left_(size < 0 ? 0 : size) {}
+  bool ok() const { return ok_; }
+  void skip(std::int64_t n) {
+    if (!ok_ || n < 0 || n > left_) {
+      ok_ = false;
+      return;
+    }
+    p_ += n;
+    left_ -= n;
+  }
+  std::int32_t i32() {
+    if (!ok_ || left_ < 4) {
+      ok_ = false;
+      return 0;
+    }
+    const std::uint32_t v = (std::uint32_t{p_[0]} << 24) | (std::uint32_t{p_[1]} << 16) |
+                            (std::uint32_t{p_[2]} << 8) | std::uint32_t{p_[3]};
+    skip(4);
+    return static_cast<std::int32_t>(v);
+  }
+  void str() { skip(i32()); }
+  /// `count` elements of `bytes` each.
+  void array(std::int32_t count, int bytes) {
+    if (count < 0) ok_ = false;
+    skip(static_cast<std::int64_t>(count) * bytes);
+  }
+  /// Only a count that could fit at all (each element at least `minBytes`).
+  bool plausible(std::int32_t count, int minBytes) {
+    if (count < 0 || static_cast<std::int64_t>(count) * minBytes > left_) ok_ = false;
+    return ok_;
+  }
+  // utime, mission, sender, seq
+  void header() {
+    skip(8);
+    str();
+    str();
+    skip(8);
+  }
+
+ private:
+  const std::uint8_t* p_;
+  std::int64_t left_;
+  bool ok_{true};
+};
+
+}  // namespace
+
+bool arraysFit(const tick_t*, const void* data, int size) {
+  Reader r(data, size);
+  r.skip(8);  // fingerprint
+  r.header();
+  r.skip(8 + 8 + 8);  // tick, t, total_ticks
+  const std::int32_t n = r.i32();
+  if (!r.plausible(n, 8 + 4 + 4 + 8 + 4 + 8 + 8 + 32 + 1)) return false;
+  for (std::int32_t i = 0; i < n && r.ok(); ++i) {
+    r.header();
+    r.skip(4 + 8 + 8 + 32 + 1);  // agent, tick, t, x, y, vx, vy, present
+  }
+  r.array(r.i32(), 4);
+  return r.ok();
+}
+
+bool arraysFit(const coverage_delta_t*, const void* data, int size) {
+  Reader r(data, size);
+  r.skip(8);
+  r.header();
+  r.skip(4 + 8 + 8 + 16);  // agent, tick, stamp, cx0, cy0, width, height
+  r.array(r.i32(), 8);
+  return r.ok();
+}
+
+bool arraysFit(const objectives_t*, const void* data, int size) {
+  Reader r(data, size);
+  r.skip(8);
+  r.header();
+  r.skip(8 + 8);
+  const std::int32_t n = r.i32();
+  r.array(n, 4 + 1 + 8 + 8);
+  const std::int32_t b = r.i32();
+  r.array(b, 4 + 8 + 8 + 4 + 8 + 8);
+  return r.ok();
+}
+
+bool arraysFit(const map_tile_t*, const void* data, int size) {
+  Reader r(data, size);
+  r.skip(8);
+  r.header();
+  r.skip(8 + 8 + 8 + 4 + 4 + 16);
+  r.array(r.i32(), 8);
+  r.array(r.i32(), 8);
+  return r.ok();
+}
+
+bool arraysFit(const metrics_t*, const void* data, int size) {
+  Reader r(data, size);
+  r.skip(8);
+  r.header();
+  r.skip(8 + 8 + 8 + 32 + 4 + 1 + 48);
+  r.str();     // power
+  r.skip(8);   // seed
+  r.array(r.i32(), 8 + 1);
+  return r.ok();
+}
+
+bool isValid(const tick_t& m, const MessageLimits& l) {
+  if (m.n_agents != l.agents || m.tick < 0 || m.tick > m.total_ticks || !finite(m.t)) return false;
+  for (int i = 0; i < m.n_agents; ++i) {
+    const pose_t& p = m.poses[static_cast<std::size_t>(i)];
+    if (p.agent != i || !finite(p.x) || !finite(p.y) || !finite(p.vx) || !finite(p.vy))
+      return false;
+  }
+  int prev = -1;
+  for (int c : m.contributors) {
+    if (!agentOk(c, l) || c <= prev) return false;  // ids, increasing
+    prev = c;
+  }
+  return true;
+}
+
+bool isValid(const command_t& m, const MessageLimits& l) {
+  return agentOk(m.agent, l) && m.tick >= 0 && finite(m.t) && finite(m.ux) && finite(m.uy) &&
+         finite(m.power) && m.power >= 0.0 && finite(m.objective_x) && finite(m.objective_y);
+}
+
+bool isValid(const coverage_delta_t& m, const MessageLimits& l) {
+  return agentOk(m.agent, l) && m.tick >= 0 && finite(m.stamp) && m.width >= 0 &&
+         m.height >= 0 && m.width <= kMaxPatchSide && m.height <= kMaxPatchSide &&
+         static_cast<std::int64_t>(m.n) == static_cast<std::int64_t>(m.width) * m.height &&
+         allFinite(m.increments);
+}
+
+bool isValid(const objectives_t& m, const MessageLimits& l) {
+  return m.n_agents == l.agents && m.tick >= 0 && m.n_blobs >= 0 && allFinite(m.point_x) &&
+         allFinite(m.point_y) && allFinite(m.blob_x) && allFinite(m.blob_y);
+}
+
+bool isValid(const map_tile_t& m, const MessageLimits& l) {
+  return m.tile_count > 0 && m.tile_index >= 0 && m.tile_index < m.tile_count && m.tick >= 0 &&
+         finite(m.t) && m.cx0 >= 0 && m.cy0 >= 0 && m.width > 0 && m.height > 0 &&
+         m.cx0 + m.width <= l.sizeX && m.cy0 + m.height <= l.sizeY &&
+         static_cast<std::int64_t>(m.n) == static_cast<std::int64_t>(m.width) * m.height &&
+         m.n_agents == l.agents && allFinite(m.values);
+}
+
+bool isValid(const metrics_t& m, const MessageLimits& l) {
+  return m.tick >= 0 && m.tick <= m.total_ticks && m.n_agents == l.agents && finite(m.t) &&
+         finite(m.rms_error) && allFinite(m.path_length);
+}
+
+bool isValid(const status_t& m, const MessageLimits& l) {
+  return m.agent >= -1 && m.agent < l.agents && m.state >= status_t::STARTING &&
+         m.state <= status_t::STOPPED;
+}
+
+}  // namespace cov::net

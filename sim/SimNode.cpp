@@ -1,0 +1,329 @@
+#include "SimNode.h"
+
+#include <cov/mission/Mission.h>
+#include <cov/net/Channels.h>
+#include <cov/net/Clock.h>
+#include <cov/net/MapReplica.h>
+#include <cov/net/Team.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace cov {
+
+namespace {
+constexpr double kHeartbeatWaiting = 0.05;  // [s] while waiting for the team
+constexpr double kHeartbeatRunning = 0.5;   // [s]
+
+// The power an agent commanded, as a power law: the true action is then computed by the
+// library's own AgentController::decide, so the true deposit of a commanded K is the one the
+// agent computed for it, bit for bit, whatever libcov's deposit formula is.
+class CommandedPower final : public PowerLaw {
+ public:
+  std::string name() const override { return "commanded"; }
+  double power(double /*weightedError*/) const override { return k_; }
+  void set(double k) { k_ = k; }
+
+ private:
+  double k_{0.0};
+};
+}  // namespace
+
+SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions& options)
+    : scenario_(scenario),
+      options_(options),
+      endpoint_(lcm, options.mission, net::kSimName, options.queueCapacity),
+      agents_(scenario.agentCount()),
+      dt_(scenario.dt),
+      total_(static_cast<std::int64_t>(scenario.steps())),
+      periodSteps_(net::objectivePeriodSteps(scenario)),
+      sampleSteps_(net::stepsOf(options.sampleEvery, scenario.dt)),
+      map_(scenario.buildDomain(), scenario.A, scenario.B),
+      powerName_(net::powerName(scenario, options.power)),
+      seed_(options.seed.value_or(scenario.seed)) {
+  if (agents_ <= 0) throw std::invalid_argument("cov-sim: the team has no agent");
+  limits_ = {agents_, map_.domain().sizeX(), map_.domain().sizeY()};
+  const std::vector<int> classes = net::teamClasses(scenario_);
+  for (int c : classes) {
+    const AgentClass& k = scenario_.classes[static_cast<std::size_t>(c)];
+    auto power = std::make_unique<CommandedPower>();
+    commanded_.push_back(power.get());
+    truth_.emplace_back(makeActionShape(k.shape), std::move(power), k.motion);
+    motion_.push_back(k.motion);
+  }
+  positions_ = teamStarts(scenario_, map_.domain(), seed_);
+  const auto n = static_cast<std::size_t>(agents_);
+  velocity_.assign(n, Vec2(0, 0));
+  pathLengths_.assign(n, 0.0);
+  commands_.resize(n);
+  present_.assign(n, false);
+  ready_.assign(n, false);
+  late_.assign(n, false);
+  for (int i : options_.lateAgents)
+    if (i >= 0 && i < agents_) late_[static_cast<std::size_t>(i)] = true;
+  metrics_.start(map_, static_cast<std::size_t>(total_) + 1);
+
+  endpoint_.subscribe<command_t>(net::kCommandChannel, &SimNode::onCommand, this,
+                                 [this](const command_t& m) { return net::isValid(m, limits_); });
+  endpoint_.subscribe<objectives_t>(net::kObjectivesChannel, &SimNode::onObjectives, this,
+                                    [this](const objectives_t& m) { return net::isValid(m, limits_); });
+  endpoint_.subscribe<status_t>(net::kStatusChannel, &SimNode::onStatus, this,
+                                [this](const status_t& m) { return net::isValid(m, limits_); });
+  created_ = net::nowSeconds();
+  tickMsg_.n_agents = agents_;
+  tickMsg_.poses.resize(n);
+  metricsMsg_.n_agents = agents_;
+}
+
+void SimNode::onStatus(const status_t& m) {
+  if (m.state != status_t::READY && m.state != status_t::RUNNING) return;
+  if (m.process == "cov-coordinator") coordinatorReady_ = true;
+  if (m.process == "cov-agent" && m.agent >= 0 && m.agent < agents_)
+    ready_[static_cast<std::size_t>(m.agent)] = true;
+}
+
+void SimNode::onObjectives(const objectives_t& m) {
+  if (m.tick < objectivesTick_) return;
+  objectivesTick_ = m.tick;
+  objectiveCount_ = m.n_blobs;
+  if (options_.mode == net::Mode::kLockstep && phase_ == Phase::kRunning && lockstepReady()) step();
+}
+
+void SimNode::onCommand(const command_t& m) {
+  Held& h = commands_[static_cast<std::size_t>(m.agent)];
+  if (m.tick < h.tick) return;  // older than the one held
+  const double now = net::nowSeconds();
+  if (phase_ == Phase::kRunning && m.tick == tick_) latencies_.push_back(now - tickSent_);
+  h.have = true;
+  h.tick = m.tick;
+  h.u = Vec2(m.ux, m.uy);
+  h.power = m.power;
+  h.wall = now;
+  if (options_.mode == net::Mode::kLockstep && phase_ == Phase::kRunning && lockstepReady()) step();
+}
+
+bool SimNode::lockstepReady() const {
+  if (static_cast<std::size_t>(tick_) % periodSteps_ == 0 && objectivesTick_ < tick_) return false;
+  for (int i = 0; i < agents_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (present_[k] && commands_[k].tick != tick_) return false;
+  }
+  return true;
+}
+
+void SimNode::start() {
+  for (int i = 0; i < agents_; ++i) present_[static_cast<std::size_t>(i)] = ready_[static_cast<std::size_t>(i)];
+  phase_ = Phase::kRunning;
+  runStart_ = net::nowSeconds();
+  nextStepAt_ = runStart_ + dt_ / options_.rtf;
+  if (!options_.quiet)
+    std::fprintf(stderr, "cov-sim: %s, %d agents, %lld steps, %s, mission \"%s\", seed %llu\n",
+                 scenario_.name.c_str(), agents_, static_cast<long long>(total_),
+                 net::modeName(options_.mode).c_str(), options_.mission.c_str(),
+                 static_cast<unsigned long long>(seed_));
+  publishStatus(status_t::RUNNING);
+  publishMetrics();
+  publishTick();
+}
+
+double SimNode::idleFor() const {
+  if (phase_ == Phase::kRunning && options_.mode == net::Mode::kRealtime)
+    return std::max(0.0, nextStepAt_ - net::nowSeconds());
+  return phase_ == Phase::kWaiting ? 0.01 : 0.05;
+}
+
+void SimNode::poll() {
+  const double now = net::nowSeconds();
+  if (phase_ == Phase::kDone) return;
+  const double beat = phase_ == Phase::kWaiting ? kHeartbeatWaiting : kHeartbeatRunning;
+  if (now - lastHeartbeat_ >= beat)
+    publishStatus(phase_ == Phase::kWaiting ? status_t::STARTING : status_t::RUNNING);
+
+  if (phase_ == Phase::kWaiting) {
+    bool all = coordinatorReady_;
+    for (int i = 0; i < agents_; ++i)
+      all = all && (ready_[static_cast<std::size_t>(i)] || late_[static_cast<std::size_t>(i)]);
+    if (all) {
+      start();
+    } else if (now - created_ > options_.startTimeout) {
+      if (!coordinatorReady_)
+        throw std::runtime_error("cov-sim: no cov-coordinator ready after " +
+                                 std::to_string(options_.startTimeout) + " s");
+      std::fprintf(stderr, "cov-sim: warning: starting without the agents that are not ready\n");
+      start();
+    }
+    return;
+  }
+  if (options_.mode == net::Mode::kLockstep) {
+    if (now - tickSent_ > options_.deadline) {
+      // The deadline: whoever has not answered is absent for this step (held still).
+      for (int i = 0; i < agents_; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (present_[k] && commands_[k].tick != tick_) {
+          present_[k] = false;
+          ++absentEvents_;
+          std::fprintf(stderr, "cov-sim: agent %d missed the deadline of tick %lld: absent\n", i,
+                       static_cast<long long>(tick_));
+        }
+      }
+      if (static_cast<std::size_t>(tick_) % periodSteps_ == 0 && objectivesTick_ < tick_)
+        std::fprintf(stderr, "cov-sim: warning: no objectives for tick %lld\n",
+                     static_cast<long long>(tick_));
+      step();
+    }
+    return;
+  }
+  // Realtime: every dt/rtf, with what each agent last commanded.
+  while (phase_ == Phase::kRunning && now >= nextStepAt_) {
+    for (int i = 0; i < agents_; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      present_[k] = commands_[k].have && now - commands_[k].wall <= options_.deadline;
+    }
+    step();
+    nextStepAt_ += dt_ / options_.rtf;
+    if (now - nextStepAt_ > 1.0) nextStepAt_ = now;  // far behind: do not race to catch up
+  }
+}
+
+void SimNode::step() {
+  // Each agent's action over [t, t + dt] at its true position, from the true map at t (the
+  // deposit of AgentController::decide, with the commanded K); then the exact step of eq. (1):
+  // decay, then every deposit in agent order (Mission::step).
+  double powerSum = 0.0;
+  contributors_.clear();
+  const bool lockstep = options_.mode == net::Mode::kLockstep;
+  for (int i = 0; i < agents_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Held& h = commands_[k];
+    const bool active = lockstep ? (h.tick == tick_) : present_[k];
+    present_[k] = active;
+    if (active && h.tick != tick_) ++staleCommands_;  // realtime: the command of an older tick
+    if (!active) {
+      velocity_[k] = Vec2(0, 0);
+      continue;
+    }
+    static_cast<CommandedPower*>(commanded_[k])->set(h.power);
+    const AgentDecision& d = truth_[k].decide(map_, positions_[k], std::nullopt, dt_);
+    powerSum += d.power;  // the commanded K (0 off the domain, as the agent's own)
+    Vec2 u = h.u;
+    const double speed = u.norm();
+    if (speed > motion_[k].maxSpeed * (1.0 + 1e-9)) u *= motion_[k].maxSpeed / speed;
+    velocity_[k] = u;
+    contributors_.push_back(i);
+  }
+  // Step times t_k = k·dt, exact (CoverageMap::advanceTo), as Mission counts them.
+  map_.advanceTo(static_cast<double>(tick_ + 1) * dt_);
+  for (int i : contributors_) map_.applyPatch(truth_[static_cast<std::size_t>(i)].deposit());
+  for (int i : contributors_) {
+    const auto k = static_cast<std::size_t>(i);
+    positions_[k] += velocity_[k] * dt_;  // ṗ = u (holonomic)
+    pathLengths_[k] += velocity_[k].norm() * dt_;
+  }
+  ++tick_;
+  metrics_.record(map_, powerSum / static_cast<double>(agents_), objectiveCount_);
+  publishMetrics();
+  publishTick();
+  if (tick_ >= total_) {
+    phase_ = Phase::kDone;
+    runEnd_ = net::nowSeconds();
+  }
+}
+
+void SimNode::publishTick() {
+  tick_t& m = tickMsg_;
+  m.tick = tick_;
+  m.t = map_.time();
+  m.total_ticks = total_;
+  for (int i = 0; i < agents_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    pose_t& p = m.poses[k];
+    p.agent = i;
+    p.tick = tick_;
+    p.t = m.t;
+    p.x = positions_[k].x();
+    p.y = positions_[k].y();
+    p.vx = velocity_[k].x();
+    p.vy = velocity_[k].y();
+    p.present = present_[k];
+    p.mission = endpoint_.mission();
+    p.sender = endpoint_.sender();
+  }
+  m.contributors = contributors_;
+  m.n_contributors = static_cast<std::int32_t>(contributors_.size());
+  tickSent_ = net::nowSeconds();
+  endpoint_.publish(net::kTickChannel, m);
+  for (auto& p : m.poses) {
+    p.utime = m.utime;
+    p.seq = m.seq;
+  }
+}
+
+void SimNode::publishMetrics() {
+  const MetricsSample& s = metrics_.last();
+  metrics_t& m = metricsMsg_;
+  m.tick = tick_;
+  m.total_ticks = total_;
+  m.t = s.time;
+  m.error = s.error;
+  m.rms_error = s.rmsError;
+  m.mean_error = s.meanError;
+  m.mean_power = s.meanPower;
+  m.objectives = s.objectives;
+  m.has_distribution = static_cast<std::size_t>(tick_) % sampleSteps_ == 0 || tick_ == total_;
+  if (m.has_distribution) {
+    const BoxStats b = coverageDistribution(map_);
+    m.lambda_min = b.min;
+    m.lambda_q1 = b.q1;
+    m.lambda_median = b.median;
+    m.lambda_q3 = b.q3;
+    m.lambda_max = b.max;
+    m.lambda_mean = b.mean;
+  }
+  m.power = powerName_;
+  m.seed = static_cast<std::int64_t>(seed_);
+  m.path_length = pathLengths_;
+  m.present.assign(present_.begin(), present_.end());
+  endpoint_.publish(net::kMetricsChannel, m);
+}
+
+void SimNode::publishStatus(std::int8_t state) {
+  status_t s;
+  s.process = "cov-sim";
+  s.agent = -1;
+  s.state = state;
+  s.tick = tick_;
+  const net::Counters& c = endpoint_.counters();
+  s.received = c.received;
+  s.dropped = c.dropped;
+  s.rejected = c.rejected();
+  endpoint_.publish(net::kStatusChannel, s);
+  lastHeartbeat_ = net::nowSeconds();
+}
+
+double SimNode::ticksPerSecond() const {
+  const double end = phase_ == Phase::kDone ? runEnd_ : net::nowSeconds();
+  return end > runStart_ && runStart_ > 0.0 ? static_cast<double>(tick_) / (end - runStart_) : 0.0;
+}
+
+void SimNode::finish(bool interrupted) {
+  publishStatus(interrupted ? status_t::STOPPED : status_t::DONE);
+  if (!options_.dumpMap.empty()) net::writeMapFile(options_.dumpMap, map_);
+  std::vector<double> lat = latencies_;
+  double med = 0.0, p99 = 0.0;
+  if (!lat.empty()) {
+    med = quantile(lat, 0.5);
+    p99 = quantile(lat, 0.99);
+  }
+  std::fprintf(stderr,
+               "cov-sim: %s at tick %lld/%lld, %.1f ticks/s, rms error %.6g, absent events %lld, "
+               "stale commands %lld, pose->command latency median %.1f us p99 %.1f us (%zu)\n",
+               interrupted ? "stopped" : "done", static_cast<long long>(tick_),
+               static_cast<long long>(total_), ticksPerSecond(), metrics_.last().rmsError,
+               static_cast<long long>(absentEvents_), static_cast<long long>(staleCommands_), med * 1e6, p99 * 1e6, latencies_.size());
+  std::fprintf(stderr, "cov-sim: counters: %s\n", endpoint_.counters().line().c_str());
+}
+
+}  // namespace cov
+

@@ -1,0 +1,109 @@
+#pragma once
+
+#include <cov/mission/AgentController.h>
+#include <cov/core/CoverageMap.h>
+#include <cov/metrics/Metrics.h>
+#include <cov/net/Endpoint.h>
+#include <cov/net/Messages.h>
+#include <cov/net/NodeOptions.h>
+#include <cov/scenario/Scenario.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace cov {
+
+/// cov-sim: the world. Owns the true field Λ and the agents' true positions, integrates each
+/// agent's motion from its command (ṗ = u, |u| ≤ k) and its action (K at its true position,
+/// the deposit AgentController computes for that K), and publishes the poses (tick_t) and the true
+/// metrics (metrics_t). Lockstep: advances tick k → k+1 once every present agent has answered
+/// k (and, on an objective tick, the coordinator has published k's objectives), or when the
+/// deadline passes (the missing agents are then absent: still, zero power). Realtime: a step
+/// every dt/rtf wall seconds with the last command of each agent.
+class SimNode {
+ public:
+  SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions& options);
+
+  /// Time-driven work: start handshake, deadlines, realtime steps, heartbeats. Call often.
+  void poll();
+  bool done() const { return phase_ == Phase::kDone; }
+  /// Seconds until poll() has work (for the process loop's wait).
+  double idleFor() const;
+  /// Publishes the final status and prints the counters and speed to stderr.
+  void finish(bool interrupted);
+
+  const CoverageMap& map() const { return map_; }
+  const MetricsTracker& metrics() const { return metrics_; }
+  const net::Endpoint& endpoint() const { return endpoint_; }
+  std::int64_t tick() const { return tick_; }
+  double ticksPerSecond() const;
+  /// Pose-to-command latencies [s], as seen by the sim (tick_t sent → command_t received).
+  const std::vector<double>& latencies() const { return latencies_; }
+
+ private:
+  enum class Phase { kWaiting, kRunning, kDone };
+
+  void onCommand(const command_t& m);
+  void onObjectives(const objectives_t& m);
+  void onStatus(const status_t& m);
+  void start();
+  bool lockstepReady() const;
+  void step();
+  void publishTick();
+  void publishMetrics();
+  void publishStatus(std::int8_t state);
+
+  Scenario scenario_;
+  net::NodeOptions options_;
+  net::Endpoint endpoint_;
+  net::MessageLimits limits_;
+  int agents_;
+  double dt_;
+  std::int64_t total_;
+  std::size_t periodSteps_;
+  std::size_t sampleSteps_;
+  CoverageMap map_;
+  MetricsTracker metrics_;
+  std::string powerName_;
+  std::uint64_t seed_;
+  std::vector<AgentController> truth_;  // the true action of each agent (its K, its true pose)
+  std::vector<PowerLaw*> commanded_;    // truth_[i]'s power law: the K agent i commanded
+  std::vector<MotionParams> motion_;
+  std::vector<Vec2> positions_;
+  std::vector<Vec2> velocity_;
+  std::vector<double> pathLengths_;
+
+  struct Held {
+    bool have{false};
+    std::int64_t tick{-1};
+    Vec2 u{0, 0};
+    double power{0.0};
+    double wall{0.0};  // when it arrived [s, steady]
+  };
+  std::vector<Held> commands_;
+  std::vector<bool> present_;   // took part in the last step / expected in this one
+  std::vector<bool> ready_;     // agents that reported READY
+  std::vector<bool> late_;      // not waited for at the start
+  std::vector<int> contributors_;
+  bool coordinatorReady_{false};
+  std::int64_t objectivesTick_{-1};
+  int objectiveCount_{0};
+
+  Phase phase_{Phase::kWaiting};
+  std::int64_t tick_{0};
+  double created_{0.0};
+  double tickSent_{0.0};     // steady time tick_ was published
+  double nextStepAt_{0.0};   // realtime
+  double runStart_{0.0};
+  double runEnd_{0.0};
+  double lastHeartbeat_{-1e9};
+  std::vector<double> latencies_;
+  std::int64_t absentEvents_{0};
+  std::int64_t staleCommands_{0};  // steps held with a command of an older tick
+  tick_t tickMsg_;
+  metrics_t metricsMsg_;
+};
+
+}  // namespace cov

@@ -1,0 +1,8 @@
+// cov-sim: the world of a mission over LCM (SimNode).
+#include "SimNode.h"
+
+#include <cov/net/NodeMain.h>
+
+int main(int argc, char** argv) {
+  return cov::net::runNodeMain<cov::SimNode>(argc, argv, "cov-sim", false);
+}

@@ -1,0 +1,36 @@
+# Messaging tests (issue 4). tests/README.md says what each checks.
+include(GoogleTest)
+
+# In-process, no network: the LCM boundary on memq:// and the memq mission (test 6).
+add_executable(cov_lcm_tests EndpointTest.cpp MapReplicaTest.cpp MemqMissionTest.cpp)
+cov_target_settings(cov_lcm_tests)
+target_include_directories(cov_lcm_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(cov_lcm_tests PRIVATE cov::team GTest::gtest_main)
+gtest_discover_tests(cov_lcm_tests TEST_PREFIX "lcm." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS lcm)
+
+# The in-process reference series of the multi-process tests.
+add_executable(cov_lcm_reference ReferenceSeries.cpp)
+cov_target_settings(cov_lcm_reference)
+target_link_libraries(cov_lcm_reference PRIVATE cov::cov)
+
+# Multi-process tests: each creates its own network namespace (root and iproute2 needed) and
+# deletes it on exit. They share the binaries' folder: the targets below are all in bin/.
+set(COV_LCM_BIN $<TARGET_FILE_DIR:cov-launch>)
+set(COV_LCM_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(COV_SIM1 ${PROJECT_SOURCE_DIR}/scenarios/paper-sim1.ini)
+add_test(NAME lcm.multiprocess.lockstep_equals_inprocess
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lockstep_equals_inprocess.sh ${COV_LCM_BIN}
+                 ${COV_SIM1} ${COV_LCM_WORK}/lockstep)
+set_tests_properties(lcm.multiprocess.lockstep_equals_inprocess PROPERTIES TIMEOUT 120
+                     SKIP_RETURN_CODE 77 LABELS "lcm;multiprocess")
+foreach(t realtime_completes late_agent other_mission sigint_stops_children child_dies
+          absent_agent_recovers)
+  add_test(NAME lcm.multiprocess.${t}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${COV_LCM_BIN} ${COV_SIM1}
+                   ${COV_LCM_WORK}/${t})
+  set_tests_properties(lcm.multiprocess.${t} PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77
+                                                 LABELS "lcm;multiprocess")
+endforeach()
+# Freezes a process for 3 s and expects it to catch up: alone, so that another test's load
+# does not starve it into losing messages again.
+set_tests_properties(lcm.multiprocess.absent_agent_recovers PROPERTIES RUN_SERIAL TRUE)

@@ -1,0 +1,179 @@
+// The LCM boundary: validated decoding, counters, the URL policy. memq:// only.
+#include <cov/net/Endpoint.h>
+#include <cov/net/LcmUrl.h>
+#include <cov/net/Messages.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <vector>
+
+namespace cov::net {
+namespace {
+
+struct Sink {
+  std::vector<coverage_delta_t> got;
+  void on(const coverage_delta_t& m) { got.push_back(m); }
+};
+
+void pump(lcm::LCM& lcm) {
+  while (lcm.handleTimeout(0) > 0) {
+  }
+}
+
+coverage_delta_t delta(int w, int h) {
+  coverage_delta_t d;
+  d.agent = 0;
+  d.tick = 0;
+  d.stamp = 0.1;
+  d.width = w;
+  d.height = h;
+  d.n = w * h;
+  d.increments.assign(static_cast<std::size_t>(d.n), 1.0);
+  return d;
+}
+
+TEST(Endpoint, DeliversValidMessagesAndCountsSequenceGaps) {
+  lcm::LCM lcm("memq://");
+  Endpoint tx(lcm, "m1", "tx", 100), rx(lcm, "m1", "rx", 100);
+  Sink sink;
+  const MessageLimits limits{2, 10, 10};
+  rx.subscribe<coverage_delta_t>("D", &Sink::on, &sink,
+                                 [&](const coverage_delta_t& m) { return isValid(m, limits); });
+  coverage_delta_t d = delta(2, 3);
+  tx.publish("D", d);  // seq 0
+  tx.publish("D", d);  // seq 1
+  pump(lcm);
+  ASSERT_EQ(sink.got.size(), 2u);
+  EXPECT_EQ(sink.got[1].seq, 1);
+  EXPECT_EQ(sink.got[1].mission, "m1");
+  EXPECT_EQ(sink.got[1].sender, "tx");
+  // Two messages "lost" on the way: the next seen is seq 4.
+  d.seq = 4;
+  d.mission = "m1";
+  d.sender = "tx";
+  lcm.publish("D", &d);
+  pump(lcm);
+  EXPECT_EQ(rx.counters().received, 3);
+  EXPECT_EQ(rx.counters().dropped, 2);
+  EXPECT_EQ(rx.counters().rejected(), 0);
+}
+
+TEST(Endpoint, RejectsAnotherMissionGarbageAndInvalidFieldsWithoutCrashing) {
+  lcm::LCM lcm("memq://");
+  Endpoint other(lcm, "m2", "tx", 100), rx(lcm, "m1", "rx", 100);
+  Sink sink;
+  const MessageLimits limits{2, 10, 10};
+  rx.subscribe<coverage_delta_t>("D", &Sink::on, &sink,
+                                 [&](const coverage_delta_t& m) { return isValid(m, limits); });
+  coverage_delta_t d = delta(2, 2);
+  other.publish("D", d);  // another mission
+  pump(lcm);
+  EXPECT_EQ(rx.counters().rejectedMission, 1);
+
+  // Garbage: a short buffer, a wrong fingerprint, a negative array count.
+  const char junk[5] = {1, 2, 3, 4, 5};
+  lcm.publish("D", junk, sizeof junk);
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(d.getEncodedSize()));
+  d.mission = "m1";
+  d.sender = "tx";
+  d.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  ASSERT_GT(buf.size(), 8u);
+  std::vector<std::uint8_t> wrongHash = buf;
+  wrongHash.at(0) = static_cast<std::uint8_t>(wrongHash.at(0) ^ 0xFFu);
+  lcm.publish("D", wrongHash.data(), static_cast<unsigned>(wrongHash.size()));
+  std::vector<std::uint8_t> negative = buf;
+  // n is the int32 just before the increments (big-endian): set it to -1.
+  const std::size_t nAt = buf.size() - 4 * sizeof(double) - 4;
+  negative[nAt] = negative[nAt + 1] = negative[nAt + 2] = negative[nAt + 3] = 0xFF;
+  lcm.publish("D", negative.data(), static_cast<unsigned>(negative.size()));
+  std::vector<std::uint8_t> huge = buf;  // n = 0x7fffffff in a short buffer
+  huge[nAt] = 0x7F;
+  huge[nAt + 1] = huge[nAt + 2] = huge[nAt + 3] = 0xFF;
+  lcm.publish("D", huge.data(), static_cast<unsigned>(huge.size()));
+  pump(lcm);
+  EXPECT_EQ(rx.counters().rejectedDecode, 4);
+
+  // Decodes, but width·height ≠ n; then an agent out of the team.
+  coverage_delta_t bad = delta(2, 2);
+  bad.width = 3;
+  rx.publish("D", bad);
+  coverage_delta_t stranger = delta(1, 1);
+  stranger.agent = 7;
+  rx.publish("D", stranger);
+  pump(lcm);
+  EXPECT_EQ(rx.counters().rejectedInvalid, 2);
+  EXPECT_TRUE(sink.got.empty());
+  EXPECT_EQ(rx.counters().received, 0);
+}
+
+TEST(LcmUrl, AppendsTheReceiveBufferToUdpmOnly) {
+  EXPECT_EQ(withReceiveBuffer("udpm://239.255.76.67:7667?ttl=0"),
+            "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304");
+  EXPECT_EQ(withReceiveBuffer("udpm://239.255.76.67:7667"),
+            "udpm://239.255.76.67:7667?recv_buf_size=4194304");
+  EXPECT_EQ(withReceiveBuffer("udpm://1.2.3.4:5?recv_buf_size=100"), "udpm://1.2.3.4:5?recv_buf_size=100");
+  EXPECT_EQ(withReceiveBuffer("memq://"), "memq://");
+  EXPECT_EQ(resolveLcmUrl("memq://"), "memq://");
+  setenv("LCM_DEFAULT_URL", "udpm://239.255.1.2:7000?ttl=0", 1);
+  EXPECT_EQ(resolveLcmUrl(""), "udpm://239.255.1.2:7000?ttl=0&recv_buf_size=4194304");
+  unsetenv("LCM_DEFAULT_URL");
+  EXPECT_EQ(resolveLcmUrl(""), std::string(kLcmDefaultUrl) + "&recv_buf_size=4194304");
+}
+
+}  // namespace
+}  // namespace cov::net
+
+namespace cov::net {
+namespace {
+
+template <class Msg>
+bool fits(Msg& m) {
+  m.mission = "m";
+  m.sender = "s";
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  const bool whole = arraysFit(&m, buf.data(), static_cast<int>(buf.size()));
+  const bool cut = arraysFit(&m, buf.data(), static_cast<int>(buf.size()) - 1);
+  return whole && !cut;
+}
+
+// The pre-decode walk must follow the .lcm definitions: every valid encoding passes it, and
+// one byte short fails it (so a change of a message without the walk's change is caught).
+TEST(Messages, ArraysFitFollowsEveryMessageLayout) {
+  tick_t t;
+  t.n_agents = 2;
+  t.poses.resize(2);
+  for (auto& p : t.poses) p.mission = "mission", p.sender = "cov-sim";
+  t.n_contributors = 1;
+  t.contributors = {1};
+  EXPECT_TRUE(fits(t));
+  coverage_delta_t d;
+  d.n = 3;
+  d.increments = {1, 2, 3};
+  EXPECT_TRUE(fits(d));
+  objectives_t o;
+  o.n_agents = 2;
+  o.objective_id = {1, 2};
+  o.has_point = {true, false};
+  o.point_x = o.point_y = {0, 1};
+  o.n_blobs = 1;
+  o.blob_id = {3};
+  o.blob_x = o.blob_y = o.blob_error = o.blob_born = {1.0};
+  o.blob_cells = {4};
+  EXPECT_TRUE(fits(o));
+  map_tile_t tile;
+  tile.n = 2;
+  tile.values = {1, 2};
+  tile.n_agents = 1;
+  tile.applied_tick = {5};
+  EXPECT_TRUE(fits(tile));
+  metrics_t m;
+  m.power = "variable";
+  m.n_agents = 2;
+  m.path_length = {1, 2};
+  m.present = {true, true};
+  EXPECT_TRUE(fits(m));
+}
+
+}  // namespace
+}  // namespace cov::net

@@ -1,0 +1,77 @@
+// Test 6: the node classes over memq:// give the in-process Mission's numbers.
+#include <MemqMission.h>
+#include <cov/mission/Mission.h>
+#include <gtest/gtest.h>
+#include <helpers/Scenarios.h>
+
+#include <cmath>
+
+namespace cov {
+namespace {
+
+// What cov-run's runMission records, from the library alone.
+struct Reference {
+  std::vector<MetricsSample> samples;
+  std::vector<BoxStats> distribution;
+  std::vector<double> paths;
+};
+
+Reference runLibrary(const Scenario& sc, std::uint64_t seed,
+                     const std::optional<PowerParams>& power, double sampleEvery) {
+  Mission m(sc, Mission::Options{seed, power});
+  Reference r;
+  const auto every = static_cast<std::size_t>(std::llround(sampleEvery / m.dt()));
+  r.distribution.push_back(coverageDistribution(m.map()));
+  while (!m.done()) {
+    m.step();
+    if (m.stepIndex() % every == 0 || m.done()) r.distribution.push_back(coverageDistribution(m.map()));
+  }
+  r.samples = m.metrics().samples();
+  r.paths = m.pathLengths();
+  return r;
+}
+
+void expectSame(const Reference& ref, const report::RunResult& run) {
+  ASSERT_EQ(run.samples.size(), ref.samples.size());
+  for (std::size_t i = 0; i < ref.samples.size(); ++i) {
+    const MetricsSample &a = ref.samples[i], &b = run.samples[i];
+    ASSERT_NEAR(a.time, b.time, 1e-12) << i;
+    ASSERT_NEAR(a.rmsError, b.rmsError, 1e-9) << "sample " << i << " t=" << a.time;
+    ASSERT_NEAR(a.error, b.error, 1e-9 * std::max(1.0, a.error)) << i;
+    ASSERT_NEAR(a.meanError, b.meanError, 1e-9) << i;
+    ASSERT_NEAR(a.meanPower, b.meanPower, 1e-9) << i;
+    ASSERT_EQ(a.objectives, b.objectives) << i;
+  }
+  ASSERT_EQ(run.distribution.size(), ref.distribution.size());
+  for (std::size_t i = 0; i < ref.distribution.size(); ++i) {
+    EXPECT_NEAR(run.distribution[i].box.median, ref.distribution[i].median, 1e-9) << i;
+    EXPECT_NEAR(run.distribution[i].box.max, ref.distribution[i].max, 1e-9) << i;
+  }
+  ASSERT_EQ(run.pathLengths.size(), ref.paths.size());
+  for (std::size_t i = 0; i < ref.paths.size(); ++i) EXPECT_NEAR(run.pathLengths[i], ref.paths[i], 1e-9);
+}
+
+TEST(MemqMission, EqualsTheLibraryRunForTheSameSeed) {
+  const Scenario sc = test::paperScenario(50.0, 40.0);  // 400 steps, 40 objective updates
+  const Reference ref = runLibrary(sc, 5, std::nullopt, 5.0);
+  const report::RunResult run = launch::runMemqMission(sc, 5, std::nullopt, 5.0);
+  EXPECT_EQ(run.seed, 5u);
+  EXPECT_EQ(run.power, "variable");
+  expectSame(ref, run);
+  EXPECT_LT(run.samples.back().rmsError, run.samples.front().rmsError);
+}
+
+TEST(MemqMission, EqualsTheLibraryRunWithAConstantPowerOverride) {
+  Scenario sc = test::paperScenario(50.0, 15.0);
+  sc.classes[0].count = 3;
+  PowerParams k;
+  k.law = "constant";
+  k.k = 500.0;
+  const Reference ref = runLibrary(sc, 2, k, 5.0);
+  const report::RunResult run = launch::runMemqMission(sc, 2, k, 5.0);
+  EXPECT_EQ(run.power, "500");
+  expectSame(ref, run);
+}
+
+}  // namespace
+}  // namespace cov

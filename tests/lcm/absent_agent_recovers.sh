@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Lockstep deadline and keyframe repair: agent 3 is frozen (SIGSTOP) for 3 s, longer than the
+# 2 s deadline. cov-sim marks it absent and goes on with the others; the frozen agent's socket
+# overflows meanwhile (lost deltas). Resumed, it notices the loss, rebuilds its map from the
+# next keyframe, rejoins, and ends with cov-sim's true map (to 1e-9).
+#   absent_agent_recovers.sh BIN_DIR SCENARIO WORK_DIR
+BIN="$1" SCEN="$2" WORK="$3"
+source "$(dirname "$0")/netns.sh" "covt8-$$"
+rm -rf "$WORK" && mkdir -p "$WORK"
+ip netns exec "$COV_NS" "$BIN/cov-launch" "$SCEN" --seed 8 --set mission.duration=400 \
+  --mode lockstep --lcm-url "$COV_URL" --mission t8 --out "$WORK/launch" --dump-maps --no-plots \
+  --progress --timeout 60 2> "$WORK/launch.log" > /dev/null &
+pid=$!
+for _ in $(seq 1 300); do
+  grep -q "cov-launch: t = " "$WORK/launch.log" && break
+  sleep 0.05
+done
+victim=""
+for p in $(ip netns pids "$COV_NS"); do
+  if tr '\0' ' ' < "/proc/$p/cmdline" 2>/dev/null | grep -q "cov-agent .* --id 3 "; then victim=$p; fi
+done
+[ -n "$victim" ] || { echo "agent 3 not found"; exit 1; }
+kill -STOP "$victim"
+sleep 3
+kill -CONT "$victim"
+rc=0
+wait "$pid" || rc=$?
+grep -E "absent|cov-agent-3|cov-sim: done" "$WORK/launch.log"
+[ "$rc" -eq 0 ] || { echo "cov-launch exit code $rc"; tail -20 "$WORK/launch.log"; exit 1; }
+grep -q "cov-sim: agent 3 missed the deadline" "$WORK/launch.log" || { echo "agent 3 never absent"; exit 1; }
+line=$(grep "cov-agent-3: done" "$WORK/launch.log")
+echo "$line" | grep -q "resyncs [1-9]" || { echo "agent 3 did not rebuild its map"; exit 1; }
+decisions=$(echo "$line" | sed -E 's/.*, ([0-9]+) decisions.*/\1/')
+[ "$decisions" -gt 100 ] && [ "$decisions" -lt 4000 ] || { echo "agent 3: $decisions decisions"; exit 1; }
+compare_maps 1e-9 "$WORK/launch/map-cov-sim.txt" "$WORK/launch/map-cov-agent-3.txt" \
+  "$WORK/launch/map-cov-agent-0.txt" "$WORK/launch/map-cov-coordinator.txt"
+echo "PASS"

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+namespace cov::launch {
+
+/// A child process of cov-launch, in its own process group (so that a terminal's Ctrl-C
+/// reaches cov-launch alone, which then stops the children in order).
+class ChildProcess {
+ public:
+  /// Starts `exe` (a path, or a name looked up in PATH) with `args`. @throw std::runtime_error
+  ChildProcess(std::string name, const std::string& exe, const std::vector<std::string>& args);
+
+  const std::string& name() const { return name_; }
+  pid_t pid() const { return pid_; }
+  bool running() const { return !exited_; }
+  /// Reaps the child if it has ended. @return true when it is (now or before) ended.
+  bool poll();
+  void signal(int sig) const;
+  /// "exit 0", "exit 3", "killed by signal 9 (SIGKILL)".
+  std::string describe() const;
+  /// 0 for a clean exit, else non-zero.
+  bool succeeded() const;
+
+ private:
+  std::string name_;
+  pid_t pid_{-1};
+  bool exited_{false};
+  int status_{0};
+};
+
+/// Stops the running children: SIGINT, then SIGKILL to those still running after `grace` s.
+void stopChildren(std::vector<ChildProcess>& children, double grace);
+
+/// The folder holding this executable (/proc/self/exe), where the sibling tools are.
+std::string executableDir();
+
+}  // namespace cov::launch

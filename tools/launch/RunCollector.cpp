@@ -1,0 +1,65 @@
+#include "RunCollector.h"
+
+#include <cov/net/Channels.h>
+#include <cov/net/Team.h>
+
+#include <stdexcept>
+
+namespace cov::launch {
+
+RunCollector::RunCollector(lcm::LCM& lcm, const Scenario& scenario, const std::string& mission,
+                           int queueCapacity)
+    : endpoint_(lcm, mission, net::kLaunchName, queueCapacity),
+      total_(static_cast<std::int64_t>(scenario.steps())) {
+  const auto domain = scenario.buildDomain();
+  limits_ = {scenario.agentCount(), domain->sizeX(), domain->sizeY()};
+  endpoint_.subscribe<metrics_t>(net::kMetricsChannel, &RunCollector::onMetrics, this,
+                                 [this](const metrics_t& m) { return net::isValid(m, limits_); });
+  endpoint_.subscribe<status_t>(net::kStatusChannel, &RunCollector::onStatus, this,
+                                [this](const status_t& m) { return net::isValid(m, limits_); });
+}
+
+void RunCollector::onMetrics(const metrics_t& m) {
+  if (m.total_ticks != total_) return;
+  byTick_[m.tick] = m;
+  if (m.tick > lastTick_) {
+    lastTick_ = m.tick;
+    lastRms_ = m.rms_error;
+    lastTime_ = m.t;
+  }
+}
+
+void RunCollector::onStatus(const status_t& m) { statuses_[m.sender] = m; }
+
+std::int64_t RunCollector::missing() const {
+  return (total_ + 1) - static_cast<std::int64_t>(byTick_.size());
+}
+
+report::RunResult RunCollector::result(double wallSeconds) const {
+  if (missing() != 0)
+    throw std::runtime_error("RunCollector::result(): " + std::to_string(missing()) + " of " +
+                             std::to_string(total_ + 1) + " metrics samples never arrived");
+  report::RunResult r;
+  const metrics_t& last = byTick_.rbegin()->second;
+  r.seed = static_cast<std::uint64_t>(last.seed);
+  r.power = last.power;
+  r.pathLengths = last.path_length;
+  r.wallSeconds = wallSeconds;
+  r.samples.reserve(byTick_.size());
+  for (const auto& [tick, m] : byTick_) {
+    MetricsSample s;
+    s.time = m.t;
+    s.error = m.error;
+    s.rmsError = m.rms_error;
+    s.meanError = m.mean_error;
+    s.meanPower = m.mean_power;
+    s.objectives = m.objectives;
+    r.samples.push_back(s);
+    if (m.has_distribution)
+      r.distribution.push_back({m.t, BoxStats{m.lambda_min, m.lambda_q1, m.lambda_median,
+                                              m.lambda_q3, m.lambda_max, m.lambda_mean}});
+  }
+  return r;
+}
+
+}  // namespace cov::launch
