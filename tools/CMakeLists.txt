@@ -9,10 +9,6 @@ cov_target_settings(cov_report)
 target_include_directories(cov_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cov_report PUBLIC cov::cov PRIVATE nlohmann_json::nlohmann_json)
 
-find_package(Threads REQUIRED)
-add_executable(cov-run run/main.cpp run/Experiment.cpp run/Progress.cpp)
-cov_target_settings(cov-run)
-target_link_libraries(cov-run PRIVATE cov::report Threads::Threads)
 
 # The team over LCM (issue 4): what cov-launch and the memq in-process run share (the metrics
 # collector, the outputs, runMemqMission), and cov-launch.
@@ -27,3 +23,9 @@ target_link_libraries(cov_team PUBLIC cov::report cov::sim_node cov::agent_node
 add_executable(cov-launch launch/main.cpp)
 cov_target_settings(cov-launch)
 target_link_libraries(cov-launch PRIVATE cov::team)
+
+# cov-run: in-process runs and studies (library transport, or the node classes over memq).
+find_package(Threads REQUIRED)
+add_executable(cov-run run/main.cpp run/Experiment.cpp run/Progress.cpp)
+cov_target_settings(cov-run)
+target_link_libraries(cov-run PRIVATE cov::report cov::team Threads::Threads)

@@ -162,6 +162,22 @@ TEST(CovRun, SameSeedGivesTheSameNumbersTwice) {
   EXPECT_GT(results[0]["settings"][0]["steady_error"].get<double>(), 0.0);
 }
 
+TEST(CovRun, MemqTransportGivesTheLibraryNumbers) {
+  // The LCM node classes over memq:// (issue 4) against libcov's Mission, same seeds.
+  std::vector<nlohmann::json> results;
+  for (const char* transport : {"library", "memq"}) {
+    const std::string dir = freshDir(std::string("transport-") + transport);
+    const Outcome o = run(scenario("paper-sim1.ini") + " --seeds 2 --set mission.duration=50" +
+                          " --no-plots --quiet --transport " + transport + " --out " + dir);
+    ASSERT_EQ(o.code, 0) << o.out;
+    auto j = readJson(dir + "/summary.json");
+    j["settings"][0].erase("wall_seconds");
+    results.push_back(j);
+  }
+  EXPECT_EQ(results[0], results[1]);
+  EXPECT_EQ(run(scenario("paper-sim1.ini") + " --transport udp").code, 2);
+}
+
 TEST(CovRun, SingleRunWritesItsTrajectoryAndPictures) {
   const std::string dir = freshDir("single");
   const Outcome o = run(scenario("paper-sim1.ini") +

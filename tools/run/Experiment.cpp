@@ -2,6 +2,7 @@
 
 #include "../report/OutputFiles.h"
 #include "../report/Plots.h"
+#include "../launch/MemqMission.h"
 #include "Progress.h"
 
 #include <algorithm>
@@ -140,7 +141,12 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
   const std::shared_ptr<const Domain> domain = scenario.buildDomain();
   const std::size_t nSeeds = options.seeds.size();
   const std::size_t nJobs = settings.size() * nSeeds;
-  const bool single = nSeeds == 1;
+  const bool memq = options.transport == "memq";
+  if (!memq && options.transport != "library")
+    throw std::invalid_argument("unknown transport \"" + options.transport +
+                                "\" (known: library, memq)");
+  // The trajectory and the maps are recorded from a Mission; over memq the nodes run instead.
+  const bool single = nSeeds == 1 && !memq;
   const std::vector<double> snapshotTimes =
       options.snapshotTimes.empty()
           ? fractionsOf(scenario.duration, {0.01, 0.05, 0.1, 0.2, 0.5, 1.0})
@@ -170,8 +176,11 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
       try {
         std::unique_ptr<SingleRunRecorder> rec;
         if (single) rec = std::make_unique<SingleRunRecorder>(options.outDir, suffix[s], snapshotTimes);
-        report::RunResult r = runMission(scenario, domain, options.seeds[k], settings[s],
-                                         options.sampleEvery, rec.get());
+        report::RunResult r =
+            memq ? launch::runMemqMission(scenario, options.seeds[k], settings[s],
+                                          options.sampleEvery)
+                 : runMission(scenario, domain, options.seeds[k], settings[s],
+                              options.sampleEvery, rec.get());
         std::lock_guard<std::mutex> lock(mutex);
         if (rec) snapshotStems[s] = rec->snapshots();
         pending.emplace(j, std::move(r));
@@ -217,7 +226,7 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
     const double target = scenario.target.png.empty() ? scenario.target.value : scenario.target.hi;
     reportPlot(report::plotFig2(dir, ts, box, target,
                                 scenario.name + ": " + labels.back() + " power, " +
-                                    std::to_string(nSeeds) + (single ? " run" : " runs"),
+                                    std::to_string(nSeeds) + (nSeeds == 1 ? " run" : " runs"),
                                 "fig2" + suffix[s]));
     if (single) {
       for (const std::string& stem : snapshotStems[s])

@@ -22,6 +22,9 @@ struct ExperimentOptions {
   std::vector<double> snapshotTimes;  //!< Fig. 1 maps (single run); empty: 1..100 % of duration
   bool plots{true};
   bool progress{true};
+  /// "library": the Mission class; "memq": the LCM node classes (cov-sim, cov-coordinator,
+  /// cov-agent) in this process over memq://, which must give the same numbers.
+  std::string transport{"library"};
 };
 
 /// The power settings of a scenario: its [compare] list, or the classes' own law.

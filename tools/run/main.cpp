@@ -25,7 +25,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: cov-run SCENARIO.ini [--seed N | --seeds N] [--set section.key=value ...]\n"
     "               [--jobs N] [--out DIR] [--sample-every T] [--snapshots t1,t2,...]\n"
-    "               [--no-plots] [--quiet]\n"
+    "               [--transport library|memq] [--no-plots] [--quiet]\n"
     "\n"
     "  --seed N          one run with seed N (default: the scenario's [mission] seed);\n"
     "                    writes trajectory.csv, motion.csv and coverage maps\n"
@@ -35,6 +35,8 @@ constexpr const char* kUsage =
     "  --out DIR         output folder (default: runs/<scenario>-<date>-<time>/)\n"
     "  --sample-every T  time between time-series rows and Λ quantiles (default 5)\n"
     "  --snapshots LIST  times of the coverage maps of a single run (default 1,5,10,20,50,100 %)\n"
+    "  --transport T     library (default): libcov's Mission; memq: the LCM node classes\n"
+    "                    (cov-sim, cov-coordinator, cov-agent) in this process over memq://\n"
     "  --no-plots        CSV and JSON only\n"
     "  --quiet           no progress on stderr\n";
 
@@ -97,6 +99,10 @@ int run(int argc, char** argv) {
     } else if (a == "--snapshots") {
       std::stringstream ss(value());
       for (std::string t; std::getline(ss, t, ',');) opt.snapshotTimes.push_back(parseNumber(a, t));
+    } else if (a == "--transport") {
+      opt.transport = value();
+      if (opt.transport != "library" && opt.transport != "memq")
+        throw UsageError("--transport \"" + opt.transport + "\": expected library or memq");
     } else if (a == "--no-plots") {
       opt.plots = false;
     } else if (a == "--quiet") {
