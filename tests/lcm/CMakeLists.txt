@@ -31,6 +31,8 @@ foreach(t realtime_completes late_agent other_mission sigint_stops_children chil
   set_tests_properties(lcm.multiprocess.${t} PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77
                                                  LABELS "lcm;multiprocess")
 endforeach()
-# Freezes a process for 3 s and expects it to catch up: alone, so that another test's load
-# does not starve it into losing messages again.
-set_tests_properties(lcm.multiprocess.absent_agent_recovers PROPERTIES RUN_SERIAL TRUE)
+# These run on the wall clock (realtime mode, or a process frozen for 3 s that must catch up):
+# alone, so that another test's load on the 2 cores does not starve them into missing their
+# bounds (late_agent failed once beside the unit tests under ctest -j2).
+set_tests_properties(lcm.multiprocess.absent_agent_recovers lcm.multiprocess.realtime_completes
+                     lcm.multiprocess.late_agent PROPERTIES RUN_SERIAL TRUE)
