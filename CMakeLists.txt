@@ -43,6 +43,7 @@ if(COV_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
   add_subdirectory(tests/lcm)
+  include(tests/logs/LogTests.cmake)
 endif()
 
 if(COV_BUILD_BENCH)

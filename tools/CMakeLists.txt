@@ -29,3 +29,19 @@ find_package(Threads REQUIRED)
 add_executable(cov-run run/main.cpp run/Experiment.cpp run/Progress.cpp)
 cov_target_settings(cov-run)
 target_link_libraries(cov-run PRIVATE cov::report cov::team Threads::Threads)
+
+# Logs and the live view (issue 5): the mission rebuilt from its messages (a log file or a
+# live bus), shared by cov-analyze and cov-view.
+add_library(cov_analysis STATIC analyze/TeamView.cpp analyze/MissionAnalysis.cpp
+                                analyze/LogReader.cpp)
+add_library(cov::analysis ALIAS cov_analysis)
+cov_target_settings(cov_analysis)
+target_include_directories(cov_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/analyze)
+target_link_libraries(cov_analysis PUBLIC cov::team)
+
+add_executable(cov-analyze analyze/main.cpp)
+cov_target_settings(cov-analyze)
+target_link_libraries(cov-analyze PRIVATE cov::analysis nlohmann_json::nlohmann_json)
+
+add_subdirectory(view)
+

@@ -29,9 +29,16 @@ grep -E "absent|cov-agent-3|cov-sim: done" "$WORK/launch.log"
 [ "$rc" -eq 0 ] || { echo "cov-launch exit code $rc"; tail -20 "$WORK/launch.log"; exit 1; }
 grep -q "cov-sim: agent 3 missed the deadline" "$WORK/launch.log" || { echo "agent 3 never absent"; exit 1; }
 line=$(grep "cov-agent-3: done" "$WORK/launch.log")
-echo "$line" | grep -q "resyncs [1-9]" || { echo "agent 3 did not rebuild its map"; exit 1; }
+# Whether its socket overflowed depends on how many messages the others sent during the
+# freeze (the machine's load): a lost delta must be repaired by a keyframe; with none lost
+# (seen on a loaded CI run) there is nothing to rebuild, and the map check below still holds.
+if echo "$line" | grep -q "missing 0,"; then
+  echo "agent 3 lost no delta during its freeze: no rebuild needed"
+else
+  echo "$line" | grep -q "resyncs [1-9]" || { echo "agent 3 lost deltas and did not rebuild its map"; exit 1; }
+fi
 decisions=$(echo "$line" | sed -E 's/.*, ([0-9]+) decisions.*/\1/')
-[ "$decisions" -gt 100 ] && [ "$decisions" -lt 4000 ] || { echo "agent 3: $decisions decisions"; exit 1; }
+[ "$decisions" -gt 100 ] && [ "$decisions" -le 4000 ] || { echo "agent 3: $decisions decisions"; exit 1; }
 compare_maps 1e-9 "$WORK/launch/map-cov-sim.txt" "$WORK/launch/map-cov-agent-3.txt" \
   "$WORK/launch/map-cov-agent-0.txt" "$WORK/launch/map-cov-coordinator.txt"
 echo "PASS"

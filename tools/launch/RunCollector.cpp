@@ -39,14 +39,17 @@ report::RunResult RunCollector::result(double wallSeconds) const {
   if (missing() != 0)
     throw std::runtime_error("RunCollector::result(): " + std::to_string(missing()) + " of " +
                              std::to_string(total_ + 1) + " metrics samples never arrived");
+  return prefix(wallSeconds);
+}
+
+report::RunResult RunCollector::prefix(double wallSeconds) const {
   report::RunResult r;
-  const metrics_t& last = byTick_.rbegin()->second;
-  r.seed = static_cast<std::uint64_t>(last.seed);
-  r.power = last.power;
-  r.pathLengths = last.path_length;
   r.wallSeconds = wallSeconds;
-  r.samples.reserve(byTick_.size());
+  const metrics_t* last = nullptr;
+  std::int64_t expected = 0;
   for (const auto& [tick, m] : byTick_) {
+    if (tick != expected++) break;
+    last = &m;
     MetricsSample s;
     s.time = m.t;
     s.error = m.error;
@@ -58,6 +61,11 @@ report::RunResult RunCollector::result(double wallSeconds) const {
     if (m.has_distribution)
       r.distribution.push_back({m.t, BoxStats{m.lambda_min, m.lambda_q1, m.lambda_median,
                                               m.lambda_q3, m.lambda_max, m.lambda_mean}});
+  }
+  if (last) {
+    r.seed = static_cast<std::uint64_t>(last->seed);
+    r.power = last->power;
+    r.pathLengths = last->path_length;
   }
   return r;
 }

@@ -30,6 +30,9 @@ class RunCollector {
   std::int64_t missing() const;
   /// Every sample from 0 to total, in tick order. @throw std::runtime_error when one is missing.
   report::RunResult result(double wallSeconds) const;
+  /// The samples from tick 0 up to the first one that never arrived (a log cut short, a
+  /// mission stopped early): what result() returns when nothing is missing.
+  report::RunResult prefix(double wallSeconds) const;
 
   const net::Endpoint& endpoint() const { return endpoint_; }
   /// The last heartbeat of each process by name (state, counters).

@@ -1,0 +1,88 @@
+// cov_log_edit: the damaged and filtered logs of the log tests, made with lcm::LogFile.
+//   cov_log_edit copy IN OUT [--only CH1,CH2] [--foreign-every N]
+//       the events of IN (only those channels), a foreign event (channel OTHER_ROBOT, 12
+//       bytes) after every N-th
+//   cov_log_edit corrupt FILE CHANNEL N
+//       in place: flips the first byte (the fingerprint) of the N-th event (1-based) of CHANNEL
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace {
+
+int copy(int argc, char** argv) {
+  std::set<std::string> only;
+  long foreignEvery = 0;
+  for (int i = 4; i + 1 < argc; i += 2) {
+    if (std::strcmp(argv[i], "--only") == 0) {
+      std::stringstream ss(argv[i + 1]);
+      std::string c;
+      while (std::getline(ss, c, ',')) only.insert(c);
+    } else if (std::strcmp(argv[i], "--foreign-every") == 0) {
+      foreignEvery = std::atol(argv[i + 1]);
+    }
+  }
+  lcm::LogFile in(argv[2], "r"), out(argv[3], "w");
+  if (!in.good() || !out.good()) return 1;
+  long n = 0;
+  char foreign[12] = "not-ours...";
+  while (const lcm::LogEvent* e = in.readNextEvent()) {
+    if (!only.empty() && only.count(e->channel) == 0) continue;
+    lcm::LogEvent copy = *e;
+    if (out.writeEvent(&copy) != 0) return 1;
+    if (foreignEvery > 0 && ++n % foreignEvery == 0) {
+      lcm::LogEvent f;
+      f.eventnum = 0;
+      f.timestamp = e->timestamp;
+      f.channel = "OTHER_ROBOT";
+      f.datalen = sizeof foreign;
+      f.data = foreign;
+      if (out.writeEvent(&f) != 0) return 1;
+    }
+  }
+  return 0;
+}
+
+int corrupt(char** argv) {
+  const std::string channel = argv[3];
+  const long nth = std::atol(argv[4]);
+  long offset = -1, seen = 0;
+  {
+    lcm::LogFile in(argv[2], "r");
+    if (!in.good()) return 1;
+    while (const lcm::LogEvent* e = in.readNextEvent()) {
+      if (e->channel == channel && ++seen == nth) {
+        offset = std::ftell(in.getFilePtr()) - e->datalen;
+        break;
+      }
+    }
+  }
+  if (offset < 0) {
+    std::cerr << "cov_log_edit: no event " << nth << " on " << channel << "\n";
+    return 1;
+  }
+  std::FILE* f = std::fopen(argv[2], "r+b");
+  if (!f || std::fseek(f, offset, SEEK_SET) != 0) return 1;
+  const int c = std::fgetc(f);
+  std::fseek(f, offset, SEEK_SET);
+  std::fputc(c ^ 0xff, f);
+  std::fclose(f);
+  std::cout << "corrupted byte " << offset << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc >= 4 && std::strcmp(argv[1], "copy") == 0) return copy(argc, argv);
+  if (argc == 5 && std::strcmp(argv[1], "corrupt") == 0) return corrupt(argv);
+  std::cerr << "usage: cov_log_edit copy IN OUT [--only CH,...] [--foreign-every N] | "
+               "corrupt FILE CHANNEL N\n";
+  return 2;
+}
