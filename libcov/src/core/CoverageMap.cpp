@@ -105,11 +105,6 @@ void CoverageMap::renormalise() {
   invScale_ = 1.0;
 }
 
-// Compiled for the baseline and for AVX2+FMA on x86-64; the loader picks what the processor
-// runs (GCC function multiversioning), as for the footprint loop.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("arch=haswell", "default")))
-#endif
 void CoverageMap::applyPatch(const CoveragePatch& patch) {
   if (patch.empty()) return;
   const Domain& d = *domain_;

@@ -6,14 +6,6 @@
 
 namespace cov {
 
-// The footprint and deposit loops are compiled twice on x86-64, for the baseline and for
-// AVX2+FMA, and the loader picks the one the processor runs (GCC function multiversioning).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define COV_HOT_LOOP_CLONES __attribute__((target_clones("arch=haswell", "default")))
-#else
-#define COV_HOT_LOOP_CLONES
-#endif
-
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
@@ -31,7 +23,7 @@ struct Sums {
 // The pass over the disk, templated on the shape so that a final shape class's σ and g
 // inline into the loop (one virtual call per cell cost more than the cell's arithmetic).
 template <class Shape>
-COV_HOT_LOOP_CLONES void accumulate(const CoverageMap& map, const Shape& shape, double radius, const Vec2& p,
+void accumulate(const CoverageMap& map, const Shape& shape, double radius, const Vec2& p,
                 int y0, int y1, CoveragePatch& sigma, Sums& acc) {
   const Domain& d = map.domain();
   const auto& g = d.geometry();
