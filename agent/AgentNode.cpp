@@ -10,8 +10,6 @@
 namespace cov {
 
 namespace {
-constexpr double kHeartbeatWaiting = 0.05;  // [s] until the first tick
-constexpr double kHeartbeatRunning = 0.5;   // [s]
 // A keyframe published less than this after we started listening may lack a delta sent just
 // before we listened (still on its way to the coordinator) [µs]: the bus latency, with margin.
 constexpr std::int64_t kKeyframeGuard = 20000;
@@ -46,8 +44,8 @@ AgentNode::AgentNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOpt
 }
 
 void AgentNode::onTick(const tick_t& m) {
-  if (!firstTickSeen_) {
-    firstTickSeen_ = true;
+  if (!life_.isStarted()) {
+    life_.started();
     firstTickTime_ = m.t;
     if (m.tick == 0) {
       replica_.startEmpty();
@@ -65,7 +63,7 @@ void AgentNode::onTick(const tick_t& m) {
 void AgentNode::onDelta(const coverage_delta_t& m) {
   if (m.agent == id_) return;  // our own deposit is added locally
   replica_.addDelta(m);
-  if (ended_) replica_.applyDue();
+  if (life_.ended()) replica_.applyDue();
   else process();
 }
 
@@ -90,11 +88,8 @@ void AgentNode::onTile(const map_tile_t& m) {
 }
 
 void AgentNode::onStatus(const status_t& m) {
-  if (m.process == "cov-sim" && (m.state == status_t::DONE || m.state == status_t::STOPPED) &&
-      !ended_) {
-    ended_ = true;
-    endedAt_ = net::nowSeconds();
-  }
+  if (m.process == "cov-sim" && (m.state == status_t::DONE || m.state == status_t::STOPPED))
+    life_.end(net::nowSeconds());
 }
 
 void AgentNode::process() {
@@ -106,7 +101,9 @@ void AgentNode::process() {
     }
     // Lockstep: wait for the previous step's deltas, at most the deadline (then the delta
     // was lost on the bus: go on without it, counted, and rebuild the map below).
-    if (!replica_.advanceTo(m, forceEnd_ || waitedTooLong(deltaWait_, m.tick))) return;
+    if (!replica_.advanceTo(m, life_.forcingEnd() ||
+                                   deltaWait_.expired(m.tick, net::nowSeconds(), options_.deadline)))
+      return;
     if (replica_.takeLoss()) {
       // A delta (or a tick) was lost: our copy is wrong; rebuild it from the next keyframe.
       std::fprintf(stderr, "cov-agent-%d: lost deltas before tick %lld: rebuilding the map from "
@@ -119,10 +116,7 @@ void AgentNode::process() {
     }
     if (m.tick >= m.total_ticks) {
       ticks_.clear();
-      if (!ended_) {
-        ended_ = true;
-        endedAt_ = net::nowSeconds();
-      }
+      life_.end(net::nowSeconds());
       return;
     }
     if (ticks_.size() > 1) {  // a newer tick is waiting: this one is past (we were absent)
@@ -133,13 +127,13 @@ void AgentNode::process() {
       ticks_.pop_front();
       continue;
     }
-    if (ended_) {  // catching up after the end: nobody waits for a decision
+    if (life_.ended()) {  // catching up after the end: nobody waits for a decision
       ticks_.pop_front();
       continue;
     }
     const bool objectiveTick = static_cast<std::size_t>(m.tick) % periodSteps_ == 0;
     if (options_.mode == net::Mode::kLockstep && objectiveTick && objectivesTick_ < m.tick &&
-        !waitedTooLong(objectivesWait_, m.tick))
+        !objectivesWait_.expired(m.tick, net::nowSeconds(), options_.deadline))
       return;
     decide(m);
     ticks_.pop_front();
@@ -177,41 +171,24 @@ void AgentNode::decide(const tick_t& m) {
   endpoint_.publish(net::kCommandChannel, c);
 }
 
-bool AgentNode::waitedTooLong(Wait& w, std::int64_t tick) {
-  // Lockstep waits (for the deltas of a step, for the objectives of a tick) end after the
-  // deadline: what has not come by then was lost on the bus; the loss is counted and the
-  // map rebuilt from a keyframe.
-  const double now = net::nowSeconds();
-  if (tick != w.tick) {
-    w.tick = tick;
-    w.since = now;
-    return false;
-  }
-  return now - w.since > options_.deadline;
-}
-
 void AgentNode::poll() {
   const double now = net::nowSeconds();
-  if (!ticks_.empty() && !ended_) process();  // a wait may have run out
-  const double beat = firstTickSeen_ ? kHeartbeatRunning : kHeartbeatWaiting;
-  if (now - lastHeartbeat_ >= beat)
-    publishStatus(firstTickSeen_ ? status_t::RUNNING : status_t::READY);
-  if (ended_) {
-    // Lockstep ends with the last tick applied (a process still catching up gets the deadline
-    // to do so, then goes on without what is missing); realtime waits a little for late deltas.
-    const bool lockstep = options_.mode == net::Mode::kLockstep;
-    const bool atEnd = replica_.tick() >= static_cast<std::int64_t>(scenario_.steps());
-    if (lockstep && atEnd) {
-      done_ = true;
-    } else if (now - endedAt_ >= (lockstep ? std::max(options_.drain, options_.deadline)
-                                           : options_.drain)) {
-      if (lockstep) {
-        forceEnd_ = true;
-        process();
-      }
+  if (!ticks_.empty() && !life_.ended()) process();  // a wait may have run out
+  if (life_.heartbeatDue(now))
+    publishStatus(life_.isStarted() ? status_t::RUNNING : status_t::READY);
+  // Lockstep waits (deltas of a step, objectives of a tick) end after the deadline: what has
+  // not come by then was lost on the bus, counted, and the map rebuilt from a keyframe.
+  switch (life_.endAction(now, replica_.tick() >= static_cast<std::int64_t>(scenario_.steps()))) {
+    case net::ReplicaLifecycle::EndAction::kNone:
+      break;
+    case net::ReplicaLifecycle::EndAction::kForceThenDone:
+      process();
+      [[fallthrough]];
+    case net::ReplicaLifecycle::EndAction::kDrainThenDone:
       replica_.applyDue();
+      [[fallthrough]];
+    case net::ReplicaLifecycle::EndAction::kDone:
       done_ = true;
-    }
   }
 }
 
@@ -226,7 +203,7 @@ void AgentNode::publishStatus(std::int8_t state) {
   s.dropped = c.dropped;
   s.rejected = c.rejected();
   endpoint_.publish(net::kStatusChannel, s);
-  lastHeartbeat_ = net::nowSeconds();
+  life_.heartbeatSent(net::nowSeconds());
 }
 
 void AgentNode::finish(bool interrupted) {

@@ -5,6 +5,7 @@
 #include <cov/net/MapReplica.h>
 #include <cov/net/Messages.h>
 #include <cov/net/NodeOptions.h>
+#include <cov/net/ReplicaLifecycle.h>
 #include <cov/scenario/Scenario.h>
 
 #include <cstdint>
@@ -45,11 +46,6 @@ class AgentNode {
   void process();
   void decide(const tick_t& m);
   void publishStatus(std::int8_t state);
-  struct Wait {
-    std::int64_t tick{-1};
-    double since{0.0};
-  };
-  bool waitedTooLong(Wait& w, std::int64_t tick);
 
   Scenario scenario_;
   net::NodeOptions options_;
@@ -66,18 +62,14 @@ class AgentNode {
   std::int64_t objectivesTick_{-1};
   std::optional<Vec2> objective_;
   int objectiveId_{-1};
-  bool firstTickSeen_{false};
+  net::ReplicaLifecycle life_{options_};  // heartbeat and end of the mission
   bool lateStart_{false};
   double firstTickTime_{0.0};
   std::int64_t keyframeNotBefore_;  // [µs] a keyframe older may miss deltas we never saw
   std::int64_t resyncs_{0};
   bool done_{false};
-  bool ended_{false};     // the sim's last tick (or DONE) seen
-  Wait deltaWait_;       // for the deltas of the step before a tick
-  Wait objectivesWait_;  // for the objectives of a tick
-  bool forceEnd_{false};  // the end has come: stop waiting for lost deltas
-  double endedAt_{0.0};
-  double lastHeartbeat_{-1e9};
+  net::DeadlineWatch deltaWait_;       // for the deltas of the step before a tick
+  net::DeadlineWatch objectivesWait_;  // for the objectives of a tick
   std::int64_t decisions_{0};
   double deposited_{0.0};
   coverage_delta_t deltaMsg_;

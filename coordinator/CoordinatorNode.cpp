@@ -10,8 +10,6 @@
 namespace cov {
 
 namespace {
-constexpr double kHeartbeatWaiting = 0.05;  // [s]
-constexpr double kHeartbeatRunning = 0.5;   // [s]
 }  // namespace
 
 CoordinatorNode::CoordinatorNode(lcm::LCM& lcm, const Scenario& scenario,
@@ -41,8 +39,8 @@ CoordinatorNode::CoordinatorNode(lcm::LCM& lcm, const Scenario& scenario,
 }
 
 void CoordinatorNode::onTick(const tick_t& m) {
-  if (!firstTickSeen_) {
-    firstTickSeen_ = true;
+  if (!life_.isStarted()) {
+    life_.started();
     if (m.tick != 0)
       std::fprintf(stderr, "cov-coordinator: warning: started at tick %lld, map from empty\n",
                    static_cast<long long>(m.tick));
@@ -54,16 +52,13 @@ void CoordinatorNode::onTick(const tick_t& m) {
 
 void CoordinatorNode::onDelta(const coverage_delta_t& m) {
   replica_.addDelta(m);
-  if (ended_) replica_.applyDue();
+  if (life_.ended()) replica_.applyDue();
   else process();
 }
 
 void CoordinatorNode::onStatus(const status_t& m) {
-  if (m.process == "cov-sim" && (m.state == status_t::DONE || m.state == status_t::STOPPED) &&
-      !ended_) {
-    ended_ = true;
-    endedAt_ = net::nowSeconds();
-  }
+  if (m.process == "cov-sim" && (m.state == status_t::DONE || m.state == status_t::STOPPED))
+    life_.end(net::nowSeconds());
 }
 
 void CoordinatorNode::process() {
@@ -75,15 +70,14 @@ void CoordinatorNode::process() {
     }
     // Lockstep: wait for the previous step's deltas, at most the deadline (then the delta
     // was lost on the bus: go on without it, counted).
-    if (!replica_.advanceTo(m, forceEnd_ || waitedTooLong(m.tick))) return;
+    if (!replica_.advanceTo(m, life_.forcingEnd() ||
+                                   deltaWait_.expired(m.tick, net::nowSeconds(), options_.deadline)))
+      return;
     const auto k = static_cast<std::size_t>(m.tick);
     if (m.tick >= m.total_ticks) {
       if (m.tick > lastKeyframeTick_) publishKeyframe();  // the final map, for logs and checks
       ticks_.clear();
-      if (!ended_) {
-        ended_ = true;
-        endedAt_ = net::nowSeconds();
-      }
+      life_.end(net::nowSeconds());
       return;
     }
     if (k % periodSteps_ == 0 && m.tick > objectivesTick_) publishObjectives(m);
@@ -139,39 +133,22 @@ void CoordinatorNode::publishKeyframe() {
   ++keyframes_;
 }
 
-bool CoordinatorNode::waitedTooLong(std::int64_t tick) {
-  // Lockstep: the deltas of a step that have not come after the deadline were lost.
-  const double now = net::nowSeconds();
-  if (tick != waitTick_) {
-    waitTick_ = tick;
-    waitSince_ = now;
-    return false;
-  }
-  return now - waitSince_ > options_.deadline;
-}
-
 void CoordinatorNode::poll() {
   const double now = net::nowSeconds();
-  if (!ticks_.empty() && !ended_) process();  // a wait may have run out
-  const double beat = firstTickSeen_ ? kHeartbeatRunning : kHeartbeatWaiting;
-  if (now - lastHeartbeat_ >= beat)
-    publishStatus(firstTickSeen_ ? status_t::RUNNING : status_t::READY);
-  if (ended_) {
-    // Lockstep ends with the last tick applied (a process still catching up gets the deadline
-    // to do so, then goes on without what is missing); realtime waits a little for late deltas.
-    const bool lockstep = options_.mode == net::Mode::kLockstep;
-    const bool atEnd = replica_.tick() >= static_cast<std::int64_t>(scenario_.steps());
-    if (lockstep && atEnd) {
-      done_ = true;
-    } else if (now - endedAt_ >= (lockstep ? std::max(options_.drain, options_.deadline)
-                                           : options_.drain)) {
-      if (lockstep) {
-        forceEnd_ = true;
-        process();
-      }
+  if (!ticks_.empty() && !life_.ended()) process();  // a wait may have run out
+  if (life_.heartbeatDue(now))
+    publishStatus(life_.isStarted() ? status_t::RUNNING : status_t::READY);
+  switch (life_.endAction(now, replica_.tick() >= static_cast<std::int64_t>(scenario_.steps()))) {
+    case net::ReplicaLifecycle::EndAction::kNone:
+      break;
+    case net::ReplicaLifecycle::EndAction::kForceThenDone:
+      process();
+      [[fallthrough]];
+    case net::ReplicaLifecycle::EndAction::kDrainThenDone:
       replica_.applyDue();
+      [[fallthrough]];
+    case net::ReplicaLifecycle::EndAction::kDone:
       done_ = true;
-    }
   }
 }
 
@@ -186,7 +163,7 @@ void CoordinatorNode::publishStatus(std::int8_t state) {
   s.dropped = c.dropped;
   s.rejected = c.rejected();
   endpoint_.publish(net::kStatusChannel, s);
-  lastHeartbeat_ = net::nowSeconds();
+  life_.heartbeatSent(net::nowSeconds());
 }
 
 void CoordinatorNode::finish(bool interrupted) {

@@ -4,6 +4,7 @@
 #include <cov/net/MapReplica.h>
 #include <cov/net/Messages.h>
 #include <cov/net/NodeOptions.h>
+#include <cov/net/ReplicaLifecycle.h>
 #include <cov/objectives/ObjectiveSelector.h>
 #include <cov/scenario/Scenario.h>
 
@@ -40,7 +41,6 @@ class CoordinatorNode {
   void publishObjectives(const tick_t& m);
   void publishKeyframe();
   void publishStatus(std::int8_t state);
-  bool waitedTooLong(std::int64_t tick);
 
   Scenario scenario_;
   net::NodeOptions options_;
@@ -57,14 +57,9 @@ class CoordinatorNode {
   std::int64_t objectivesTick_{-1};
   std::int64_t keyframes_{0};
   std::int64_t lastKeyframeTick_{-1};
-  bool firstTickSeen_{false};
+  net::ReplicaLifecycle life_{options_};  // heartbeat and end of the mission
   bool done_{false};
-  bool ended_{false};
-  std::int64_t waitTick_{-1};
-  double waitSince_{0.0};
-  bool forceEnd_{false};  // the end has come: stop waiting for lost deltas
-  double endedAt_{0.0};
-  double lastHeartbeat_{-1e9};
+  net::DeadlineWatch deltaWait_;  // for the deltas of the step before a tick
   objectives_t objectivesMsg_;
 };
 

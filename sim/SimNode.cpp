@@ -4,6 +4,7 @@
 #include <cov/net/Channels.h>
 #include <cov/net/Clock.h>
 #include <cov/net/MapReplica.h>
+#include <cov/net/ReplicaLifecycle.h>
 #include <cov/net/Team.h>
 
 #include <algorithm>
@@ -14,8 +15,6 @@
 namespace cov {
 
 namespace {
-constexpr double kHeartbeatWaiting = 0.05;  // [s] while waiting for the team
-constexpr double kHeartbeatRunning = 0.5;   // [s]
 
 // The power an agent commanded, as a power law: the true action is then computed by the
 // library's own AgentController::decide, so the true deposit of a commanded K is the one the
@@ -137,7 +136,7 @@ double SimNode::idleFor() const {
 void SimNode::poll() {
   const double now = net::nowSeconds();
   if (phase_ == Phase::kDone) return;
-  const double beat = phase_ == Phase::kWaiting ? kHeartbeatWaiting : kHeartbeatRunning;
+  const double beat = phase_ == Phase::kWaiting ? net::kHeartbeatWaiting : net::kHeartbeatRunning;
   if (now - lastHeartbeat_ >= beat)
     publishStatus(phase_ == Phase::kWaiting ? status_t::STARTING : status_t::RUNNING);
 

@@ -1,0 +1,90 @@
+#pragma once
+
+#include <cov/net/NodeOptions.h>
+
+#include <algorithm>
+#include <cstdint>
+
+namespace cov::net {
+
+/// How often a process says it is alive (status_t) [s]: often while it waits for the mission
+/// to start, so that cov-sim sees the team ready quickly, then at a relaxed pace.
+constexpr double kHeartbeatWaiting = 0.05;
+constexpr double kHeartbeatRunning = 0.5;
+
+/// The lockstep deadline of one wait (the deltas of a step, the objectives of a tick): the
+/// clock starts the first time a tick is waited for.
+class DeadlineWatch {
+ public:
+  /// Whether `tick` has been waited for longer than `deadline` seconds at `now`.
+  bool expired(std::int64_t tick, double now, double deadline) {
+    if (tick != tick_) {
+      tick_ = tick;
+      since_ = now;
+      return false;
+    }
+    return now - since_ > deadline;
+  }
+
+ private:
+  std::int64_t tick_{-1};
+  double since_{0.0};
+};
+
+/// What cov-agent and cov-coordinator, the processes that keep a map replica in step with
+/// the mission, share around their own work: the heartbeat and the end of the mission.
+class ReplicaLifecycle {
+ public:
+  /// What the end of the mission asks of the process at a given time.
+  enum class EndAction {
+    kNone,            //!< not ended, or still within the end's allowance
+    kDone,            //!< lockstep: the last tick is applied; nothing more to do
+    kDrainThenDone,   //!< realtime: apply the late deltas that are due, then done
+    kForceThenDone,   //!< lockstep gave up waiting: a last pass without what is missing,
+                      //!< apply what is due, then done
+  };
+
+  explicit ReplicaLifecycle(const NodeOptions& options) : options_(options) {}
+
+  void started() { started_ = true; }  //!< the first tick was seen
+  bool isStarted() const { return started_; }
+
+  /// The mission is over (cov-sim's last tick or its DONE/STOPPED status); idempotent.
+  void end(double now) {
+    if (ended_) return;
+    ended_ = true;
+    endedAt_ = now;
+  }
+  bool ended() const { return ended_; }
+  /// Lockstep, past the end's allowance: waits for lost deltas must give up.
+  bool forcingEnd() const { return forcing_; }
+
+  bool heartbeatDue(double now) const {
+    return now - lastHeartbeat_ >= (started_ ? kHeartbeatRunning : kHeartbeatWaiting);
+  }
+  void heartbeatSent(double now) { lastHeartbeat_ = now; }
+
+  /// Lockstep ends with the last tick applied; a process still catching up gets the deadline
+  /// to do so, then goes on without what is missing. Realtime waits `drain` for late deltas.
+  EndAction endAction(double now, bool lastTickApplied) {
+    if (!ended_) return EndAction::kNone;
+    const bool lockstep = options_.mode == Mode::kLockstep;
+    if (lockstep && lastTickApplied) return EndAction::kDone;
+    const double allowance =
+        lockstep ? std::max(options_.drain, options_.deadline) : options_.drain;
+    if (now - endedAt_ < allowance) return EndAction::kNone;
+    if (!lockstep) return EndAction::kDrainThenDone;
+    forcing_ = true;
+    return EndAction::kForceThenDone;
+  }
+
+ private:
+  const NodeOptions& options_;
+  bool started_{false};
+  bool ended_{false};
+  bool forcing_{false};
+  double endedAt_{0.0};
+  double lastHeartbeat_{-1e9};
+};
+
+}  // namespace cov::net
