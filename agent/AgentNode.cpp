@@ -178,18 +178,9 @@ void AgentNode::poll() {
     publishStatus(life_.isStarted() ? status_t::RUNNING : status_t::READY);
   // Lockstep waits (deltas of a step, objectives of a tick) end after the deadline: what has
   // not come by then was lost on the bus, counted, and the map rebuilt from a keyframe.
-  switch (life_.endAction(now, replica_.tick() >= static_cast<std::int64_t>(scenario_.steps()))) {
-    case net::ReplicaLifecycle::EndAction::kNone:
-      break;
-    case net::ReplicaLifecycle::EndAction::kForceThenDone:
-      process();
-      [[fallthrough]];
-    case net::ReplicaLifecycle::EndAction::kDrainThenDone:
-      replica_.applyDue();
-      [[fallthrough]];
-    case net::ReplicaLifecycle::EndAction::kDone:
-      done_ = true;
-  }
+  const bool atEnd = replica_.tick() >= static_cast<std::int64_t>(scenario_.steps());
+  if (life_.finish(now, atEnd, [this] { process(); }, [this] { replica_.applyDue(); }))
+    done_ = true;
 }
 
 void AgentNode::publishStatus(std::int8_t state) {

@@ -138,18 +138,9 @@ void CoordinatorNode::poll() {
   if (!ticks_.empty() && !life_.ended()) process();  // a wait may have run out
   if (life_.heartbeatDue(now))
     publishStatus(life_.isStarted() ? status_t::RUNNING : status_t::READY);
-  switch (life_.endAction(now, replica_.tick() >= static_cast<std::int64_t>(scenario_.steps()))) {
-    case net::ReplicaLifecycle::EndAction::kNone:
-      break;
-    case net::ReplicaLifecycle::EndAction::kForceThenDone:
-      process();
-      [[fallthrough]];
-    case net::ReplicaLifecycle::EndAction::kDrainThenDone:
-      replica_.applyDue();
-      [[fallthrough]];
-    case net::ReplicaLifecycle::EndAction::kDone:
-      done_ = true;
-  }
+  const bool atEnd = replica_.tick() >= static_cast<std::int64_t>(scenario_.steps());
+  if (life_.finish(now, atEnd, [this] { process(); }, [this] { replica_.applyDue(); }))
+    done_ = true;
 }
 
 void CoordinatorNode::publishStatus(std::int8_t state) {

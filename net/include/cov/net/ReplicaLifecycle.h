@@ -33,17 +33,9 @@ class DeadlineWatch {
 
 /// What cov-agent and cov-coordinator, the processes that keep a map replica in step with
 /// the mission, share around their own work: the heartbeat and the end of the mission.
+/// Holds a reference to the owner's options, so it lives inside its owner.
 class ReplicaLifecycle {
  public:
-  /// What the end of the mission asks of the process at a given time.
-  enum class EndAction {
-    kNone,            //!< not ended, or still within the end's allowance
-    kDone,            //!< lockstep: the last tick is applied; nothing more to do
-    kDrainThenDone,   //!< realtime: apply the late deltas that are due, then done
-    kForceThenDone,   //!< lockstep gave up waiting: a last pass without what is missing,
-                      //!< apply what is due, then done
-  };
-
   explicit ReplicaLifecycle(const NodeOptions& options) : options_(options) {}
 
   void started() { started_ = true; }  //!< the first tick was seen
@@ -65,17 +57,23 @@ class ReplicaLifecycle {
   void heartbeatSent(double now) { lastHeartbeat_ = now; }
 
   /// Lockstep ends with the last tick applied; a process still catching up gets the deadline
-  /// to do so, then goes on without what is missing. Realtime waits `drain` for late deltas.
-  EndAction endAction(double now, bool lastTickApplied) {
-    if (!ended_) return EndAction::kNone;
+  /// to do so, then makes a last pass (`forcedPass`, with forcingEnd() true) without what is
+  /// missing. Realtime waits `drain` for late deltas. Both then apply what is due (`applyDue`).
+  /// @return whether the process is done
+  template <class ForcedPass, class ApplyDue>
+  bool finish(double now, bool lastTickApplied, ForcedPass forcedPass, ApplyDue applyDue) {
+    if (!ended_) return false;
     const bool lockstep = options_.mode == Mode::kLockstep;
-    if (lockstep && lastTickApplied) return EndAction::kDone;
+    if (lockstep && lastTickApplied) return true;
     const double allowance =
         lockstep ? std::max(options_.drain, options_.deadline) : options_.drain;
-    if (now - endedAt_ < allowance) return EndAction::kNone;
-    if (!lockstep) return EndAction::kDrainThenDone;
-    forcing_ = true;
-    return EndAction::kForceThenDone;
+    if (now - endedAt_ < allowance) return false;
+    if (lockstep) {
+      forcing_ = true;
+      forcedPass();
+    }
+    applyDue();
+    return true;
   }
 
  private:
