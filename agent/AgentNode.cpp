@@ -184,16 +184,7 @@ void AgentNode::poll() {
 }
 
 void AgentNode::publishStatus(std::int8_t state) {
-  status_t s;
-  s.process = "cov-agent";
-  s.agent = id_;
-  s.state = state;
-  s.tick = replica_.tick();
-  const net::Counters& c = endpoint_.counters();
-  s.received = c.received;
-  s.dropped = c.dropped;
-  s.rejected = c.rejected();
-  endpoint_.publish(net::kStatusChannel, s);
+  endpoint_.publishStatus("cov-agent", id_, state, replica_.tick());
   life_.heartbeatSent(net::nowSeconds());
 }
 

@@ -144,16 +144,7 @@ void CoordinatorNode::poll() {
 }
 
 void CoordinatorNode::publishStatus(std::int8_t state) {
-  status_t s;
-  s.process = "cov-coordinator";
-  s.agent = -1;
-  s.state = state;
-  s.tick = replica_.tick();
-  const net::Counters& c = endpoint_.counters();
-  s.received = c.received;
-  s.dropped = c.dropped;
-  s.rejected = c.rejected();
-  endpoint_.publish(net::kStatusChannel, s);
+  endpoint_.publishStatus("cov-coordinator", -1, state, replica_.tick());
   life_.heartbeatSent(net::nowSeconds());
 }
 

@@ -288,16 +288,7 @@ void SimNode::publishMetrics() {
 }
 
 void SimNode::publishStatus(std::int8_t state) {
-  status_t s;
-  s.process = "cov-sim";
-  s.agent = -1;
-  s.state = state;
-  s.tick = tick_;
-  const net::Counters& c = endpoint_.counters();
-  s.received = c.received;
-  s.dropped = c.dropped;
-  s.rejected = c.rejected();
-  endpoint_.publish(net::kStatusChannel, s);
+  endpoint_.publishStatus("cov-sim", -1, state, tick_);
   lastHeartbeat_ = net::nowSeconds();
 }
 

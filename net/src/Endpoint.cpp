@@ -1,5 +1,7 @@
 #include <cov/net/Endpoint.h>
 
+#include <cov/net/Channels.h>
+
 namespace cov::net {
 
 Endpoint::Endpoint(lcm::LCM& lcm, std::string mission, std::string sender, int queueCapacity)
@@ -11,6 +13,19 @@ Endpoint::Endpoint(lcm::LCM& lcm, std::string mission, std::string sender, int q
 Endpoint::~Endpoint() {
   for (auto& s : subs_)
     if (s->subscription) lcm_.unsubscribe(s->subscription);
+}
+
+void Endpoint::publishStatus(const std::string& process, int agent, std::int8_t state,
+                             std::int64_t tick) {
+  status_t s;
+  s.process = process;
+  s.agent = agent;
+  s.state = state;
+  s.tick = tick;
+  s.received = counters_.received;
+  s.dropped = counters_.dropped;
+  s.rejected = counters_.rejected();
+  publish(kStatusChannel, s);
 }
 
 }  // namespace cov::net

@@ -32,6 +32,10 @@ class Endpoint {
   lcm::LCM& lcm() { return lcm_; }
   const Counters& counters() const { return counters_; }
 
+  /// The heartbeat every process sends: who it is, its state and tick, and its counters.
+  void publishStatus(const std::string& process, int agent, std::int8_t state,
+                     std::int64_t tick);
+
   /// Fills the header fields of `msg` and publishes it.
   template <class Msg>
   void publish(const char* channel, Msg& msg) {
