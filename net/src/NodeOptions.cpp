@@ -1,7 +1,6 @@
 #include <cov/net/LcmUrl.h>
 #include <cov/net/NodeOptions.h>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -40,23 +39,6 @@ const char* nodeOptionsHelp() {
 
 namespace {
 
-double number(const std::string& opt, const std::string& v, double lo) {
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !std::isfinite(x) || x < lo)
-    throw UsageError(opt + " \"" + v + "\": expected a number >= " + std::to_string(lo));
-  return x;
-}
-
-long integer(const std::string& opt, const std::string& v, long lo) {
-  char* end = nullptr;
-  errno = 0;
-  const long x = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0' || errno != 0 || x < lo)
-    throw UsageError(opt + " \"" + v + "\": expected an integer >= " + std::to_string(lo));
-  return x;
-}
-
 std::string fmt(double x) {
   std::ostringstream os;
   os.precision(17);
@@ -70,7 +52,7 @@ PowerParams powerFromName(const std::string& value) {
   PowerParams p;
   if (value == "variable") return p;
   p.law = "constant";
-  p.k = number("--power", value, 0.0);
+  p.k = parseNumber("--power", value, 0.0);
   return p;
 }
 
@@ -86,19 +68,19 @@ NodeOptions parseNodeOptions(int argc, char** argv, bool needsId) {
     if (a == "--lcm-url") url = value();
     else if (a == "--mission") o.mission = value();
     else if (a == "--mode") o.mode = modeFromName(value());
-    else if (a == "--seed") o.seed = static_cast<std::uint64_t>(integer(a, value(), 0));
+    else if (a == "--seed") o.seed = static_cast<std::uint64_t>(parseInteger(a, value(), 0));
     else if (a == "--set") o.overrides.push_back(value());
     else if (a == "--power") o.power = powerFromName(value());
-    else if (a == "--rtf") o.rtf = number(a, value(), 1e-6);
-    else if (a == "--deadline") o.deadline = number(a, value(), 1e-3);
-    else if (a == "--start-timeout") o.startTimeout = number(a, value(), 0.0);
-    else if (a == "--keyframe-every") o.keyframeEvery = number(a, value(), 1e-9);
-    else if (a == "--tile") o.tileSize = static_cast<int>(integer(a, value(), 1));
-    else if (a == "--sample-every") o.sampleEvery = number(a, value(), 1e-9);
-    else if (a == "--drain") o.drain = number(a, value(), 0.0);
-    else if (a == "--queue") o.queueCapacity = static_cast<int>(integer(a, value(), 1));
-    else if (a == "--id") o.agentId = static_cast<int>(integer(a, value(), 0));
-    else if (a == "--late-agent") o.lateAgents.push_back(static_cast<int>(integer(a, value(), 0)));
+    else if (a == "--rtf") o.rtf = parseNumber(a, value(), 1e-6);
+    else if (a == "--deadline") o.deadline = parseNumber(a, value(), 1e-3);
+    else if (a == "--start-timeout") o.startTimeout = parseNumber(a, value(), 0.0);
+    else if (a == "--keyframe-every") o.keyframeEvery = parseNumber(a, value(), 1e-9);
+    else if (a == "--tile") o.tileSize = static_cast<int>(parseInteger(a, value(), 1));
+    else if (a == "--sample-every") o.sampleEvery = parseNumber(a, value(), 1e-9);
+    else if (a == "--drain") o.drain = parseNumber(a, value(), 0.0);
+    else if (a == "--queue") o.queueCapacity = static_cast<int>(parseInteger(a, value(), 1));
+    else if (a == "--id") o.agentId = static_cast<int>(parseInteger(a, value(), 0));
+    else if (a == "--late-agent") o.lateAgents.push_back(static_cast<int>(parseInteger(a, value(), 0)));
     else if (a == "--dump-map") o.dumpMap = value();
     else if (a == "--quiet") o.quiet = true;
     else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);

@@ -10,7 +10,10 @@ rm -rf "$OUT" && mkdir -p "$OUT"
 "$BIN/cov-analyze" "$OUT/bad.lcm" --scenario "$MISSION/scenario.ini" --out "$OUT/a" --no-plots \
   --no-frames > "$OUT/out" 2> "$OUT/err" || { cat "$OUT/err"; exit 1; }
 cat "$OUT/out"
-grep -q '^COV_STATUS,status_t,[0-9]*,[^,]*,[0-9]*,[0-9]*,0,0,1,0,0$' "$OUT/a/channels.csv"
+# One decode failure on COV_STATUS. The corrupted message's sequence number cannot be read,
+# so its sender's stream shows a gap of 1 as well, unless it was that sender's first message
+# (which of the recorded status messages is the 5th varies between recordings).
+grep -qE '^COV_STATUS,status_t,[0-9]*,[^,]*,[0-9]*,[0-9]*,[01],0,1,0,0$' "$OUT/a/channels.csv"
 awk -F, 'NR > 1 && $1 != "COV_STATUS" && $2 != "foreign" && $9 != 0 { exit 1 }' "$OUT/a/channels.csv"
 foreign=$(awk -F, '$1 == "OTHER_ROBOT" { print $3 }' "$OUT/a/channels.csv")
 [ "$foreign" -ge 10 ] && grep -q "^OTHER_ROBOT,foreign," "$OUT/a/channels.csv"

@@ -3,11 +3,12 @@
 # seed 3) recorded by a real lcm-logger (cov-launch --log) inside a private network namespace.
 # lcm-logger 1.3.1 can lose messages when the CPU is busy (its subscription queue is LCM's
 # default, 30 messages, and lockstep sends bursts): the recording is checked with
-# cov-analyze's channel table and made again (up to 3 times) until nothing was lost, since
+# cov-analyze's channel table and made again (up to 6 times: about a third of the recordings
+# lose a message, so three attempts still failed now and then) until nothing was lost, since
 # the tests that use it compare the log with the mission's own outputs.
 source "$(dirname "$0")/common.sh" "$@"
 source "$(dirname "$0")/../lcm/netns.sh" "covlog-$$"
-for attempt in 1 2 3; do
+for attempt in 1 2 3 4 5 6; do
   rm -rf "$MISSION" && mkdir -p "$MISSION"
   timeout 60 ip netns exec "$COV_NS" "$BIN/cov-launch" "$SCEN" --seed 3 --set mission.duration=100 \
     --mode lockstep --lcm-url "$COV_URL" --mission logs --out "$MISSION" --log "$LOG" --no-plots \

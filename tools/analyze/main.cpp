@@ -9,6 +9,7 @@
 #include "MissionAnalysis.h"
 #include "RunOutputs.h"
 
+#include <cov/util/CommandLine.h>
 #include <cov/net/Clock.h>
 #include <cov/net/EventLoop.h>
 #include <cov/net/LcmUrl.h>
@@ -75,14 +76,6 @@ struct Options {
   bool quiet{false};
 };
 
-double number(const std::string& flag, const std::string& v) {
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !std::isfinite(x))
-    throw UsageError(flag + " \"" + v + "\": expected a number");
-  return x;
-}
-
 Options parse(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
@@ -91,26 +84,26 @@ Options parse(int argc, char** argv) {
       if (i + 1 >= argc) throw UsageError(a + " needs a value");
       return argv[++i];
     };
-    if (a == "-h" || a == "--help") throw UsageError("");
+    if (a == "-h" || a == "--help") throw cov::HelpRequested{};
     if (a == "--live") o.live = true;
     else if (a == "--lcm-url") o.url = value();
     else if (a == "--scenario") o.scenario = value();
     else if (a == "--mission") o.mission = value();
     else if (a == "--out") o.out = value();
-    else if (a == "--from") o.from = number(a, value());
-    else if (a == "--to") o.to = number(a, value());
+    else if (a == "--from") o.from = cov::parseNumber(a, value());
+    else if (a == "--to") o.to = cov::parseNumber(a, value());
     else if (a == "--sample-every") {
-      o.sampleEvery = number(a, value());
+      o.sampleEvery = cov::parseNumber(a, value());
       if (!(o.sampleEvery > 0.0)) throw UsageError("--sample-every: must be > 0");
     } else if (a == "--every") {
-      const double n = number(a, value());
+      const double n = cov::parseNumber(a, value());
       if (n < 1 || n != std::floor(n)) throw UsageError("--every: expected a whole number >= 1");
       o.every = static_cast<long>(n);
     } else if (a == "--agents") {
       std::stringstream ss(value());
       std::string item;
       while (std::getline(ss, item, ',')) {
-        const double id = number("--agents", item);
+        const double id = cov::parseNumber("--agents", item);
         if (id < 0 || id != std::floor(id)) throw UsageError("--agents \"" + item + "\": not an agent id");
         o.agents.push_back(static_cast<int>(id));
       }
@@ -379,17 +372,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const UsageError& e) {
-    if (std::string(e.what()).empty()) {
-      std::cout << kUsage;
-      return 0;
-    }
-    std::cerr << "cov-analyze: error: " << e.what() << "\n(cov-analyze --help for usage)\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "cov-analyze: error: " << e.what() << "\n";
-    return 1;
-  }
+  return cov::runMain("cov-analyze", kUsage, [&] { return run(argc, argv); });
 }

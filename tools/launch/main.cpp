@@ -7,13 +7,13 @@
 #include "RunCollector.h"
 #include "RunOutputs.h"
 
+#include <cov/util/CommandLine.h>
 #include <cov/net/Clock.h>
 #include <cov/net/EventLoop.h>
 #include <cov/net/NodeOptions.h>
 #include <cov/net/Team.h>
 #include <cov/scenario/Scenario.h>
 
-#include <cerrno>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
@@ -65,12 +65,7 @@ int run(int argc, char** argv) {
       if (i + 1 >= argc) throw UsageError(a + " needs a value");
       return argv[++i];
     };
-    auto seconds = [&](const std::string& v) {
-      char* end = nullptr;
-      const double x = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end != '\0' || !(x >= 0.0)) throw UsageError(a + " \"" + v + "\": expected seconds >= 0");
-      return x;
-    };
+    auto seconds = [&](const std::string& v) { return cov::parseNumber(a, v, 0.0); };
     if (a == "-h" || a == "--help") {
       std::cout << kUsage;
       return 0;
@@ -239,13 +234,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const UsageError& e) {
-    std::cerr << "cov-launch: error: " << e.what() << "\n(cov-launch --help for usage)\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "cov-launch: error: " << e.what() << "\n";
-    return 1;
-  }
+  return cov::runMain("cov-launch", kUsage, [&] { return run(argc, argv); });
 }

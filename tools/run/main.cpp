@@ -5,9 +5,9 @@
 
 #include <cov/objectives/ObjectiveSelector.h>
 #include <cov/scenario/Scenario.h>
+#include <cov/util/CommandLine.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
@@ -40,26 +40,10 @@ constexpr const char* kUsage =
     "  --no-plots        CSV and JSON only\n"
     "  --quiet           no progress on stderr\n";
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-long parseInteger(const std::string& opt, const std::string& v, long lo) {
-  char* end = nullptr;
-  errno = 0;
-  const long x = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0' || errno != 0 || x < lo)
-    throw UsageError(opt + " \"" + v + "\": expected an integer >= " + std::to_string(lo));
-  return x;
-}
-
-double parseNumber(const std::string& opt, const std::string& v) {
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !(x >= 0.0))
-    throw UsageError(opt + " \"" + v + "\": expected a number >= 0");
-  return x;
-}
+using cov::HelpRequested;
+using cov::parseInteger;
+using cov::parseNumber;
+using cov::UsageError;
 
 std::string defaultOutDir(const std::string& scenarioName) {
   const std::time_t now = std::time(nullptr);
@@ -81,8 +65,7 @@ int run(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "-h" || a == "--help") {
-      std::cout << kUsage;
-      return 0;
+      throw HelpRequested{};
     } else if (a == "--seed") {
       seed = parseInteger(a, value(), 0);
     } else if (a == "--seeds") {
@@ -94,11 +77,11 @@ int run(int argc, char** argv) {
     } else if (a == "--out") {
       outDir = value();
     } else if (a == "--sample-every") {
-      opt.sampleEvery = parseNumber(a, value());
+      opt.sampleEvery = parseNumber(a, value(), 0.0);
       if (!(opt.sampleEvery > 0.0)) throw UsageError("--sample-every must be > 0");
     } else if (a == "--snapshots") {
       std::stringstream ss(value());
-      for (std::string t; std::getline(ss, t, ',');) opt.snapshotTimes.push_back(parseNumber(a, t));
+      for (std::string t; std::getline(ss, t, ',');) opt.snapshotTimes.push_back(parseNumber(a, t, 0.0));
     } else if (a == "--transport") {
       opt.transport = value();
       if (opt.transport != "library" && opt.transport != "memq")
@@ -157,13 +140,5 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   cov::useSerialImageProcessing();
-  try {
-    return run(argc, argv);
-  } catch (const UsageError& e) {
-    std::cerr << "cov-run: error: " << e.what() << "\n(cov-run --help for usage)\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "cov-run: error: " << e.what() << "\n";
-    return 1;
-  }
+  return cov::runMain("cov-run", kUsage, [&] { return run(argc, argv); });
 }

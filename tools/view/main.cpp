@@ -4,6 +4,7 @@
 #include "MapRenderer.h"
 #include "MissionAnalysis.h"
 
+#include <cov/util/CommandLine.h>
 #include <cov/net/Clock.h>
 #include <cov/net/EventLoop.h>
 #include <cov/net/LcmUrl.h>
@@ -49,13 +50,6 @@ struct Options {
   int width{640};
 };
 
-double number(const std::string& flag, const std::string& v) {
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !std::isfinite(x)) throw UsageError(flag + " \"" + v + "\": expected a number");
-  return x;
-}
-
 Options parse(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
@@ -64,21 +58,21 @@ Options parse(int argc, char** argv) {
       if (i + 1 >= argc) throw UsageError(a + " needs a value");
       return argv[++i];
     };
-    if (a == "-h" || a == "--help") throw UsageError("");
+    if (a == "-h" || a == "--help") throw cov::HelpRequested{};
     if (a == "--scenario") o.scenario = value();
     else if (a == "--lcm-url") o.url = value();
     else if (a == "--mission") o.mission = value();
     else if (a == "--out") o.out = value();
     else if (a == "--headless") o.headless = true;
     else if (a == "--rate") {
-      o.rate = number(a, value());
+      o.rate = cov::parseNumber(a, value());
       if (!(o.rate > 0.0)) throw UsageError("--rate: must be > 0");
-    } else if (a == "--max-frames") o.maxFrames = static_cast<long>(number(a, value()));
-    else if (a == "--width") o.width = static_cast<int>(number(a, value()));
+    } else if (a == "--max-frames") o.maxFrames = static_cast<long>(cov::parseNumber(a, value()));
+    else if (a == "--width") o.width = static_cast<int>(cov::parseNumber(a, value()));
     else if (a == "--agents") {
       std::stringstream ss(value());
       std::string item;
-      while (std::getline(ss, item, ',')) o.agents.push_back(static_cast<int>(number(a, item)));
+      while (std::getline(ss, item, ',')) o.agents.push_back(static_cast<int>(cov::parseNumber(a, item)));
     } else throw UsageError("unknown argument " + a);
   }
   if (o.scenario.empty()) throw UsageError("--scenario is needed (the domain is in no message)");
@@ -153,17 +147,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const UsageError& e) {
-    if (std::string(e.what()).empty()) {
-      std::cout << kUsage;
-      return 0;
-    }
-    std::cerr << "cov-view: error: " << e.what() << "\n(cov-view --help for usage)\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "cov-view: error: " << e.what() << "\n";
-    return 1;
-  }
+  return cov::runMain("cov-view", kUsage, [&] { return run(argc, argv); });
 }

@@ -23,7 +23,7 @@ int runNodeMain(int argc, char** argv, const char* program, bool needsId) {
                 << " [options]\n\n" << nodeOptionsHelp();
       return 0;
     }
-  try {
+  return runMain(program, "", [&] {
     const NodeOptions o = parseNodeOptions(argc, argv, needsId);
     const Scenario scenario = Scenario::load(o.scenarioPath, o.overrides);
     lcm::LCM lcm(o.url);
@@ -36,13 +36,7 @@ int runNodeMain(int argc, char** argv, const char* program, bool needsId) {
     }
     node.finish(!node.done());
     return 0;
-  } catch (const UsageError& e) {
-    std::cerr << program << ": error: " << e.what() << "\n(" << program << " --help for usage)\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << program << ": error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace cov::net

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cov/util/CommandLine.h>
 #include <cov/action/PowerLaw.h>
 
 #include <cstdint>
@@ -18,10 +19,7 @@ enum class Mode {
 Mode modeFromName(const std::string& name);  //!< "lockstep" or "realtime"; @throw UsageError
 std::string modeName(Mode mode);
 
-/// A command line that cannot be used.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using cov::UsageError;  // the project's one command-line error (cov/util/CommandLine.h)
 
 /// What cov-sim, cov-agent and cov-coordinator are told (the same flags for all three).
 struct NodeOptions {
