@@ -5,6 +5,7 @@
 
 #include <cov/net/Counters.h>
 #include <cov/net/Endpoint.h>
+#include <cov/net/LcmUrl.h>
 #include <cov/scenario/Scenario.h>
 
 #include <lcm/lcm-cpp.hpp>
@@ -42,8 +43,23 @@ class MissionAnalysis {
   MissionAnalysis(const MissionAnalysis&) = delete;
   MissionAnalysis& operator=(const MissionAnalysis&) = delete;
 
+ private:
+  void onRaw(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    onEvent(channel, rbuf->data, static_cast<int>(rbuf->data_size), rbuf->recv_utime);
+  }
+
+ public:
+
   /// One event: channel, the encoded message, its timestamp [µs].
   void onEvent(const std::string& channel, const void* data, int size, std::int64_t utime);
+  /// Feeds every message of a live bus into the analysis (a running mission, or an
+  /// lcm-logplayer replay), with the project's queue capacity (LCM's 30 drops bursts).
+  /// @return the subscription, for unsubscribing
+  lcm::Subscription* subscribeAll(lcm::LCM& bus) {
+    lcm::Subscription* sub = bus.subscribe(".*", &MissionAnalysis::onRaw, this);
+    sub->setQueueCapacity(net::kDefaultQueueCapacity);
+    return sub;
+  }
   /// No more events: the team view applies the steps that are known to be over.
   void finish() { team_.finish(); }
 

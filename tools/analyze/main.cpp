@@ -164,14 +164,6 @@ struct Frame {
   double time;
 };
 
-// Raw events from a live bus into the analysis.
-struct LiveTap {
-  cov::analyze::MissionAnalysis* analysis;
-  void onRaw(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-    analysis->onEvent(channel, rbuf->data, static_cast<int>(rbuf->data_size), rbuf->recv_utime);
-  }
-};
-
 int run(int argc, char** argv) {
   const Options o = parse(argc, argv);
   const cov::Scenario scenario = cov::Scenario::load(o.scenario);
@@ -223,9 +215,7 @@ int run(int argc, char** argv) {
     const std::string url = cov::net::resolveLcmUrl(o.url);
     lcm::LCM bus(url);
     if (!bus.good()) throw std::runtime_error("cannot open LCM at \"" + url + "\"");
-    LiveTap tap{&analysis};
-    lcm::Subscription* sub = bus.subscribe(".*", &LiveTap::onRaw, &tap);
-    sub->setQueueCapacity(cov::net::kDefaultQueueCapacity);
+    lcm::Subscription* sub = analysis.subscribeAll(bus);
     cov::net::installStopHandlers();
     std::cerr << "cov-analyze: listening on " << url << " (Ctrl-C to stop)\n";
     double endSeen = 0.0;

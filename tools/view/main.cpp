@@ -80,13 +80,6 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-struct LiveTap {
-  cov::analyze::MissionAnalysis* analysis;
-  void onRaw(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-    analysis->onEvent(channel, rbuf->data, static_cast<int>(rbuf->data_size), rbuf->recv_utime);
-  }
-};
-
 int run(int argc, char** argv) {
   const Options o = parse(argc, argv);
   bool window = !o.headless;
@@ -104,9 +97,7 @@ int run(int argc, char** argv) {
   const std::string url = cov::net::resolveLcmUrl(o.url);
   lcm::LCM bus(url);
   if (!bus.good()) throw std::runtime_error("cannot open LCM at \"" + url + "\"");
-  LiveTap tap{&analysis};
-  lcm::Subscription* sub = bus.subscribe(".*", &LiveTap::onRaw, &tap);
-  sub->setQueueCapacity(cov::net::kDefaultQueueCapacity);
+  lcm::Subscription* sub = analysis.subscribeAll(bus);
   cov::net::installStopHandlers();
   std::cerr << "cov-view: listening on " << url << (window ? "" : " (headless)")
             << "; Ctrl-C to stop\n";
