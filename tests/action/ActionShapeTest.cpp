@@ -42,6 +42,17 @@ TEST(ActionShape, GradientFactorIsMinusTwiceTheSlopeInRhoSquared) {
   EXPECT_DOUBLE_EQ(DiskShape{}.rimValue(), 1.0);
 }
 
+TEST(ActionShape, BothShapesVanishBeyondTheRim) {
+  // The footprint loop visits the disk's bounding box and relies on σ = g = 0 for ρ² > 1:
+  // without the cut, 3(1 − ρ²)² at ρ² = 2 would be 3, and 12(1 − ρ²) would be −12.
+  for (double r2 : {1.0 + 1e-12, 1.5, 2.0}) {
+    EXPECT_EQ(QuadraticShape{}.value(r2), 0.0) << r2;
+    EXPECT_EQ(QuadraticShape{}.gradientFactor(r2), 0.0) << r2;
+    EXPECT_EQ(DiskShape{}.value(r2), 0.0) << r2;
+  }
+  EXPECT_EQ(DiskShape{}.value(1.0), 1.0);  // the rim itself belongs to the disk
+}
+
 TEST(ActionShape, FactoryChoosesByName) {
   EXPECT_EQ(makeActionShape("quadratic")->name(), "quadratic");
   EXPECT_EQ(makeActionShape("disk")->name(), "disk");

@@ -2,9 +2,10 @@
 # The fixture of the log tests: a headless lockstep mission (Sim 1 team, 100 time units,
 # seed 3) recorded by a real lcm-logger (cov-launch --log) inside a private network namespace.
 # lcm-logger 1.3.1 can lose messages when the CPU is busy (its subscription queue is LCM's
-# default, 30 messages, and lockstep sends bursts): the recording is checked with
-# cov-analyze's channel table and made again (up to 6 times: about a third of the recordings
-# lose a message, so three attempts still failed now and then) until nothing was lost, since
+# default, 30 messages, and lockstep sends bursts). cov-launch gives it the nodes' receive
+# buffer and runs it at nice −10 (root here), which took the loss from every one of 6
+# attempts to about 1 attempt in 7 on a loaded machine; the recording is still checked with
+# cov-analyze's channel table and made again (up to 6 times) until nothing was lost, since
 # the tests that use it compare the log with the mission's own outputs.
 source "$(dirname "$0")/common.sh" "$@"
 source "$(dirname "$0")/../lcm/netns.sh" "covlog-$$"

@@ -2,9 +2,11 @@
 #include <cov/motion/Footprint.h>
 #include <gtest/gtest.h>
 #include <helpers/Domains.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
 #include <numeric>
+#include <string>
 
 namespace cov {
 namespace {
@@ -98,6 +100,54 @@ TEST(Footprint, CellsOutsideTheMaskTakeNoAction) {
   EXPECT_NEAR(patchIntegral(sigma), f.normaliser, 1e-12);
   // 317 lattice points within R of a cell centre; the masked column held 21 of them.
   EXPECT_EQ(f.cells, 317 - 21);
+}
+
+TEST(Footprint, UniformFieldsGiveTheSameIntegralsAsTheCellByCellSums) {
+  // Φ = 0.5, Λ* = 50 on both domains; on the second, Λ* = 20 at one corner cell far from
+  // every footprint below, so that it takes the cell-by-cell path (Φ and Λ* read per cell)
+  // while the first factors them out of its sums. Same map, same integrals.
+  auto uniform = test::squareDomain(60, 60, 50.0);
+  uniform->setPhi(0.5);
+  cv::Mat img(60, 60, CV_8U, cv::Scalar(255));
+  img.at<std::uint8_t>(0, 0) = 0;  // image row 0 is the top: cell (0, 59)
+  const std::string path = std::string(COV_TEST_TMP_DIR) + "/footprint_target.png";
+  ASSERT_TRUE(cv::imwrite(path, img));
+  auto general = test::squareDomain(60, 60, 50.0);
+  general->setPhi(0.5);
+  general->loadTargetPng(path, 20.0, 50.0);
+  ASSERT_TRUE(uniform->uniformFields());
+  ASSERT_FALSE(general->uniformFields());
+  ASSERT_DOUBLE_EQ(general->target(general->linearIndex(0, 59)), 20.0);
+
+  CoverageMap mu = test::paperMap(uniform);
+  CoverageMap mg = test::paperMap(general);
+  // An uneven map: a deposit from each of three footprints, then some decay.
+  CoveragePatch sigma;
+  for (const Vec2& p : {Vec2(20.3, 25.1), Vec2(31.7, 30.2), Vec2(26.0, 41.9)}) {
+    Footprint::evaluate(mu, QuadraticShape{}, kR, p, sigma);
+    for (double& v : sigma.increments) v *= 12.0;
+    sigma.stamp = mu.time();
+    mu.applyPatch(sigma);
+    mg.applyPatch(sigma);
+  }
+  mu.advance(30.0);
+  mg.advance(30.0);
+  for (const Vec2& p : {Vec2(25.0, 30.0), Vec2(33.3, 28.8), Vec2(40.5, 20.0)}) {
+    for (const char* name : {"quadratic", "disk"}) {
+      auto shape = makeActionShape(name);
+      const auto a = Footprint::evaluate(mu, *shape, kR, p, sigma);
+      const auto b = Footprint::evaluate(mg, *shape, kR, p, sigma);
+      EXPECT_EQ(a.cells, b.cells) << name;
+      EXPECT_DOUBLE_EQ(a.normaliser, b.normaliser) << name;
+      EXPECT_NEAR(a.weightedError, b.weightedError, 1e-12 * std::abs(b.weightedError)) << name;
+      EXPECT_NEAR(a.varsigma, b.varsigma, 1e-12) << name;
+      EXPECT_NEAR(a.gradient.x(), b.gradient.x(), 1e-12 * b.gradient.norm()) << name;
+      EXPECT_NEAR(a.gradient.y(), b.gradient.y(), 1e-12 * b.gradient.norm()) << name;
+      EXPECT_GT(b.gradient.norm(), 1e-4) << name;  // the comparison is not of zeros
+      EXPECT_GT(b.varsigma, 0.05) << name;
+      EXPECT_LT(b.varsigma, 0.95) << name;
+    }
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -14,7 +15,7 @@
 namespace cov::launch {
 
 ChildProcess::ChildProcess(std::string name, const std::string& exe,
-                           const std::vector<std::string>& args)
+                           const std::vector<std::string>& args, int nice)
     : name_(std::move(name)) {
   std::vector<std::string> all{exe};
   all.insert(all.end(), args.begin(), args.end());
@@ -25,6 +26,7 @@ ChildProcess::ChildProcess(std::string name, const std::string& exe,
   if (pid_ < 0) throw std::runtime_error("fork for " + name_ + ": " + std::strerror(errno));
   if (pid_ == 0) {
     setpgid(0, 0);
+    if (nice != 0) setpriority(PRIO_PROCESS, 0, nice);  // best effort (see the header)
     struct sigaction sa {};
     sa.sa_handler = SIG_DFL;
     sigaction(SIGINT, &sa, nullptr);

@@ -10,8 +10,11 @@ namespace cov::launch {
 /// reaches cov-launch alone, which then stops the children in order).
 class ChildProcess {
  public:
-  /// Starts `exe` (a path, or a name looked up in PATH) with `args`. @throw std::runtime_error
-  ChildProcess(std::string name, const std::string& exe, const std::vector<std::string>& args);
+  /// Starts `exe` (a path, or a name looked up in PATH) with `args`, at scheduling priority
+  /// `nice` (negative: ahead of the other processes; kept at the parent's when the system
+  /// refuses it, as it does to a user without CAP_SYS_NICE). @throw std::runtime_error
+  ChildProcess(std::string name, const std::string& exe, const std::vector<std::string>& args,
+               int nice = 0);
 
   const std::string& name() const { return name_; }
   pid_t pid() const { return pid_; }

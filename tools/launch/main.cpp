@@ -10,6 +10,7 @@
 #include <cov/util/CommandLine.h>
 #include <cov/net/Clock.h>
 #include <cov/net/EventLoop.h>
+#include <cov/net/LcmUrl.h>
 #include <cov/net/NodeOptions.h>
 #include <cov/net/Team.h>
 #include <cov/scenario/Scenario.h>
@@ -113,6 +114,7 @@ int run(int argc, char** argv) {
     return a;
   };
   std::vector<cov::launch::ChildProcess> children;
+  constexpr int kLoggerNice = -10;
   std::vector<int> lateToStart;
   const double t0 = cov::net::nowSeconds();
   std::cerr << "cov-launch: " << scenario.name << ", " << agents << " agents, "
@@ -121,9 +123,14 @@ int run(int argc, char** argv) {
   int exitCode = 0;
   bool stopped = false;
   try {
+    // The logger gets the nodes' receive buffer, and runs ahead of them when the system
+    // allows: lcm-logger 1.3.1 holds 30 messages per subscription, and drops the next of a
+    // lockstep burst whenever the busy nodes keep it off the CPU for longer than that.
     if (!logFile.empty())
-      children.emplace_back("lcm-logger", "lcm-logger",
-                            std::vector<std::string>{"-f", "--lcm-url=" + o.url, logFile});
+      children.emplace_back(
+          "lcm-logger", "lcm-logger",
+          std::vector<std::string>{"-f", "--lcm-url=" + cov::net::withReceiveBuffer(o.url), logFile},
+          kLoggerNice);
     children.emplace_back("cov-coordinator", bin + "/cov-coordinator",
                           with(common, dumpArg("cov-coordinator")));
     for (int i = 0; i < agents; ++i) {

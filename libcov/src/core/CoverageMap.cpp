@@ -1,5 +1,7 @@
 #include <cov/core/CoverageMap.h>
 
+#include "util/Lanes.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -105,6 +107,52 @@ void CoverageMap::renormalise() {
   invScale_ = 1.0;
 }
 
+namespace {
+// One row of a patch into M: dm = src·k·inside, and the changes of the running sums,
+// S1 += Σ ΦΛ*·dm and S2 += Σ Φ(2m + dm)·dm. With uniform fields Φ and Λ* leave the loop
+// (the caller multiplies them in). In groups of lanes::kLanes cells; the row's last, partial
+// group on padded lanes (inside = 0 there: dm = 0).
+template <bool Uniform>
+void applyRow(const double* src, double k, const double* inside, const double* phi,
+              const double* target, double* m, int n, lanes::Lanes& s1, lanes::Lanes& s2) {
+  using lanes::kLanes;
+  using lanes::Lanes;
+  const auto group = [&](const Lanes& dm, const Lanes& mi, const Lanes& phiI,
+                         const Lanes& targetI) {
+    if constexpr (Uniform) {
+      s1 += dm;
+      s2 += (2.0 * mi + dm) * dm;
+    } else {
+      s1 += phiI * targetI * dm;
+      s2 += phiI * (2.0 * mi + dm) * dm;
+    }
+    return mi + dm;
+  };
+  int c = 0;
+  for (; c + kLanes <= n; c += kLanes) {
+    const Lanes dm = lanes::load(src + c) * k * lanes::load(inside + c);
+    const Lanes mi = lanes::load(m + c);
+    if constexpr (Uniform) {
+      lanes::store(m + c, group(dm, mi, mi, mi));
+    } else {
+      lanes::store(m + c, group(dm, mi, lanes::load(phi + c), lanes::load(target + c)));
+    }
+  }
+  if (c < n) {
+    const int rest = n - c;
+    const Lanes dm = lanes::loadPartial(src + c, rest) * k * lanes::loadPartial(inside + c, rest);
+    const Lanes mi = lanes::loadPartial(m + c, rest);
+    if constexpr (Uniform) {
+      lanes::storePartial(m + c, group(dm, mi, mi, mi), rest);
+    } else {
+      lanes::storePartial(
+          m + c, group(dm, mi, lanes::loadPartial(phi + c, rest), lanes::loadPartial(target + c, rest)),
+          rest);
+    }
+  }
+}
+}  // namespace
+
 void CoverageMap::applyPatch(const CoveragePatch& patch) {
   if (patch.empty()) return;
   const Domain& d = *domain_;
@@ -114,31 +162,32 @@ void CoverageMap::applyPatch(const CoveragePatch& patch) {
   const int y0 = std::max(0, patch.cy0);
   const int x1 = std::min(d.sizeX(), patch.cx0 + patch.width);
   const int y1 = std::min(d.sizeY(), patch.cy0 + patch.height);
-  // Branch-free rows (cells outside D_x weigh 0, zero increments change nothing) so the loop
-  // vectorises; the running sums of e follow every write (see addAt).
+  if (x1 <= x0 || y1 <= y0) return;
+  // Cells outside D_x weigh 0 and zero increments change nothing, so rows need no branch;
+  // the running sums of e follow every write (see addAt). O(patch area).
   const double k = age * invScale_;
   const double* phi = d.phiData();
   const double* target = d.targetData();
   const double* inside = d.insideWeightData();
-  double s1 = 0.0, s2 = 0.0;
+  const bool uniform = d.uniformFields();
+  lanes::Lanes s1 = lanes::Lanes::Zero(), s2 = s1;
   for (int cy = y0; cy < y1; ++cy) {
     const double* src = patch.increments.data() +
                         static_cast<std::size_t>(cy - patch.cy0) * static_cast<std::size_t>(patch.width) +
                         static_cast<std::size_t>(x0 - patch.cx0);
     const std::size_t first = d.linearIndex(x0, cy);
-    const int n = x1 - x0;
-#pragma omp simd reduction(+ : s1, s2)
-    for (int c = 0; c < n; ++c) {
-      const std::size_t i = first + static_cast<std::size_t>(c);
-      const double dm = src[c] * k * inside[i];
-      const double m = cells_[i];
-      s1 += phi[i] * target[i] * dm;
-      s2 += phi[i] * (2.0 * m + dm) * dm;
-      cells_[i] = m + dm;
+    if (uniform) {
+      applyRow<true>(src, k, inside + first, phi + first, target + first, cells_ + first, x1 - x0,
+                     s1, s2);
+    } else {
+      applyRow<false>(src, k, inside + first, phi + first, target + first, cells_ + first,
+                      x1 - x0, s1, s2);
     }
   }
-  s1_ += s1;
-  s2_ += s2;
+  const double w = uniform ? d.uniformPhi() : 1.0;
+  const double t = uniform ? d.uniformTarget() : 1.0;
+  s1_ += w * t * s1.sum();
+  s2_ += w * s2.sum();
 }
 
 double CoverageMap::squaredError() const {

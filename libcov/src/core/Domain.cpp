@@ -126,8 +126,16 @@ void Domain::refreshSums() {
     insideWeight_[i] = inside(i) ? 1.0 : 0.0;
   }
   uncoveredError_ = 0.0;
+  uniformFields_ = true;
+  bool first = true;
   for (std::size_t i = 0; i < cellCount(); ++i) {
     if (!inside(i)) continue;
+    if (first) {
+      uniformPhi_ = phi(i);
+      uniformTarget_ = target(i);
+      first = false;
+    }
+    uniformFields_ = uniformFields_ && phi(i) == uniformPhi_ && target(i) == uniformTarget_;
     ++insideCount_;
     phiIntegral_ += phi(i);
     uncoveredError_ += phi(i) * target(i) * target(i);

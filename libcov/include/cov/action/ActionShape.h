@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -15,10 +16,12 @@ class ActionShape {
   virtual ~ActionShape() = default;
   virtual std::string name() const = 0;
 
-  /// σ at ρ² ≤ 1.
+  /// σ at ρ² ≥ 0: 0 beyond the rim (ρ² > 1), so that a loop over the disk's bounding box
+  /// needs no test of its own.
   virtual double value(double rho2) const = 0;
 
-  /// g(ρ²) with ∂σ(|x − p|)/∂p = g(ρ²)·(x − p)/R² inside the disk: g = −2·dσ/d(ρ²).
+  /// g(ρ²) with ∂σ(|x − p|)/∂p = g(ρ²)·(x − p)/R² inside the disk: g = −2·dσ/d(ρ²); 0 beyond
+  /// the rim.
   virtual double gradientFactor(double rho2) const = 0;
 
   /// σ just inside the rim (ρ → 1⁻). A shape that jumps to 0 at the rim (the disk) moves
@@ -30,12 +33,21 @@ class ActionShape {
 class QuadraticShape final : public ActionShape {
  public:
   std::string name() const override { return "quadratic"; }
-  double value(double rho2) const override {
-    const double u = 1.0 - rho2;
+  double value(double rho2) const override { return sigmaOf(std::max(1.0 - rho2, 0.0)); }
+  // dσ/dρ² = −6(1 − ρ²), so g = 12(1 − ρ²): ∂σ/∂p = 12(R² − r²)(x − p)/R⁴ (MODEL-NOTES §3).
+  double gradientFactor(double rho2) const override {
+    return gradientFactorOf(std::max(1.0 - rho2, 0.0));
+  }
+  /// σ and g in u = max(0, 1 − ρ²), for a double or an Eigen array of cells (the footprint
+  /// loop evaluates several cells at once).
+  template <class T>
+  static T sigmaOf(const T& u) {
     return 3.0 * u * u;
   }
-  // dσ/dρ² = −6(1 − ρ²), so g = 12(1 − ρ²): ∂σ/∂p = 12(R² − r²)(x − p)/R⁴ (MODEL-NOTES §3).
-  double gradientFactor(double rho2) const override { return 12.0 * (1.0 - rho2); }
+  template <class T>
+  static T gradientFactorOf(const T& u) {
+    return 12.0 * u;
+  }
   double rimValue() const override { return 0.0; }
 };
 
@@ -43,7 +55,7 @@ class QuadraticShape final : public ActionShape {
 class DiskShape final : public ActionShape {
  public:
   std::string name() const override { return "disk"; }
-  double value(double /*rho2*/) const override { return 1.0; }
+  double value(double rho2) const override { return rho2 <= 1.0 ? 1.0 : 0.0; }
   double gradientFactor(double /*rho2*/) const override { return 0.0; }
   double rimValue() const override { return 1.0; }
 };

@@ -36,6 +36,15 @@ struct CoveragePatch {
     return increments[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
                       static_cast<std::size_t>(col)];
   }
+  /// Resizes to w×h without clearing: for a writer that sets every increment. Allocates only
+  /// when the capacity is exceeded.
+  void resize(int x0, int y0, int w, int h) {
+    cx0 = x0;
+    cy0 = y0;
+    width = w;
+    height = h;
+    increments.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  }
   bool empty() const { return width <= 0 || height <= 0; }
 };
 

@@ -59,6 +59,13 @@ class Domain {
   double phi(std::size_t index) const { return phi_.data()[index]; }
   double target(std::size_t index) const { return target_.data()[index]; }
 
+  /// Whether Φ and Λ* each take one value over D_x (the paper's scenarios): the hot loops
+  /// then factor them out of their sums and read only Λ. uniformPhi() and uniformTarget()
+  /// are those values, meaningful only when uniformFields() is true.
+  bool uniformFields() const { return uniformFields_; }
+  double uniformPhi() const { return uniformPhi_; }
+  double uniformTarget() const { return uniformTarget_; }
+
   /// ∫_{D_x} Φ dx [units²], the normaliser of the RMS error ê (MODEL-NOTES §2).
   double phiIntegral() const { return phiIntegral_; }
   /// ∫_{D_x} Φ Λ*² dx, the error e of an uncovered domain.
@@ -107,6 +114,9 @@ class Domain {
   std::size_t insideCount_{0};
   double phiIntegral_{0.0};
   double uncoveredError_{0.0};
+  bool uniformFields_{true};
+  double uniformPhi_{1.0};
+  double uniformTarget_{1.0};
 };
 
 }  // namespace cov
