@@ -1,8 +1,10 @@
 // Speed of the hot parts: a mission step, an objective update, a whole paper run.
 //   build/bin/cov-bench                      (all)
 //   build/bin/cov-bench --benchmark_filter=Step
+//   COV_VECTOR_PATH=baseline build/bin/cov-bench   (the SSE2 code on an AVX2 machine)
 #include <benchmark/benchmark.h>
 #include <cov/mission/Mission.h>
+#include <cov/util/VectorPath.h>
 
 #include <memory>
 
@@ -86,6 +88,8 @@ BENCHMARK(BM_PaperSim1Run)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 int main(int argc, char** argv) {
   cov::useSerialImageProcessing();
+  // Which vector code the step ran (COV_VECTOR_PATH=baseline pins the SSE2 one).
+  benchmark::AddCustomContext("cov_vector_path", cov::vectorPathName(cov::vectorPath()));
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -1,5 +1,6 @@
 #include <cov/action/ActionShape.h>
 #include <cov/motion/Footprint.h>
+#include <cov/util/VectorPath.h>
 #include <gtest/gtest.h>
 #include <helpers/Domains.h>
 #include <opencv2/imgcodecs.hpp>
@@ -25,6 +26,31 @@ void coverLeftOf(CoverageMap& m, double xSplit) {
   for (int cy = 0; cy < d.sizeY(); ++cy)
     for (int cx = 0; cx < d.sizeX(); ++cx)
       if (d.cellCentre(cx, cy).x() < xSplit) m.addAt(d.linearIndex(cx, cy), d.target(0));
+}
+
+// An uneven map on a 60×60 domain with Φ = 0.5, Λ* = 50: three deposits, then some decay.
+CoverageMap unevenMap(std::shared_ptr<Domain> d) {
+  d->setPhi(0.5);
+  CoverageMap m = test::paperMap(d);
+  CoveragePatch sigma;
+  for (const Vec2& p : {Vec2(20.3, 25.1), Vec2(31.7, 30.2), Vec2(26.0, 41.9)}) {
+    Footprint::evaluate(m, QuadraticShape{}, kR, p, sigma);
+    for (double& v : sigma.increments) v *= 12.0;
+    sigma.stamp = m.time();
+    m.applyPatch(sigma);
+  }
+  m.advance(30.0);
+  return m;
+}
+
+void expectSameIntegrals(const FootprintIntegrals& a, const FootprintIntegrals& b) {
+  EXPECT_EQ(a.cells, b.cells);
+  EXPECT_NEAR(a.normaliser, b.normaliser, 1e-12);
+  EXPECT_NEAR(a.weightedError, b.weightedError, 1e-12 * std::abs(b.weightedError));
+  EXPECT_NEAR(a.varsigma, b.varsigma, 1e-12);
+  EXPECT_NEAR(a.gradient.x(), b.gradient.x(), 1e-12 * b.gradient.norm());
+  EXPECT_NEAR(a.gradient.y(), b.gradient.y(), 1e-12 * b.gradient.norm());
+  EXPECT_GT(b.gradient.norm(), 1e-4);  // the comparison is not of zeros
 }
 
 TEST(Footprint, QuadraticIntegratesToOneInsideTheDomain) {
@@ -106,46 +132,76 @@ TEST(Footprint, UniformFieldsGiveTheSameIntegralsAsTheCellByCellSums) {
   // Φ = 0.5, Λ* = 50 on both domains; on the second, Λ* = 20 at one corner cell far from
   // every footprint below, so that it takes the cell-by-cell path (Φ and Λ* read per cell)
   // while the first factors them out of its sums. Same map, same integrals.
-  auto uniform = test::squareDomain(60, 60, 50.0);
-  uniform->setPhi(0.5);
   cv::Mat img(60, 60, CV_8U, cv::Scalar(255));
   img.at<std::uint8_t>(0, 0) = 0;  // image row 0 is the top: cell (0, 59)
   const std::string path = std::string(COV_TEST_TMP_DIR) + "/footprint_target.png";
   ASSERT_TRUE(cv::imwrite(path, img));
   auto general = test::squareDomain(60, 60, 50.0);
-  general->setPhi(0.5);
   general->loadTargetPng(path, 20.0, 50.0);
-  ASSERT_TRUE(uniform->uniformFields());
-  ASSERT_FALSE(general->uniformFields());
+  const CoverageMap mu = unevenMap(test::squareDomain(60, 60, 50.0));
+  const CoverageMap mg = unevenMap(general);
+  ASSERT_TRUE(mu.domain().uniformFields());
+  ASSERT_FALSE(mg.domain().uniformFields());
   ASSERT_DOUBLE_EQ(general->target(general->linearIndex(0, 59)), 20.0);
-
-  CoverageMap mu = test::paperMap(uniform);
-  CoverageMap mg = test::paperMap(general);
-  // An uneven map: a deposit from each of three footprints, then some decay.
   CoveragePatch sigma;
-  for (const Vec2& p : {Vec2(20.3, 25.1), Vec2(31.7, 30.2), Vec2(26.0, 41.9)}) {
-    Footprint::evaluate(mu, QuadraticShape{}, kR, p, sigma);
-    for (double& v : sigma.increments) v *= 12.0;
-    sigma.stamp = mu.time();
-    mu.applyPatch(sigma);
-    mg.applyPatch(sigma);
-  }
-  mu.advance(30.0);
-  mg.advance(30.0);
   for (const Vec2& p : {Vec2(25.0, 30.0), Vec2(33.3, 28.8), Vec2(40.5, 20.0)}) {
     for (const char* name : {"quadratic", "disk"}) {
+      SCOPED_TRACE(name);
       auto shape = makeActionShape(name);
-      const auto a = Footprint::evaluate(mu, *shape, kR, p, sigma);
       const auto b = Footprint::evaluate(mg, *shape, kR, p, sigma);
-      EXPECT_EQ(a.cells, b.cells) << name;
-      EXPECT_DOUBLE_EQ(a.normaliser, b.normaliser) << name;
-      EXPECT_NEAR(a.weightedError, b.weightedError, 1e-12 * std::abs(b.weightedError)) << name;
-      EXPECT_NEAR(a.varsigma, b.varsigma, 1e-12) << name;
-      EXPECT_NEAR(a.gradient.x(), b.gradient.x(), 1e-12 * b.gradient.norm()) << name;
-      EXPECT_NEAR(a.gradient.y(), b.gradient.y(), 1e-12 * b.gradient.norm()) << name;
-      EXPECT_GT(b.gradient.norm(), 1e-4) << name;  // the comparison is not of zeros
-      EXPECT_GT(b.varsigma, 0.05) << name;
-      EXPECT_LT(b.varsigma, 0.95) << name;
+      expectSameIntegrals(Footprint::evaluate(mu, *shape, kR, p, sigma), b);
+      EXPECT_GT(b.varsigma, 0.05);  // partly covered
+      EXPECT_LT(b.varsigma, 0.95);
+    }
+  }
+}
+
+// The quadratic shape seen only through ActionShape's virtual functions: the footprint then
+// evaluates σ and g per cell through them instead of its own lanes.
+class OpaqueQuadratic : public ActionShape {
+ public:
+  std::string name() const override { return "opaque"; }
+  double value(double rho2) const override { return q_.value(rho2); }
+  double gradientFactor(double rho2) const override { return q_.gradientFactor(rho2); }
+  double rimValue() const override { return q_.rimValue(); }
+
+ private:
+  QuadraticShape q_;
+};
+
+TEST(Footprint, QuadraticLanesAgreeWithTheShapesOwnFunctions) {
+  const CoverageMap m = unevenMap(test::squareDomain(60, 60, 50.0));
+  CoveragePatch a, b;
+  for (const Vec2& p : {Vec2(25.0, 30.0), Vec2(33.3, 28.8), Vec2(3.0, 57.2)}) {
+    SCOPED_TRACE(p.transpose());
+    expectSameIntegrals(Footprint::evaluate(m, QuadraticShape{}, kR, p, a),
+                        Footprint::evaluate(m, OpaqueQuadratic{}, kR, p, b));
+    ASSERT_EQ(a.increments.size(), b.increments.size());
+    for (std::size_t i = 0; i < a.increments.size(); ++i)
+      EXPECT_DOUBLE_EQ(a.increments[i], b.increments[i]) << i;
+  }
+}
+
+TEST(Footprint, BothVectorPathsGiveTheSameIntegralsAndDeposits) {
+  if (vectorPath() != VectorPath::avx2) GTEST_SKIP() << "no AVX2 path on this CPU";
+  const CoverageMap m = unevenMap(test::squareDomain(60, 60, 50.0));
+  for (const char* name : {"quadratic", "disk"}) {
+    auto shape = makeActionShape(name);
+    for (const Vec2& p : {Vec2(25.0, 30.0), Vec2(33.3, 28.8), Vec2(3.0, 57.2)}) {
+      SCOPED_TRACE(std::string(name) + " at " + std::to_string(p.x()));
+      CoveragePatch wide, narrow;
+      CoverageMap mw = m, mn = m;
+      const auto fw = Footprint::evaluate(m, *shape, kR, p, wide);
+      setVectorPath(VectorPath::baseline);
+      const auto fn = Footprint::evaluate(m, *shape, kR, p, narrow);
+      mn.applyPatch(narrow);
+      setVectorPath(VectorPath::avx2);
+      mw.applyPatch(wide);
+      expectSameIntegrals(fw, fn);
+      EXPECT_NEAR(mw.squaredError(), mn.squaredError(), 1e-12 * mn.squaredError());
+      EXPECT_NEAR(mw.squaredError(), mw.squaredErrorExact(), 1e-9 * mw.squaredError());
+      for (std::size_t i = 0; i < m.domain().cellCount(); ++i)
+        ASSERT_NEAR(mw.value(i), mn.value(i), 1e-12) << i;
     }
   }
 }

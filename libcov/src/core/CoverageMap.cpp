@@ -108,48 +108,92 @@ void CoverageMap::renormalise() {
 }
 
 namespace {
-// One row of a patch into M: dm = src·k·inside, and the changes of the running sums,
-// S1 += Σ ΦΛ*·dm and S2 += Σ Φ(2m + dm)·dm. With uniform fields Φ and Λ* leave the loop
-// (the caller multiplies them in). In groups of lanes::kLanes cells; the row's last, partial
-// group on padded lanes (inside = 0 there: dm = 0).
+// What one deposit reads and writes: the patch rectangle clipped to the grid.
+struct Deposit {
+  const Domain& d;
+  const CoveragePatch& patch;
+  double k;  // increment → ΔM: the patch's age over the map's scale
+  int x0, y0, x1, y1;  // [x0, x1) × [y0, y1), on the grid
+  double* m;
+};
+
+// One group of cells: ΔM = increment·k·inside (cells outside D_x weigh 0, zero increments
+// change nothing, so there is no branch), with the changes of the running sums,
+// S1 += ΦΛ*·ΔM and S2 += Φ(2M + ΔM)·ΔM. With uniform fields Φ and Λ* leave the loop (the
+// caller multiplies them in). Returns the new M.
+template <bool Uniform, class V>
+COV_LANES_INLINE V depositGroup(V src, V in, V mi, V phiI, V targetI, double k, V& s1, V& s2) {
+  const V dm = src * k * in;
+  if constexpr (Uniform) {
+    s1 += dm;
+    s2 += (2.0 * mi + dm) * dm;
+  } else {
+    s1 += phiI * targetI * dm;
+    s2 += phiI * (2.0 * mi + dm) * dm;
+  }
+  return mi + dm;
+}
+
+// The deposit row by row in groups of width<V> cells, the last group of a row on padded
+// lanes (inside = 0 there). O(patch area). Returns S1's and S2's changes.
+template <class V, bool Uniform>
+COV_LANES_INLINE void depositRows(const Deposit& q, double& s1Out, double& s2Out) {
+  constexpr int W = lanes::width<V>;
+  const double* phi = q.d.phiData();
+  const double* target = q.d.targetData();
+  const double* inside = q.d.insideWeightData();
+  const CoveragePatch& p = q.patch;
+  const int n = q.x1 - q.x0;
+  V s1{}, s2{};
+  for (int cy = q.y0; cy < q.y1; ++cy) {
+    const double* src = p.increments.data() +
+                        static_cast<std::size_t>(cy - p.cy0) * static_cast<std::size_t>(p.width) +
+                        static_cast<std::size_t>(q.x0 - p.cx0);
+    const std::size_t first = q.d.linearIndex(q.x0, cy);
+    int c = 0;
+    for (; c + W <= n; c += W) {
+      const std::size_t i = first + static_cast<std::size_t>(c);
+      const V mi = lanes::load<V>(q.m + i);
+      const V phiI = Uniform ? V{} : lanes::load<V>(phi + i);
+      const V targetI = Uniform ? V{} : lanes::load<V>(target + i);
+      lanes::store(q.m + i, depositGroup<Uniform>(lanes::load<V>(src + c),
+                                                  lanes::load<V>(inside + i), mi, phiI,
+                                                  targetI, q.k, s1, s2));
+    }
+    if (c < n) {
+      const int rest = n - c;
+      const std::size_t i = first + static_cast<std::size_t>(c);
+      const V mi = lanes::loadPartial<V>(q.m + i, rest);
+      const V phiI = Uniform ? V{} : lanes::loadPartial<V>(phi + i, rest);
+      const V targetI = Uniform ? V{} : lanes::loadPartial<V>(target + i, rest);
+      lanes::storePartial(q.m + i,
+                          depositGroup<Uniform>(lanes::loadPartial<V>(src + c, rest),
+                                                lanes::loadPartial<V>(inside + i, rest), mi,
+                                                phiI, targetI, q.k, s1, s2),
+                          rest);
+    }
+  }
+  s1Out = lanes::sum(s1);
+  s2Out = lanes::sum(s2);
+}
+
 template <bool Uniform>
-void applyRow(const double* src, double k, const double* inside, const double* phi,
-              const double* target, double* m, int n, lanes::Lanes& s1, lanes::Lanes& s2) {
-  using lanes::kLanes;
-  using lanes::Lanes;
-  const auto group = [&](const Lanes& dm, const Lanes& mi, const Lanes& phiI,
-                         const Lanes& targetI) {
-    if constexpr (Uniform) {
-      s1 += dm;
-      s2 += (2.0 * mi + dm) * dm;
-    } else {
-      s1 += phiI * targetI * dm;
-      s2 += phiI * (2.0 * mi + dm) * dm;
-    }
-    return mi + dm;
-  };
-  int c = 0;
-  for (; c + kLanes <= n; c += kLanes) {
-    const Lanes dm = lanes::load(src + c) * k * lanes::load(inside + c);
-    const Lanes mi = lanes::load(m + c);
-    if constexpr (Uniform) {
-      lanes::store(m + c, group(dm, mi, mi, mi));
-    } else {
-      lanes::store(m + c, group(dm, mi, lanes::load(phi + c), lanes::load(target + c)));
-    }
-  }
-  if (c < n) {
-    const int rest = n - c;
-    const Lanes dm = lanes::loadPartial(src + c, rest) * k * lanes::loadPartial(inside + c, rest);
-    const Lanes mi = lanes::loadPartial(m + c, rest);
-    if constexpr (Uniform) {
-      lanes::storePartial(m + c, group(dm, mi, mi, mi), rest);
-    } else {
-      lanes::storePartial(
-          m + c, group(dm, mi, lanes::loadPartial(phi + c, rest), lanes::loadPartial(target + c, rest)),
-          rest);
-    }
-  }
+void depositBaseline(const Deposit& q, double& s1, double& s2) {
+  depositRows<lanes::V2, Uniform>(q, s1, s2);
+}
+#if COV_HAVE_AVX2_PATH
+template <bool Uniform>
+COV_AVX2_TARGET void depositAvx2(const Deposit& q, double& s1, double& s2) {
+  depositRows<lanes::V4, Uniform>(q, s1, s2);
+}
+#endif
+
+template <bool Uniform>
+void deposit(const Deposit& q, double& s1, double& s2) {
+#if COV_HAVE_AVX2_PATH
+  if (lanes::useAvx2()) return depositAvx2<Uniform>(q, s1, s2);
+#endif
+  depositBaseline<Uniform>(q, s1, s2);
 }
 }  // namespace
 
@@ -158,36 +202,25 @@ void CoverageMap::applyPatch(const CoveragePatch& patch) {
   const Domain& d = *domain_;
   const double age = std::exp(a_ * (time_ - patch.stamp));
   // Clip the rectangle to the grid once; the loop then touches only patch cells on the grid.
-  const int x0 = std::max(0, patch.cx0);
-  const int y0 = std::max(0, patch.cy0);
-  const int x1 = std::min(d.sizeX(), patch.cx0 + patch.width);
-  const int y1 = std::min(d.sizeY(), patch.cy0 + patch.height);
-  if (x1 <= x0 || y1 <= y0) return;
-  // Cells outside D_x weigh 0 and zero increments change nothing, so rows need no branch;
-  // the running sums of e follow every write (see addAt). O(patch area).
-  const double k = age * invScale_;
-  const double* phi = d.phiData();
-  const double* target = d.targetData();
-  const double* inside = d.insideWeightData();
-  const bool uniform = d.uniformFields();
-  lanes::Lanes s1 = lanes::Lanes::Zero(), s2 = s1;
-  for (int cy = y0; cy < y1; ++cy) {
-    const double* src = patch.increments.data() +
-                        static_cast<std::size_t>(cy - patch.cy0) * static_cast<std::size_t>(patch.width) +
-                        static_cast<std::size_t>(x0 - patch.cx0);
-    const std::size_t first = d.linearIndex(x0, cy);
-    if (uniform) {
-      applyRow<true>(src, k, inside + first, phi + first, target + first, cells_ + first, x1 - x0,
-                     s1, s2);
-    } else {
-      applyRow<false>(src, k, inside + first, phi + first, target + first, cells_ + first,
-                      x1 - x0, s1, s2);
-    }
+  const Deposit q{d,
+                  patch,
+                  age * invScale_,
+                  std::max(0, patch.cx0),
+                  std::max(0, patch.cy0),
+                  std::min(d.sizeX(), patch.cx0 + patch.width),
+                  std::min(d.sizeY(), patch.cy0 + patch.height),
+                  cells_};
+  if (q.x1 <= q.x0 || q.y1 <= q.y0) return;
+  double s1 = 0.0, s2 = 0.0;
+  if (d.uniformFields()) {
+    deposit<true>(q, s1, s2);
+    s1 *= d.uniformPhi() * d.uniformTarget();
+    s2 *= d.uniformPhi();
+  } else {
+    deposit<false>(q, s1, s2);
   }
-  const double w = uniform ? d.uniformPhi() : 1.0;
-  const double t = uniform ? d.uniformTarget() : 1.0;
-  s1_ += w * t * s1.sum();
-  s2_ += w * s2.sum();
+  s1_ += s1;
+  s2_ += s2;
 }
 
 double CoverageMap::squaredError() const {

@@ -22,7 +22,8 @@ const AgentDecision& AgentController::decide(const CoverageMap& map, const Vec2&
   const double scale = d.footprint.cells > 0
                            ? d.power * map.depositGain(dt) / d.footprint.normaliser
                            : 0.0;
-  for (double& v : deposit_.increments) v *= scale;
+  Eigen::Map<Eigen::ArrayXd>(deposit_.increments.data(),
+                             static_cast<Eigen::Index>(deposit_.increments.size())) *= scale;
   deposit_.stamp = map.time() + dt;
   return d;
 }

@@ -32,147 +32,212 @@ struct Box {
   int x0, y0, x1, y1;  // inclusive
 };
 
-using lanes::kLanes;
-using lanes::Lanes;
+// What one pass reads and writes.
+struct Pass {
+  const Domain& d;
+  const double* m;  // the map's storage M, Λ = scale·M
+  double scale;
+  Vec2 p;
+  double radius;
+  Box box;
+  double* out;  // σ over the box, row-major
+};
 
-// 1 where ρ² ≤ 1, 0 beyond the rim, by arithmetic: Eigen 3.4 evaluates select() lane by lane
-// with a branch. Beyond the rim ρ² − 1 ≥ 2⁻⁵² (the spacing of doubles at 1), so
-// (1 − ρ²)·1e300 + 1 < −1e280 and clamps to 0; within it the value is ≥ 1 and clamps to 1.
-EIGEN_ALWAYS_INLINE Lanes withinRim(const Lanes& rho2) {
-  return ((1.0 - rho2) * 1e300 + 1.0).max(0.0).min(1.0);
+// 1 where ρ² ≤ 1, 0 beyond the rim, by arithmetic. Beyond the rim ρ² − 1 ≥ 2⁻⁵² (the spacing
+// of doubles at 1), so (1 − ρ²)·1e300 + 1 < −1e280 and clamps to 0; within it the value is
+// ≥ 1 and clamps to 1.
+template <class V>
+COV_LANES_INLINE V withinRim(V rho2) {
+  return lanes::min(lanes::max((1.0 - rho2) * 1e300 + 1.0, V{}), lanes::splat<V>(1.0));
 }
 
 // σ(ρ²) and g(ρ²) on a group of cells; 0 beyond the rim (ActionShape's contract).
-EIGEN_ALWAYS_INLINE Lanes sigmaOf(const QuadraticShape&, const Lanes& rho2) {
-  return QuadraticShape::sigmaOf(Lanes((1.0 - rho2).max(0.0)));
+// QuadraticShape's σ = 3(1 − ρ²)² (eq. 19) and g = 12(1 − ρ²), on lanes (the unit tests
+// compare them with its virtual functions).
+template <class V>
+COV_LANES_INLINE V sigmaOf(const QuadraticShape&, V rho2) {
+  const V u = lanes::max(1.0 - rho2, V{});
+  return 3.0 * u * u;
 }
-EIGEN_ALWAYS_INLINE Lanes gradientOf(const QuadraticShape&, const Lanes& rho2) {
-  return QuadraticShape::gradientFactorOf(Lanes((1.0 - rho2).max(0.0)));
+template <class V>
+COV_LANES_INLINE V gradientOf(const QuadraticShape&, V rho2) {
+  return 12.0 * lanes::max(1.0 - rho2, V{});
 }
-EIGEN_ALWAYS_INLINE Lanes sigmaOf(const DiskShape&, const Lanes& rho2) {
+template <class V>
+COV_LANES_INLINE V sigmaOf(const DiskShape&, V rho2) {
   return withinRim(rho2);
 }
-EIGEN_ALWAYS_INLINE Lanes gradientOf(const DiskShape&, const Lanes&) { return Lanes::Zero(); }
-// Any other shape, through its virtual functions (a call per cell).
-EIGEN_ALWAYS_INLINE Lanes sigmaOf(const ActionShape& s, const Lanes& rho2) {
-  return rho2.unaryExpr([&s](double r) { return s.value(r); });
+template <class V>
+COV_LANES_INLINE V gradientOf(const DiskShape&, V) {
+  return V{};
 }
-EIGEN_ALWAYS_INLINE Lanes gradientOf(const ActionShape& s, const Lanes& rho2) {
-  return rho2.unaryExpr([&s](double r) { return s.gradientFactor(r); });
+// Any other shape, through its virtual functions (a call per cell).
+template <class V>
+COV_LANES_INLINE V sigmaOf(const ActionShape& s, V rho2) {
+  for (int j = 0; j < lanes::width<V>; ++j) rho2[j] = s.value(rho2[j]);
+  return rho2;
+}
+template <class V>
+COV_LANES_INLINE V gradientOf(const ActionShape& s, V rho2) {
+  for (int j = 0; j < lanes::width<V>; ++j) rho2[j] = s.gradientFactor(rho2[j]);
+  return rho2;
 }
 
-// The pass over the disk's bounding box, templated on the shape so that a final shape
-// class's σ and g inline into the loop, and on whether the fields are uniform. Every cell of
-// the box is visited and written (σ = g = 0 beyond the rim): ~(2R/h)² cells, 4/π of the disk,
-// in rows of one fixed length with no per-row set-up, and the patch needs no clearing pass.
-// Cost: ~(2R/h)²/2 groups of two cells, ~25 vector operations a group (uniform fields; ~30
-// with Φ and Λ* read per cell). A row's last, partial group runs on zero-padded lanes: a cell
-// with `inside` = 0 adds nothing to any sum.
-template <bool Uniform, class Shape>
-void accumulate(const CoverageMap& map, const Shape& shape, double radius, const Vec2& p,
-                const Box& box, double* out, Sums& acc) {
-  const Domain& d = map.domain();
+// The running sums, lane by lane. Uniform fields: a = Σσ, b = Σσm, gx = Σ g(x−p),
+// gxm = Σ g·m(x−p), and the same in y. Otherwise: a = Σσ, b = Σ wσ, c = Σ wσ/Λ*,
+// gx = Σ w·g(x−p), gy = Σ w·g(y−p), with w = Φ(Λ* − Λ).
+template <class V>
+struct Acc {
+  V a{}, b{}, c{}, gx{}, gy{}, gxm{}, gym{}, cells{};
+};
+
+// One group of cells: adds to the sums and returns σ. The fields' lanes are read only when
+// they are not uniform.
+template <bool Uniform, class V, class Shape>
+COV_LANES_INLINE V group(Acc<V>& s, const Shape& shape, V dx, double dy, double dy2,
+                         double invR2, double scale, V in, V mi, V phiI, V targetI,
+                         V invTargetI) {
+  const V rho2 = dx * dx * invR2 + dy2;
+  const V sv = sigmaOf(shape, rho2) * in;
+  const V gf = gradientOf(shape, rho2) * in;
+  s.a += sv;
+  if constexpr (Uniform) {
+    // Λ = 0 outside D_x (M is never written there), so σm needs no mask.
+    s.b += sv * mi;
+    s.gx += gf * dx;
+    s.gy += gf * dy;
+    const V gm = gf * mi;
+    s.gxm += gm * dx;
+    s.gym += gm * dy;
+  } else {
+    const V w = phiI * (targetI - scale * mi);
+    s.b += w * sv;
+    s.c += w * sv * invTargetI;
+    s.gx += w * gf * dx;
+    s.gy += w * gf * dy;
+  }
+  s.cells += withinRim(rho2) * in;
+  return sv;
+}
+
+// The pass over the disk's bounding box, templated on the lanes, on the shape (a final shape
+// class's σ and g inline into the loop) and on whether the fields are uniform. Every cell of
+// the box is written (the patch needs no clearing pass), and the cells of each row within R
+// of p, give or take a cell, are visited (σ = g = 0 beyond the rim).
+// Cost: ~πR²/h² cells in groups of width<V>, ~25 vector operations a group (uniform fields;
+// ~30 with Φ and Λ* read per cell). A row's last, partial group runs on zero-padded lanes: a
+// cell with `inside` = 0 adds nothing to any sum.
+template <class V, bool Uniform, class Shape>
+COV_LANES_INLINE void accumulateRows(const Pass& q, const Shape& shape, Sums& out) {
+  constexpr int W = lanes::width<V>;
+  const Domain& d = q.d;
   const auto& g = d.geometry();
   const double h = g.resolution;
-  const double invR2 = 1.0 / (radius * radius);
+  const double invH = 1.0 / h;
+  const double invR2 = 1.0 / (q.radius * q.radius);
   const double* phi = d.phiData();
   const double* invTarget = d.inverseTargetData();
   const double* target = d.targetData();
   const double* inside = d.insideWeightData();
-  const double* m = map.storage();
-  const double scale = map.scale();
-  const int n = box.x1 - box.x0 + 1;
-  const Lanes step = Lanes::LinSpaced(0.0, (kLanes - 1) * h);
-  const double dx0 = g.xMin + (box.x0 + 0.5) * h - p.x();
-  // Uniform: a = Σσ, b = Σσm, gx = Σ g(x−p), gxm = Σ g·m(x−p), and the same in y.
-  // Otherwise: a = Σσ, b = Σ wσ, c = Σ wσ/Λ*, gx = Σ w·g(x−p), gy = Σ w·g(y−p).
-  Lanes a = Lanes::Zero(), b = a, c = a, gx = a, gy = a, gxm = a, gym = a, cells = a;
-  const auto group = [&](double dx, double dy, double dy2, const Lanes& in,
-                         const Lanes& mi, const Lanes& phiI, const Lanes& targetI,
-                         const Lanes& invTargetI) {
-    const Lanes dxs = dx + step;
-    const Lanes rho2 = dxs.square() * invR2 + dy2;
-    const Lanes sv = sigmaOf(shape, rho2) * in;
-    const Lanes gf = gradientOf(shape, rho2) * in;
-    a += sv;
-    if constexpr (Uniform) {
-      // Λ = 0 outside D_x (M is never written there), so σm needs no mask.
-      b += sv * mi;
-      gx += gf * dxs;
-      gy += gf * dy;
-      gxm += gf * mi * dxs;
-      gym += gf * mi * dy;
-    } else {
-      const Lanes w = phiI * (targetI - scale * mi);
-      b += w * sv;
-      c += w * sv * invTargetI;
-      gx += w * gf * dxs;
-      gy += w * gf * dy;
-    }
-    cells += withinRim(rho2) * in;
-    return sv;
-  };
-  const Lanes none = Lanes::Zero();
-  for (int cy = box.y0; cy <= box.y1; ++cy, out += n) {
-    const double dy = g.yMin + (cy + 0.5) * h - p.y();
+  const int n = q.box.x1 - q.box.x0 + 1;
+  const V step = lanes::iota<V>() * h;
+  const double dx0 = g.xMin + (q.box.x0 + 0.5) * h - q.p.x();
+  Acc<V> s;
+  double* row = q.out;
+  for (int cy = q.box.y0; cy <= q.box.y1; ++cy, row += n) {
+    const double dy = g.yMin + (cy + 0.5) * h - q.p.y();
     const double dy2 = dy * dy * invR2;
-    const std::size_t first = d.linearIndex(box.x0, cy);
-    int k = 0;
-    for (; k + kLanes <= n; k += kLanes) {
+    // The row's cells within R: |dx0 + k·h| ≤ R·sqrt(1 − dy²/R²), widened by a cell on each
+    // side (truncation is not floor for negative values); the shape's cut at the rim does the
+    // exact selection. The rest of the patch row is zero. ~30 operations a row.
+    const double half = dy2 < 1.0 ? q.radius * std::sqrt(1.0 - dy2) * invH : -1.0;
+    int k0 = static_cast<int>(-dx0 * invH - half) - 1;
+    int k1 = static_cast<int>(-dx0 * invH + half) + 2;  // one past the last
+    k0 = k0 < 0 ? 0 : k0;
+    k1 = k1 > n ? n : k1;
+    if (half < 0.0 || k1 <= k0) k0 = k1 = n;
+    for (int k = 0; k < k0; ++k) row[k] = 0.0;
+    for (int k = k1; k < n; ++k) row[k] = 0.0;
+    const std::size_t first = d.linearIndex(q.box.x0, cy);
+    int k = k0;
+    for (; k + W <= k1; k += W) {
       const std::size_t i = first + static_cast<std::size_t>(k);
-      const Lanes in = lanes::load(inside + i);
-      const Lanes mi = lanes::load(m + i);
-      Lanes sv;
+      const V dx = dx0 + k * h + step;
+      const V in = lanes::load<V>(inside + i);
+      const V mi = lanes::load<V>(q.m + i);
+      V sv;
       if constexpr (Uniform) {
-        sv = group(dx0 + k * h, dy, dy2, in, mi, none, none, none);
+        sv = group<true>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi, V{}, V{}, V{});
       } else {
-        sv = group(dx0 + k * h, dy, dy2, in, mi, lanes::load(phi + i), lanes::load(target + i),
-                   lanes::load(invTarget + i));
+        sv = group<false>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi,
+                          lanes::load<V>(phi + i), lanes::load<V>(target + i),
+                          lanes::load<V>(invTarget + i));
       }
-      lanes::store(out + k, sv);
+      lanes::store(row + k, sv);
     }
-    if (k < n) {
-      const int rest = n - k;
+    if (k < k1) {
+      const int rest = k1 - k;
       const std::size_t i = first + static_cast<std::size_t>(k);
-      const Lanes in = lanes::loadPartial(inside + i, rest);
-      const Lanes mi = lanes::loadPartial(m + i, rest);
-      Lanes sv;
+      const V dx = dx0 + k * h + step;
+      const V in = lanes::loadPartial<V>(inside + i, rest);
+      const V mi = lanes::loadPartial<V>(q.m + i, rest);
+      V sv;
       if constexpr (Uniform) {
-        sv = group(dx0 + k * h, dy, dy2, in, mi, none, none, none);
+        sv = group<true>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi, V{}, V{}, V{});
       } else {
         // Λ* = 1 in the padding keeps 1/Λ* finite; `inside` = 0 there zeroes every term.
-        sv = group(dx0 + k * h, dy, dy2, in, mi, lanes::loadPartial(phi + i, rest),
-                   lanes::loadPartial(target + i, rest, 1.0),
-                   lanes::loadPartial(invTarget + i, rest, 1.0));
+        sv = group<false>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi,
+                          lanes::loadPartial<V>(phi + i, rest),
+                          lanes::loadPartial<V>(target + i, rest, 1.0),
+                          lanes::loadPartial<V>(invTarget + i, rest, 1.0));
       }
-      lanes::storePartial(out + k, sv, rest);
+      lanes::storePartial(row + k, sv, rest);
     }
   }
-  acc.sigma = a.sum();
+  out.sigma = lanes::sum(s.a);
   if constexpr (Uniform) {
     const double phi0 = d.uniformPhi();
     const double t0 = d.uniformTarget();
-    const double sb = scale * b.sum();
-    acc.err = phi0 * (t0 * acc.sigma - sb);
-    acc.rel = phi0 * (acc.sigma - sb / t0);
-    acc.gx = phi0 * (t0 * gx.sum() - scale * gxm.sum());
-    acc.gy = phi0 * (t0 * gy.sum() - scale * gym.sum());
+    const double sb = q.scale * lanes::sum(s.b);
+    out.err = phi0 * (t0 * out.sigma - sb);
+    out.rel = phi0 * (out.sigma - sb / t0);
+    out.gx = phi0 * (t0 * lanes::sum(s.gx) - q.scale * lanes::sum(s.gxm));
+    out.gy = phi0 * (t0 * lanes::sum(s.gy) - q.scale * lanes::sum(s.gym));
   } else {
-    acc.err = b.sum();
-    acc.rel = c.sum();
-    acc.gx = gx.sum();
-    acc.gy = gy.sum();
+    out.err = lanes::sum(s.b);
+    out.rel = lanes::sum(s.c);
+    out.gx = lanes::sum(s.gx);
+    out.gy = lanes::sum(s.gy);
   }
-  acc.cells = static_cast<int>(cells.sum());
+  out.cells = static_cast<int>(lanes::sum(s.cells));
+}
+
+// The two instantiations of the pass: baseline and, where the CPU has it, AVX2 (Lanes.h).
+template <bool Uniform, class Shape>
+void accumulateBaseline(const Pass& q, const Shape& shape, Sums& out) {
+  accumulateRows<lanes::V2, Uniform>(q, shape, out);
+}
+#if COV_HAVE_AVX2_PATH
+template <bool Uniform, class Shape>
+COV_AVX2_TARGET void accumulateAvx2(const Pass& q, const Shape& shape, Sums& out) {
+  accumulateRows<lanes::V4, Uniform>(q, shape, out);
+}
+#endif
+
+template <bool Uniform, class Shape>
+void accumulate(const Pass& q, const Shape& shape, Sums& out) {
+#if COV_HAVE_AVX2_PATH
+  if (lanes::useAvx2()) return accumulateAvx2<Uniform>(q, shape, out);
+#endif
+  accumulateBaseline<Uniform>(q, shape, out);
 }
 
 template <class Shape>
-void accumulate(const CoverageMap& map, const Shape& shape, double radius, const Vec2& p,
-                const Box& box, double* out, Sums& acc) {
-  if (map.domain().uniformFields())
-    accumulate<true>(map, shape, radius, p, box, out, acc);
+void accumulate(const Pass& q, const Shape& shape, Sums& out) {
+  if (q.d.uniformFields())
+    accumulate<true>(q, shape, out);
   else
-    accumulate<false>(map, shape, radius, p, box, out, acc);
+    accumulate<false>(q, shape, out);
 }
 }  // namespace
 
@@ -198,13 +263,13 @@ FootprintIntegrals Footprint::evaluate(const CoverageMap& map, const ActionShape
   sigma.resize(box.x0, box.y0, box.x1 - box.x0 + 1, box.y1 - box.y0 + 1);  // every cell written
 
   Sums acc;
-  double* cells = sigma.increments.data();
+  const Pass pass{d, map.storage(), map.scale(), p, radius, box, sigma.increments.data()};
   if (const auto* q = dynamic_cast<const QuadraticShape*>(&shape))
-    accumulate(map, *q, radius, p, box, cells, acc);
+    accumulate(pass, *q, acc);
   else if (const auto* disk = dynamic_cast<const DiskShape*>(&shape))
-    accumulate(map, *disk, radius, p, box, cells, acc);
+    accumulate(pass, *disk, acc);
   else
-    accumulate(map, shape, radius, p, box, cells, acc);
+    accumulate(pass, shape, acc);
   out.cells = acc.cells;
   if (!(acc.sigma > 0.0)) return out;
 

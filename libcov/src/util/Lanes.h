@@ -1,28 +1,90 @@
 // Groups of cells in vector registers, for libcov's per-step loops (footprint, deposit).
+//
+// A loop body is written once, as a template over a vector type V of `width<V>` doubles
+// (GCC/Clang vector extensions: arithmetic, comparisons and `?:` act lane by lane, and no
+// function is emitted for them), and instantiated twice:
+//   - V2 (two lanes) in a function of the baseline target: SSE2 on x86-64, NEON on aarch64;
+//   - V4 (four lanes) in a function marked COV_AVX2_TARGET, on x86-64 only, called when the
+//     CPU has AVX2 and FMA (useAvx2()).
+// The target attribute applies to that function and to what is inlined into it, so the
+// helpers below are always inlined and nothing compiled for AVX2 can be reached from the
+// baseline path (libcov builds with -Wno-psabi: GCC's note on passing four-lane vectors
+// outside an AVX function does not apply to functions that are always inlined, and every
+// function that handles them must be). Two lanes, not four, on the baseline: the footprint loop keeps eight sums,
+// and eight four-lane sums would not fit SSE2's sixteen registers (AVX2 has sixteen of
+// twice the width).
 #pragma once
 
-#include <Eigen/Core>
+#include <cstring>
+
+#if defined(__GNUC__) && defined(__x86_64__)
+#define COV_HAVE_AVX2_PATH 1
+#define COV_AVX2_TARGET __attribute__((target("avx2,fma")))
+#else
+#define COV_HAVE_AVX2_PATH 0
+#define COV_AVX2_TARGET
+#endif
+
+#define COV_LANES_INLINE inline __attribute__((always_inline))
 
 namespace cov::lanes {
 
-/// Cells per group. Eigen maps a fixed-size array of two doubles onto one vector register
-/// (SSE2 on baseline x86-64, NEON on aarch64), so a loop over groups is vector code whatever
-/// the auto-vectoriser makes of it. Two lanes, not four: the footprint loop keeps eight sums,
-/// and eight four-lane sums would not fit SSE2's sixteen registers.
-constexpr int kLanes = 2;
-using Lanes = Eigen::Array<double, kLanes, 1>;
+using V2 = double __attribute__((vector_size(16)));
+using V4 = double __attribute__((vector_size(32)));
 
-/// kLanes values from p (no alignment needed), and their store.
-EIGEN_ALWAYS_INLINE Lanes load(const double* p) { return Eigen::Map<const Lanes>(p); }
-EIGEN_ALWAYS_INLINE void store(double* p, const Lanes& v) { Eigen::Map<Lanes>{p} = v; }
+template <class V>
+inline constexpr int width = static_cast<int>(sizeof(V) / sizeof(double));
 
-/// Fewer than kLanes values from p, the rest padded with `pad`: the last group of a row.
-inline Lanes loadPartial(const double* p, int count, double pad = 0.0) {
-  Lanes v = Lanes::Constant(pad);
+/// Whether the four-lane path is in use (cov::vectorPath(), VectorPath.h).
+bool useAvx2();
+
+template <class V>
+COV_LANES_INLINE V splat(double x) {
+  return V{} + x;
+}
+/// 0, 1, …, width − 1.
+template <class V>
+COV_LANES_INLINE V iota() {
+  V v{};
+  for (int j = 0; j < width<V>; ++j) v[j] = j;
+  return v;
+}
+template <class V>
+COV_LANES_INLINE V max(V a, V b) {
+  return a > b ? a : b;
+}
+template <class V>
+COV_LANES_INLINE V min(V a, V b) {
+  return a < b ? a : b;
+}
+template <class V>
+COV_LANES_INLINE double sum(V v) {
+  double s = 0.0;
+  for (int j = 0; j < width<V>; ++j) s += v[j];
+  return s;
+}
+
+/// width<V> values from p (no alignment needed), and their store.
+template <class V>
+COV_LANES_INLINE V load(const double* p) {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <class V>
+COV_LANES_INLINE void store(double* p, V v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+/// Fewer than width<V> values from p, the other lanes set to `pad`: a row's last group.
+template <class V>
+COV_LANES_INLINE V loadPartial(const double* p, int count, double pad = 0.0) {
+  V v = splat<V>(pad);
   for (int j = 0; j < count; ++j) v[j] = p[j];
   return v;
 }
-inline void storePartial(double* p, const Lanes& v, int count) {
+template <class V>
+COV_LANES_INLINE void storePartial(double* p, V v, int count) {
   for (int j = 0; j < count; ++j) p[j] = v[j];
 }
 

@@ -33,21 +33,12 @@ class ActionShape {
 class QuadraticShape final : public ActionShape {
  public:
   std::string name() const override { return "quadratic"; }
-  double value(double rho2) const override { return sigmaOf(std::max(1.0 - rho2, 0.0)); }
-  // dσ/dρ² = −6(1 − ρ²), so g = 12(1 − ρ²): ∂σ/∂p = 12(R² − r²)(x − p)/R⁴ (MODEL-NOTES §3).
-  double gradientFactor(double rho2) const override {
-    return gradientFactorOf(std::max(1.0 - rho2, 0.0));
-  }
-  /// σ and g in u = max(0, 1 − ρ²), for a double or an Eigen array of cells (the footprint
-  /// loop evaluates several cells at once).
-  template <class T>
-  static T sigmaOf(const T& u) {
+  double value(double rho2) const override {
+    const double u = std::max(1.0 - rho2, 0.0);
     return 3.0 * u * u;
   }
-  template <class T>
-  static T gradientFactorOf(const T& u) {
-    return 12.0 * u;
-  }
+  // dσ/dρ² = −6(1 − ρ²), so g = 12(1 − ρ²): ∂σ/∂p = 12(R² − r²)(x − p)/R⁴ (MODEL-NOTES §3).
+  double gradientFactor(double rho2) const override { return 12.0 * std::max(1.0 - rho2, 0.0); }
   double rimValue() const override { return 0.0; }
 };
 
