@@ -1,5 +1,7 @@
 #include <cov/mission/AgentController.h>
 
+#include "util/Lanes.h"
+
 #include <stdexcept>
 
 namespace cov {
@@ -22,8 +24,7 @@ const AgentDecision& AgentController::decide(const CoverageMap& map, const Vec2&
   const double scale = d.footprint.cells > 0
                            ? d.power * map.depositGain(dt) / d.footprint.normaliser
                            : 0.0;
-  Eigen::Map<Eigen::ArrayXd>(deposit_.increments.data(),
-                             static_cast<Eigen::Index>(deposit_.increments.size())) *= scale;
+  lanes::scale(deposit_.increments.data(), deposit_.increments.size(), scale);
   deposit_.stamp = map.time() + dt;
   return d;
 }

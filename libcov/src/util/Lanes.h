@@ -15,6 +15,7 @@
 // twice the width).
 #pragma once
 
+#include <cstddef>
 #include <cstring>
 
 #if defined(__GNUC__) && defined(__x86_64__)
@@ -37,6 +38,9 @@ inline constexpr int width = static_cast<int>(sizeof(V) / sizeof(double));
 
 /// Whether the four-lane path is in use (cov::vectorPath(), VectorPath.h).
 bool useAvx2();
+
+/// p[i] *= factor for i < n, on the path in use.
+void scale(double* p, std::size_t n, double factor);
 
 template <class V>
 COV_LANES_INLINE V splat(double x) {
