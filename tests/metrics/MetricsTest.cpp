@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <helpers/Domains.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace cov {
@@ -28,6 +29,48 @@ TEST(Metrics, CoverageDistributionOfAKnownMap) {
   EXPECT_DOUBLE_EQ(b.q3, 40);
   EXPECT_DOUBLE_EQ(b.max, 50);
   EXPECT_DOUBLE_EQ(b.mean, 30);
+}
+
+TEST(Metrics, CoverageDistributionInterpolatesAndSkipsCellsOutsideTheDomain) {
+  auto d = test::squareDomain(7, 1, 50.0);
+  d->setInside(0, 0, false);  // the 70 below is not part of D_x
+  CoverageMap m = test::paperMap(d);
+  m.setValues({70, 10, 60, 20, 50, 30, 40}, 0.0);
+  // Sorted: 10 20 30 40 50 60; positions p·5 = 1.25, 2.5, 3.75 fall between order statistics.
+  DistributionScratch scratch;
+  for (int call = 0; call < 2; ++call) {  // the buffer is reused, the result the same
+    const BoxStats b = coverageDistribution(m, scratch);
+    EXPECT_DOUBLE_EQ(b.min, 10);
+    EXPECT_DOUBLE_EQ(b.q1, 22.5);
+    EXPECT_DOUBLE_EQ(b.median, 35);
+    EXPECT_DOUBLE_EQ(b.q3, 47.5);
+    EXPECT_DOUBLE_EQ(b.max, 60);
+    EXPECT_DOUBLE_EQ(b.mean, 35);
+  }
+  EXPECT_EQ(scratch.values.size(), 6u);
+}
+
+TEST(Metrics, CoverageDistributionEqualsTheQuantilesOfItsValues) {
+  // A spread map, one with ties and one piled up at 0 (every value in one bin).
+  auto d = test::squareDomain(37, 29, 50.0);
+  CoverageMap m = test::paperMap(d);
+  std::vector<double> values(d->cellCount());
+  for (int kind = 0; kind < 3; ++kind) {
+    SCOPED_TRACE(kind);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const double x = std::fmod(static_cast<double>(i) * 7.31, 53.0);
+      values[i] = kind == 0 ? x : kind == 1 ? std::floor(x / 10.0) * 10.0 : (i % 50 ? 0.0 : x);
+    }
+    m.setValues(values, 0.0);
+    DistributionScratch scratch;
+    const BoxStats b = coverageDistribution(m, scratch);
+    std::vector<double> v = m.insideValues();
+    EXPECT_EQ(b.q1, quantile(v, 0.25));
+    EXPECT_EQ(b.median, quantile(v, 0.5));
+    EXPECT_EQ(b.q3, quantile(v, 0.75));
+    EXPECT_EQ(b.min, *std::min_element(v.begin(), v.end()));
+    EXPECT_EQ(b.max, *std::max_element(v.begin(), v.end()));
+  }
 }
 
 TEST(MetricsTracker, IntegratedErrorIsTheTimeMeanOfTheRmsError) {

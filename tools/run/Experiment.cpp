@@ -103,7 +103,8 @@ report::RunResult runMission(const Scenario& scenario, std::shared_ptr<const Dom
   const std::size_t every =
       std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(sampleEvery / m.dt())));
   r.distribution.reserve(m.totalSteps() / every + 2);
-  r.distribution.push_back({m.time(), coverageDistribution(m.map())});
+  DistributionScratch values;  // coverageDistribution()'s buffers, kept for the run
+  r.distribution.push_back({m.time(), coverageDistribution(m.map(), values)});
   std::vector<Vec2> before;
   if (recorder) recorder->start(m);
   while (!m.done()) {
@@ -111,7 +112,7 @@ report::RunResult runMission(const Scenario& scenario, std::shared_ptr<const Dom
     m.step();
     if (recorder) recorder->afterStep(m, before);
     if (m.stepIndex() % every == 0 || m.done())
-      r.distribution.push_back({m.time(), coverageDistribution(m.map())});
+      r.distribution.push_back({m.time(), coverageDistribution(m.map(), values)});
   }
   r.samples = m.metrics().samples();
   r.pathLengths = m.pathLengths();

@@ -30,8 +30,16 @@ struct BoxStats {
 /// (type 7, as R and NumPy default). Reorders `values`. @throw std::invalid_argument if empty.
 double quantile(std::vector<double>& values, double p);
 
-/// Box-plot figures of Λ over D_x. O(cells); not for every step.
+/// Box-plot figures of Λ over D_x, the quartiles as quantile() defines them. O(cells); not
+/// for every step.
 BoxStats coverageDistribution(const CoverageMap& map);
+/// Buffers for coverageDistribution(): a sampler that keeps them allocates once.
+struct DistributionScratch {
+  std::vector<double> values;    //!< Λ over D_x, in index order, after the call
+  std::vector<double> gathered;  //!< the values near the quartiles
+};
+/// The same with the caller's buffers.
+BoxStats coverageDistribution(const CoverageMap& map, DistributionScratch& scratch);
 
 /// Accumulates the time series of the metrics over a mission; the integral of ē is kept
 /// incrementally, so a sample is O(1).
