@@ -128,7 +128,7 @@ TEST(Footprint, CellsOutsideTheMaskTakeNoAction) {
   EXPECT_EQ(f.cells, 317 - 21);
 }
 
-TEST(Footprint, UniformFieldsGiveTheSameIntegralsAsTheCellByCellSums) {
+TEST(Footprint, UniformFieldsAndAFullMaskGiveTheSameIntegralsAsTheCellByCellSums) {
   // Φ = 0.5, Λ* = 50 on both domains; on the second, Λ* = 20 at one corner cell far from
   // every footprint below, so that it takes the cell-by-cell path (Φ and Λ* read per cell)
   // while the first factors them out of its sums. Same map, same integrals.
@@ -138,10 +138,15 @@ TEST(Footprint, UniformFieldsGiveTheSameIntegralsAsTheCellByCellSums) {
   ASSERT_TRUE(cv::imwrite(path, img));
   auto general = test::squareDomain(60, 60, 50.0);
   general->loadTargetPng(path, 20.0, 50.0);
+  // And a third with one far cell outside D_x: the mask is then read per cell.
+  auto masked = test::squareDomain(60, 60, 50.0);
+  masked->setInside(59, 0, false);
   const CoverageMap mu = unevenMap(test::squareDomain(60, 60, 50.0));
   const CoverageMap mg = unevenMap(general);
+  const CoverageMap mm = unevenMap(masked);
   ASSERT_TRUE(mu.domain().uniformFields());
   ASSERT_FALSE(mg.domain().uniformFields());
+  ASSERT_LT(mm.domain().insideCount(), mm.domain().cellCount());
   ASSERT_DOUBLE_EQ(general->target(general->linearIndex(0, 59)), 20.0);
   CoveragePatch sigma;
   for (const Vec2& p : {Vec2(25.0, 30.0), Vec2(33.3, 28.8), Vec2(40.5, 20.0)}) {
@@ -150,6 +155,7 @@ TEST(Footprint, UniformFieldsGiveTheSameIntegralsAsTheCellByCellSums) {
       auto shape = makeActionShape(name);
       const auto b = Footprint::evaluate(mg, *shape, kR, p, sigma);
       expectSameIntegrals(Footprint::evaluate(mu, *shape, kR, p, sigma), b);
+      expectSameIntegrals(Footprint::evaluate(mm, *shape, kR, p, sigma), b);
       EXPECT_GT(b.varsigma, 0.05);  // partly covered
       EXPECT_LT(b.varsigma, 0.95);
     }

@@ -134,8 +134,8 @@ COV_LANES_INLINE V depositGroup(V src, V in, V mi, V phiI, V targetI, double k, 
   return mi + dm;
 }
 
-// The deposit row by row in groups of width<V> cells, the last group of a row on padded
-// lanes (inside = 0 there). O(patch area). Returns S1's and S2's changes.
+// The deposit row by row in groups of width<V> cells. O(patch area). Returns S1's and S2's
+// changes.
 template <class V, bool Uniform>
 COV_LANES_INLINE void depositRows(const Deposit& q, double& s1Out, double& s2Out) {
   constexpr int W = lanes::width<V>;
@@ -150,17 +150,23 @@ COV_LANES_INLINE void depositRows(const Deposit& q, double& s1Out, double& s2Out
                         static_cast<std::size_t>(cy - p.cy0) * static_cast<std::size_t>(p.width) +
                         static_cast<std::size_t>(q.x0 - p.cx0);
     const std::size_t first = q.d.linearIndex(q.x0, cy);
-    int c = 0;
-    for (; c + W <= n; c += W) {
+    // One group at column c, its increments weighted by `weight` (the tail's lanes).
+    const auto at = [&](int c, V weight) COV_LANES_INLINE_LAMBDA {
       const std::size_t i = first + static_cast<std::size_t>(c);
       const V mi = lanes::load<V>(q.m + i);
       const V phiI = Uniform ? V{} : lanes::load<V>(phi + i);
       const V targetI = Uniform ? V{} : lanes::load<V>(target + i);
-      lanes::store(q.m + i, depositGroup<Uniform>(lanes::load<V>(src + c),
-                                                  lanes::load<V>(inside + i), mi, phiI,
-                                                  targetI, q.k, s1, s2));
-    }
-    if (c < n) {
+      const V in = lanes::load<V>(inside + i) * weight;
+      lanes::store(q.m + i, depositGroup<Uniform>(lanes::load<V>(src + c), in, mi, phiI, targetI,
+                                                  q.k, s1, s2));
+    };
+    int c = 0;
+    for (; c + W <= n; c += W) at(c, lanes::splat<V>(1.0));
+    if (c < n && n >= W) {
+      // The last group laid over the row's last W cells; the lanes already done add 0.
+      at(n - W, lanes::lastLanes<V>(n - c));
+    } else if (c < n) {
+      // A row narrower than a group: padded lanes (inside = 0 there).
       const int rest = n - c;
       const std::size_t i = first + static_cast<std::size_t>(c);
       const V mi = lanes::loadPartial<V>(q.m + i, rest);

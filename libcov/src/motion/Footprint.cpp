@@ -127,7 +127,7 @@ COV_LANES_INLINE V group(Acc<V>& s, const Shape& shape, V dx, double dy, double 
 // Cost: ~πR²/h² cells in groups of width<V>, ~25 vector operations a group (uniform fields;
 // ~30 with Φ and Λ* read per cell). A row's last, partial group runs on zero-padded lanes: a
 // cell with `inside` = 0 adds nothing to any sum.
-template <class V, bool Uniform, class Shape>
+template <class V, bool Uniform, bool FullMask, class Shape>
 COV_LANES_INLINE void accumulateRows(const Pass& q, const Shape& shape, Sums& out) {
   constexpr int W = lanes::width<V>;
   const Domain& d = q.d;
@@ -159,39 +159,50 @@ COV_LANES_INLINE void accumulateRows(const Pass& q, const Shape& shape, Sums& ou
     for (int k = 0; k < k0; ++k) row[k] = 0.0;
     for (int k = k1; k < n; ++k) row[k] = 0.0;
     const std::size_t first = d.linearIndex(q.box.x0, cy);
-    int k = k0;
-    for (; k + W <= k1; k += W) {
+    // One group at column k with weights `in` (the mask, times the tail's lane weights).
+    const auto at = [&](int k, V in) COV_LANES_INLINE_LAMBDA {
       const std::size_t i = first + static_cast<std::size_t>(k);
       const V dx = dx0 + k * h + step;
-      const V in = lanes::load<V>(inside + i);
       const V mi = lanes::load<V>(q.m + i);
-      V sv;
       if constexpr (Uniform) {
-        sv = group<true>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi, V{}, V{}, V{});
+        return group<true>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi, V{}, V{}, V{});
       } else {
-        sv = group<false>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi,
-                          lanes::load<V>(phi + i), lanes::load<V>(target + i),
-                          lanes::load<V>(invTarget + i));
+        return group<false>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi,
+                            lanes::load<V>(phi + i), lanes::load<V>(target + i),
+                            lanes::load<V>(invTarget + i));
       }
-      lanes::store(row + k, sv);
-    }
+    };
+    const auto mask = [&](int k) COV_LANES_INLINE_LAMBDA {
+      return FullMask ? lanes::splat<V>(1.0) : lanes::load<V>(inside + first + static_cast<std::size_t>(k));
+    };
+    int k = k0;
+    for (; k + W <= k1; k += W) lanes::store(row + k, at(k, mask(k)));
     if (k < k1) {
       const int rest = k1 - k;
-      const std::size_t i = first + static_cast<std::size_t>(k);
-      const V dx = dx0 + k * h + step;
-      const V in = lanes::loadPartial<V>(inside + i, rest);
-      const V mi = lanes::loadPartial<V>(q.m + i, rest);
-      V sv;
-      if constexpr (Uniform) {
-        sv = group<true>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi, V{}, V{}, V{});
+      if (k1 >= W) {
+        // The last group laid over the row's last W cells: lanes already done (or outside
+        // the span) weigh 0 in the sums and keep their value in the patch.
+        const int t = k1 - W;
+        const V keep = lanes::lastLanes<V>(rest);
+        lanes::store(row + t, lanes::select(keep, at(t, mask(t) * keep), lanes::load<V>(row + t)));
       } else {
-        // Λ* = 1 in the padding keeps 1/Λ* finite; `inside` = 0 there zeroes every term.
-        sv = group<false>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi,
-                          lanes::loadPartial<V>(phi + i, rest),
-                          lanes::loadPartial<V>(target + i, rest, 1.0),
-                          lanes::loadPartial<V>(invTarget + i, rest, 1.0));
+        // A row narrower than a group: zero-padded lanes (Λ* = 1 there keeps 1/Λ* finite;
+        // `inside` = 0 zeroes every term).
+        const std::size_t i = first + static_cast<std::size_t>(k);
+        const V dx = dx0 + k * h + step;
+        const V in = lanes::loadPartial<V>(inside + i, rest);
+        const V mi = lanes::loadPartial<V>(q.m + i, rest);
+        V sv;
+        if constexpr (Uniform) {
+          sv = group<true>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi, V{}, V{}, V{});
+        } else {
+          sv = group<false>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi,
+                            lanes::loadPartial<V>(phi + i, rest),
+                            lanes::loadPartial<V>(target + i, rest, 1.0),
+                            lanes::loadPartial<V>(invTarget + i, rest, 1.0));
+        }
+        lanes::storePartial(row + k, sv, rest);
       }
-      lanes::storePartial(row + k, sv, rest);
     }
   }
   out.sigma = lanes::sum(s.a);
@@ -213,31 +224,36 @@ COV_LANES_INLINE void accumulateRows(const Pass& q, const Shape& shape, Sums& ou
 }
 
 // The two instantiations of the pass: baseline and, where the CPU has it, AVX2 (Lanes.h).
-template <bool Uniform, class Shape>
+template <bool Uniform, bool FullMask, class Shape>
 void accumulateBaseline(const Pass& q, const Shape& shape, Sums& out) {
-  accumulateRows<lanes::V2, Uniform>(q, shape, out);
+  accumulateRows<lanes::V2, Uniform, FullMask>(q, shape, out);
 }
 #if COV_HAVE_AVX2_PATH
-template <bool Uniform, class Shape>
+template <bool Uniform, bool FullMask, class Shape>
 COV_AVX2_TARGET void accumulateAvx2(const Pass& q, const Shape& shape, Sums& out) {
-  accumulateRows<lanes::V4, Uniform>(q, shape, out);
+  accumulateRows<lanes::V4, Uniform, FullMask>(q, shape, out);
 }
 #endif
 
-template <bool Uniform, class Shape>
+template <bool Uniform, bool FullMask, class Shape>
 void accumulate(const Pass& q, const Shape& shape, Sums& out) {
 #if COV_HAVE_AVX2_PATH
-  if (lanes::useAvx2()) return accumulateAvx2<Uniform>(q, shape, out);
+  if (lanes::useAvx2()) return accumulateAvx2<Uniform, FullMask>(q, shape, out);
 #endif
-  accumulateBaseline<Uniform>(q, shape, out);
+  accumulateBaseline<Uniform, FullMask>(q, shape, out);
 }
 
+// Uniform fields leave Φ and Λ* out of the cell loop; a domain with every cell inside D_x
+// leaves the mask out too (the box is on the grid).
 template <class Shape>
 void accumulate(const Pass& q, const Shape& shape, Sums& out) {
-  if (q.d.uniformFields())
-    accumulate<true>(q, shape, out);
-  else
-    accumulate<false>(q, shape, out);
+  const bool full = q.d.insideCount() == q.d.cellCount();
+  if (q.d.uniformFields()) {
+    if (full) return accumulate<true, true>(q, shape, out);
+    return accumulate<true, false>(q, shape, out);
+  }
+  if (full) return accumulate<false, true>(q, shape, out);
+  accumulate<false, false>(q, shape, out);
 }
 }  // namespace
 

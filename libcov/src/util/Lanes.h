@@ -27,6 +27,8 @@
 #endif
 
 #define COV_LANES_INLINE inline __attribute__((always_inline))
+// The same for a lambda, written after its parameter list.
+#define COV_LANES_INLINE_LAMBDA __attribute__((always_inline))
 
 namespace cov::lanes {
 
@@ -66,6 +68,18 @@ COV_LANES_INLINE double sum(V v) {
   double s = 0.0;
   for (int j = 0; j < width<V>; ++j) s += v[j];
   return s;
+}
+
+/// 1 in the last `count` lanes, 0 in the others: the weight of a row's last group when it
+/// is laid over the end of the row and its first lanes were already done.
+template <class V>
+COV_LANES_INLINE V lastLanes(int count) {
+  return iota<V>() >= static_cast<double>(width<V> - count) ? splat<V>(1.0) : V{};
+}
+/// a where weight > 0, b elsewhere.
+template <class V>
+COV_LANES_INLINE V select(V weight, V a, V b) {
+  return weight > V{} ? a : b;
 }
 
 /// width<V> values from p (no alignment needed), and their store.
