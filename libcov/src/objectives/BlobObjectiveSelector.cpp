@@ -3,12 +3,18 @@
 
 #include <opencv2/imgproc.hpp>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 
 namespace cov {
 
@@ -31,6 +37,159 @@ namespace {
 // of at least kDenseMinArea pixels, and by a flood fill over its listed pixels otherwise.
 constexpr std::size_t kDenseFraction = 4;
 constexpr std::size_t kDenseMinArea = 4096;
+
+// The owner image ends in kOwnerSentinels cells of kEndOfOwners (no slot, not −1), so that a
+// run of one owner stops at the end of the image without a bound test, 4 cells at a time.
+constexpr std::size_t kOwnerSentinels = 4;
+constexpr int kEndOfOwners = -2;
+// The label image has kLabelSlack more cells than its padded size, for 4-wide reads at its end.
+constexpr std::size_t kLabelSlack = 4;
+
+// π⁰ and D_blob along one row of n cells (row-major arrays from the row's first cell):
+// uncovered[c] = 1 when the cell is inside D_x and Λ* − Λ > 𝔗·Λ*, as isUncovered() decides it
+// (Λ = s·M as CoverageMap::value() computes it: the same products, so the same decisions, at
+// equality too); blob[c] = 1 when uncovered and in no π_j. Counts D_blob's pixels into `scan`
+// and widens its first and last column.
+struct RowScan {
+  std::size_t count;
+  int first, last;
+};
+
+struct RowInput {
+  const double* target;
+  const double* stored;  // M, with Λ = s·M
+  const double* inside;  // Domain::insideWeightData(): 1 inside D_x, 0 outside
+  const int* owner;
+  double s, tolerance;
+};
+
+void scanCells(const RowInput& in, std::uint8_t* uncovered, std::uint8_t* blob, int c, int n,
+               RowScan& scan) {
+  const double* target = in.target;
+  for (; c < n; ++c) {
+    const bool u = in.inside[c] != 0.0 && target[c] - in.s * in.stored[c] > in.tolerance * target[c];
+    const bool free = u && in.owner[c] < 0;
+    uncovered[c] = u ? 1 : 0;
+    blob[c] = free ? 1 : 0;
+    if (!free) continue;
+    ++scan.count;
+    scan.first = std::min(scan.first, c);
+    scan.last = c;
+  }
+}
+
+void scanRow(const RowInput& in, std::uint8_t* uncovered, std::uint8_t* blob, int n,
+             RowScan& scan) {
+  int c = 0;
+#ifdef __SSE2__
+  // 16 cells a step, without a branch per cell (the compiler does not vectorise the mix of
+  // double compares and byte stores on SSE2): the 8 double masks and 4 owner masks are packed
+  // to bytes. About 4 instructions per cell against 15 for the scalar loop.
+  const __m128d s2 = _mm_set1_pd(in.s);
+  const __m128d tolerance2 = _mm_set1_pd(in.tolerance);
+  const __m128d zero2 = _mm_setzero_pd();
+  const __m128i zero = _mm_setzero_si128();
+  const __m128i one = _mm_set1_epi8(1);
+  __m128i counts = zero;
+  const auto uncovered2 = [&](int k) {  // 2 cells from k: all ones (uncovered) or 0
+    const __m128d t = _mm_loadu_pd(in.target + k);
+    const __m128d e = _mm_sub_pd(t, _mm_mul_pd(s2, _mm_loadu_pd(in.stored + k)));
+    return _mm_and_pd(_mm_cmpgt_pd(e, _mm_mul_pd(tolerance2, t)),
+                      _mm_cmpneq_pd(_mm_loadu_pd(in.inside + k), zero2));
+  };
+  const auto uncovered4 = [&](int k) {  // 4 cells from k: −1 (uncovered) or 0 as int32
+    const __m128d lo = uncovered2(k);
+    const __m128d hi = uncovered2(k + 2);
+    return _mm_castps_si128(
+        _mm_shuffle_ps(_mm_castpd_ps(lo), _mm_castpd_ps(hi), _MM_SHUFFLE(2, 0, 2, 0)));
+  };
+  const auto free4 = [&](int k) {  // 4 cells from k: −1 (in no π_j) or 0
+    return _mm_cmplt_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(in.owner + k)), zero);
+  };
+  for (; c + 16 <= n; c += 16) {
+    const __m128i u = _mm_packs_epi16(_mm_packs_epi32(uncovered4(c), uncovered4(c + 4)),
+                                      _mm_packs_epi32(uncovered4(c + 8), uncovered4(c + 12)));
+    const __m128i f = _mm_packs_epi16(_mm_packs_epi32(free4(c), free4(c + 4)),
+                                      _mm_packs_epi32(free4(c + 8), free4(c + 12)));
+    const __m128i bl = _mm_and_si128(u, f);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(uncovered + c), _mm_and_si128(u, one));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(blob + c), _mm_and_si128(bl, one));
+    const auto bits = static_cast<unsigned>(_mm_movemask_epi8(bl));
+    if (bits == 0) continue;
+    counts = _mm_add_epi64(counts, _mm_sad_epu8(_mm_and_si128(bl, one), zero));
+    scan.first = std::min(scan.first, c + __builtin_ctz(bits));
+    scan.last = c + 31 - __builtin_clz(bits);
+  }
+  scan.count += static_cast<std::size_t>(_mm_cvtsi128_si32(counts)) +
+                static_cast<std::size_t>(_mm_cvtsi128_si32(_mm_unpackhi_epi64(counts, counts)));
+  // 4 cells a step for what is left of the row (e.g. 4 of a row of 100).
+  for (; c + 4 <= n; c += 4) {
+    const __m128i u = _mm_packs_epi16(_mm_packs_epi32(uncovered4(c), zero), zero);
+    const __m128i bl = _mm_and_si128(u, _mm_packs_epi16(_mm_packs_epi32(free4(c), zero), zero));
+    const auto u4 = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_and_si128(u, one)));
+    const auto bl4 = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_and_si128(bl, one)));
+    std::memcpy(uncovered + c, &u4, 4);
+    std::memcpy(blob + c, &bl4, 4);
+    if (bl4 == 0) continue;
+    const auto bits = static_cast<unsigned>(_mm_movemask_epi8(bl)) & 0xFu;
+    scan.count += (bl4 * 0x01010101u) >> 24;  // the sum of its 4 bytes
+    scan.first = std::min(scan.first, c + __builtin_ctz(bits));
+    scan.last = c + 31 - __builtin_clz(bits);
+  }
+#endif
+  scanCells(in, uncovered, blob, c, n, scan);
+}
+
+// The end of the run of equal owners that starts at i: the first index past i whose owner
+// differs (the sentinels at the end of the array differ from every owner).
+std::size_t runEnd(const int* owner, std::size_t i) {
+  const int slot = owner[i];
+#ifdef __SSE2__
+  const __m128i s4 = _mm_set1_epi32(slot);
+  for (;; i += 4) {
+    const __m128i o = _mm_loadu_si128(reinterpret_cast<const __m128i*>(owner + i));
+    const auto same = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(o, s4))));
+    if (same != 0xF) return i + static_cast<std::size_t>(__builtin_ctz(~same));
+  }
+#else
+  while (owner[i] == slot) ++i;
+  return i;
+#endif
+}
+
+// Bit k (k < 4, k < count) set when owner[k] == s. Reads 4 owners: the sentinels at the end of
+// the owner image keep the last cells' reads inside it.
+unsigned ownersIn(const int* owner, int s, int count) {
+  const unsigned valid = count >= 4 ? 0xFu : (1u << count) - 1u;
+#ifdef __SSE2__
+  const __m128i o = _mm_loadu_si128(reinterpret_cast<const __m128i*>(owner));
+  const auto same =
+      static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(o, _mm_set1_epi32(s)))));
+#else
+  unsigned same = 0;
+  for (int k = 0; k < 4; ++k) same |= owner[k] == s ? 1u << k : 0u;
+#endif
+  return same & valid;
+}
+
+// The 3×3 neighbourhood of the label image around `centre` (row stride s) that holds
+// `unvisited`: bit 3·(dy + 1) + (dx + 1). Reads one label past the neighbourhood's right
+// column on each row (the label image's slack keeps the last row's read inside it).
+unsigned unvisitedAround(const int* centre, int s, int unvisited) {
+  const auto row3 = [&](const int* left) {
+#ifdef __SSE2__
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(left));
+    return static_cast<unsigned>(
+               _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(v, _mm_set1_epi32(unvisited))))) &
+           7u;
+#else
+    unsigned bits = 0;
+    for (int k = 0; k < 3; ++k) bits |= left[k] == unvisited ? 1u << k : 0u;
+    return bits;
+#endif
+  };
+  return row3(centre - s - 1) | row3(centre - 1) << 3 | row3(centre + s - 1) << 6;
+}
 }  // namespace
 
 struct BlobObjectiveSelector::Buffers {
@@ -71,16 +230,19 @@ struct BlobObjectiveSelector::Buffers {
   std::shared_ptr<const Domain> domain;  // the images' geometry
   int rows{0}, cols{0}, stride{0};       // stride = cols + 2 (padded images)
 
-  std::vector<int> owner;               // per cell: slot of the π_j holding it, −1: none
+  // Per cell: slot of the π_j holding it, −1: none; then kOwnerSentinels × kEndOfOwners.
+  std::vector<int> owner;
   std::vector<std::uint8_t> uncovered;  // per cell: 1 inside D_x and outside π⁰
+  std::vector<std::pair<int, int>> rowSpan;  // per row: first and last column of D_blob
+  std::size_t blobCount{0};                  // D_blob's pixels as scanGrid() found them
+  Box blobBox;                               // and their bounding box
   std::vector<std::uint8_t> blob;       // padded: D_blob (lines 14–24)
-  std::vector<int> label;               // padded: component label of the current pass
+  std::vector<int> label;               // padded (and kLabelSlack more): component labels
   int nextLabel{1};                     // labels only grow: an older label means "unvisited"
 
   // Per slot.
   std::vector<int> slotIndex;  // objective index, −1: free
   std::vector<int> freeSlots;
-  std::vector<std::size_t> slotCells, slotUncovered;
   std::vector<double> slotError;  // Σ Φ (Λ* − Λ)² over the slot's cells, without h²
   // Per objective (parallel to objectives_).
   std::vector<int> objSlot;
@@ -89,13 +251,12 @@ struct BlobObjectiveSelector::Buffers {
   // The same, being rebuilt (swapped in).
   std::vector<int> keptSlot;
   std::vector<Box> keptBox;
-  std::vector<double> keptError;
   std::vector<Objective> kept;
 
   std::vector<Px> pixels, nextPixels;  // D_blob of this pass, of the next
   std::vector<Px> eroded;              // points removed by line 23
   std::vector<int> erodedOwner;         // their objective index, line 25
-  std::vector<int> blockCount;          // line 25: points of Π per block
+  std::vector<std::uint8_t> blockHolds;  // line 25: per block, whether it holds a point of Π
   std::vector<Px> componentPixels;
   std::vector<Component> components;
   std::vector<std::size_t> order;
@@ -119,15 +280,15 @@ struct BlobObjectiveSelector::Buffers {
     stride = cols + 2;
     const auto n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
     const auto np = static_cast<std::size_t>(rows + 2) * static_cast<std::size_t>(stride);
-    owner.assign(n, -1);
+    owner.assign(n + kOwnerSentinels, -1);
+    std::fill(owner.begin() + static_cast<std::ptrdiff_t>(n), owner.end(), kEndOfOwners);
     uncovered.assign(n, 0);
+    rowSpan.resize(static_cast<std::size_t>(rows));
     blob.assign(np, 0);
-    label.assign(np, 0);
+    label.assign(np + kLabelSlack, 0);
     nextLabel = 1;
     slotIndex.clear();
     freeSlots.clear();
-    slotCells.clear();
-    slotUncovered.clear();
     slotError.clear();
     objSlot.clear();
     objBox.clear();
@@ -137,8 +298,6 @@ struct BlobObjectiveSelector::Buffers {
   int allocateSlot(int index) {
     if (freeSlots.empty()) {
       slotIndex.push_back(index);
-      slotCells.push_back(0);
-      slotUncovered.push_back(0);
       slotError.push_back(0.0);
       return static_cast<int>(slotIndex.size()) - 1;
     }
@@ -148,6 +307,10 @@ struct BlobObjectiveSelector::Buffers {
     return s;
   }
 
+  void scanGrid(const CoverageMap& map, double tolerance);
+  void sumSlotErrors(const CoverageMap& map);
+  void listBlob();
+  std::size_t release(int s, const Box& box, bool listed, Box& roi);
   void labelComponents(int originX, int originY);
   void labelDense(const Box& roi);
   void erodeRejected();
@@ -157,6 +320,102 @@ struct BlobObjectiveSelector::Buffers {
   void assignErodedPoints();
 };
 
+// π⁰ (Section III): covered when (Λ* − Λ) ≤ 𝔗·Λ*. Row by row, the uncovered cells and D_blob
+// (line 14: D_blob = D_x − Π − π⁰, the uncovered cells in no π_j) in the blob image, with
+// D_blob's count, its span in each row and its bounding box.
+void BlobObjectiveSelector::Buffers::scanGrid(const CoverageMap& map, double tolerance) {
+  const Domain& d = map.domain();
+  const double* target = d.targetData();
+  const double* stored = map.storage();
+  const double* inside = d.insideWeightData();
+  const double scale = map.scale();
+  blobCount = 0;
+  blobBox = Box::empty();
+  for (int r = 0; r < rows; ++r) {
+    const std::size_t row = static_cast<std::size_t>(r) * static_cast<std::size_t>(cols);
+    RowScan scan{0, cols, -1};
+    const RowInput in{target + row, stored + row, inside + row, owner.data() + row, scale,
+                      tolerance};
+    scanRow(in, uncovered.data() + row, blob.data() + padded(0, r), cols, scan);
+    rowSpan[static_cast<std::size_t>(r)] = {scan.first, scan.last};
+    if (scan.count == 0) continue;
+    blobCount += scan.count;
+    blobBox.add(scan.first, r);
+    blobBox.add(scan.last, r);
+  }
+}
+
+// Per slot, the error of its cells, over the runs of one owner in raster order (Π is a few
+// dozen blobs: a row holds a few runs, and the branch is taken per run, not per cell). Each
+// slot's error is summed in raster order, as it has always been.
+void BlobObjectiveSelector::Buffers::sumSlotErrors(const CoverageMap& map) {
+  const Domain& d = map.domain();
+  const double* target = d.targetData();
+  const double* phi = d.phiData();
+  const double* stored = map.storage();
+  const double scale = map.scale();
+  std::fill(slotError.begin(), slotError.end(), 0.0);
+  const int* own = owner.data();
+  const std::size_t n = d.cellCount();
+  for (std::size_t i = 0; i < n;) {
+    const int slot = own[i];
+    const std::size_t a = i;
+    i = runEnd(own, i);
+    if (slot < 0) continue;
+    double error = slotError[static_cast<std::size_t>(slot)];
+    for (std::size_t k = a; k < i; ++k) {
+      const double e = target[k] - scale * stored[k];
+      error += phi[k] * e * e;
+    }
+    slotError[static_cast<std::size_t>(slot)] = error;
+  }
+}
+
+// D_blob as found by scanGrid(), listed in raster order.
+void BlobObjectiveSelector::Buffers::listBlob() {
+  for (int y = blobBox.y0; y <= blobBox.y1; ++y) {
+    const std::uint8_t* row = blob.data() + padded(0, y);
+    const auto span = rowSpan[static_cast<std::size_t>(y)];
+    for (int x = span.first; x <= span.second; ++x) {
+      if (row[x] != 0) pixels.push_back(Px{padded(x, y), x, y});
+    }
+  }
+}
+
+// Releases the points of slot `s` (within `box`): the uncovered ones join D_blob (and its list
+// when `listed`), widening `roi`. Returns how many joined.
+//
+// The box is often several times the blob (eroded points that joined it from afar), so it is
+// searched 4 cells at a time (ownersIn()); the pixels come in raster order, as D_blob's list
+// needs them.
+std::size_t BlobObjectiveSelector::Buffers::release(int s, const Box& box, bool listed, Box& roi) {
+  std::size_t joined = 0;
+  for (int y = box.y0; y <= box.y1; ++y) {
+    const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(cols);
+    int first = cols;
+    int last = -1;
+    for (int x0 = box.x0; x0 <= box.x1; x0 += 4) {
+      for (unsigned found = ownersIn(owner.data() + row + x0, s, box.x1 - x0 + 1); found != 0;
+           found &= found - 1) {
+        const int x = x0 + __builtin_ctz(found);
+        const std::size_t i = row + static_cast<std::size_t>(x);
+        owner[i] = -1;
+        if (!uncovered[i]) continue;
+        const int p = padded(x, y);
+        blob[static_cast<std::size_t>(p)] = 1;
+        ++joined;
+        first = std::min(first, x);
+        last = x;
+        if (listed) pixels.push_back(Px{p, x, y});
+      }
+    }
+    if (last < 0) continue;
+    roi.add(first, y);
+    roi.add(last, y);
+  }
+  return joined;
+}
+
 // Line 16: the 8-connected components of the pixels listed in `pixels`, by a flood fill that
 // visits those pixels only. They are numbered as cv::connectedComponentsWithStats numbers
 // them on the image whose top-left pixel is (originX, originY) — OpenCV's 8-way labelling
@@ -165,47 +424,63 @@ struct BlobObjectiveSelector::Buffers {
 // same order as with OpenCV. Centroids are those of OpenCV too: integer sums over the pixels
 // relative to the origin, divided by the area.
 void BlobObjectiveSelector::Buffers::labelComponents(int originX, int originY) {
-  if (nextLabel > std::numeric_limits<int>::max() - static_cast<int>(pixels.size()) - 1) {
+  if (nextLabel > std::numeric_limits<int>::max() - static_cast<int>(pixels.size()) - 2) {
     std::fill(label.begin(), label.end(), 0);
     nextLabel = 1;
   }
-  const int first = nextLabel;
+  // The listed pixels are all of D_blob. They are marked with a label of their own, never
+  // used before: a neighbour is an unvisited pixel of D_blob when it holds that mark, one
+  // test instead of one on the blob image and one on the label image.
+  const int unvisited = nextLabel++;
+  int* lab = label.data();
+  for (const Px& q : pixels) lab[q.p] = unvisited;
   const int s = stride;
-  const int offsets[8] = {-s - 1, -s, -s + 1, -1, 1, s - 1, s, s + 1};
+  // The 3×3 neighbourhood, bit b = 3·(dy + 1) + (dx + 1): the 8 neighbours in raster order.
+  const int offsets[9] = {-s - 1, -s, -s + 1, -1, 0, 1, s - 1, s, s + 1};
+  const int dxs[9] = {-1, 0, 1, -1, 0, 1, -1, 0, 1};
+  const int dys[9] = {-1, -1, -1, 0, 0, 0, 1, 1, 1};
   const std::int64_t blocksPerRow = cols / 2 + 1;
-  componentPixels.clear();
+  // The queue of the breadth-first fill, whose pixels stay as the components' pixels: sized
+  // once for all of D_blob (it only grows), filled through a pointer.
+  if (componentPixels.size() < pixels.size()) componentPixels.resize(pixels.size());
+  Px* queue = componentPixels.data();
+  std::size_t tail = 0;
   components.clear();
-  const int dxs[8] = {-1, 0, 1, -1, 1, -1, 0, 1};
-  const int dys[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
   for (const Px& seed : pixels) {
-    if (label[static_cast<std::size_t>(seed.p)] >= first) continue;
-    Component c{};
-    c.begin = componentPixels.size();
-    c.label = nextLabel++;
-    c.box = Box::empty();
-    c.key = std::numeric_limits<std::int64_t>::max();
-    label[static_cast<std::size_t>(seed.p)] = c.label;
-    componentPixels.push_back(seed);
-    // Breadth first, the component's pixels being the queue.
-    for (std::size_t head = c.begin; head < componentPixels.size(); ++head) {
-      const Px px = componentPixels[head];
-      const int x = px.x;
-      const int y = px.y;
-      c.sumX += x - originX;
-      c.sumY += y - originY;
-      c.key = std::min(c.key, ((y - originY) >> 1) * blocksPerRow + ((x - originX) >> 1));
-      c.box.add(x, y);
-      for (int k = 0; k < 8; ++k) {
+    if (lab[seed.p] != unvisited) continue;
+    const int l = nextLabel++;
+    const std::size_t begin = tail;
+    lab[seed.p] = l;
+    queue[tail++] = seed;
+    for (std::size_t head = begin; head < tail; ++head) {
+      const Px px = queue[head];
+      // The unvisited neighbours, taken in raster order (the fill's order, which sets the
+      // order of the pixels and so of the error sums). The pixel itself is visited.
+      for (unsigned around = unvisitedAround(lab + px.p, s, unvisited); around != 0;
+           around &= around - 1) {
+        const int k = __builtin_ctz(around);
         const int q = px.p + offsets[k];
-        if (blob[static_cast<std::size_t>(q)] == 0 || label[static_cast<std::size_t>(q)] >= first) {
-          continue;
-        }
-        label[static_cast<std::size_t>(q)] = c.label;
-        componentPixels.push_back(Px{q, x + dxs[k], y + dys[k]});
+        lab[q] = l;
+        queue[tail++] = Px{q, px.x + dxs[k], px.y + dys[k]};
       }
     }
-    c.end = componentPixels.size();
-    c.area = c.end - c.begin;
+    // Its statistics, in a loop of their own (with the fill's, they do not fit the registers).
+    Component c{};
+    c.begin = begin;
+    c.end = tail;
+    c.area = tail - begin;
+    c.label = l;
+    c.box = Box::empty();
+    c.key = std::numeric_limits<std::int64_t>::max();
+    for (std::size_t k = begin; k < tail; ++k) {
+      const int x = queue[k].x - originX;
+      const int y = queue[k].y - originY;
+      c.sumX += x;
+      c.sumY += y;
+      c.key = std::min(c.key, (y >> 1) * blocksPerRow + (x >> 1));
+      c.box.add(x, y);
+    }
+    c.box = Box{c.box.x0 + originX, c.box.y0 + originY, c.box.x1 + originX, c.box.y1 + originY};
     components.push_back(c);
   }
   sortComponents();
@@ -397,14 +672,22 @@ void BlobObjectiveSelector::Buffers::assignErodedPoints() {
     if (!settled && (kPixelRings + 1) * (kPixelRings + 1) > best) settled = true;
     if (!settled) {
       if (!blocksReady) {
-        // How many points of Π each block holds (eroded points are not in Π yet).
-        blockCount.assign(static_cast<std::size_t>(blockCols) * static_cast<std::size_t>(blockRows),
-                          0);
-        for (int cy = 0; cy < rows; ++cy) {
-          const int* own = owner.data() + static_cast<std::size_t>(cy) * static_cast<std::size_t>(cols);
-          int* counts = blockCount.data() + static_cast<std::size_t>(cy >> kBlockShift) *
-                                                static_cast<std::size_t>(blockCols);
-          for (int cx = 0; cx < cols; ++cx) counts[cx >> kBlockShift] += own[cx] >= 0 ? 1 : 0;
+        // Whether each block holds a point of Π (eroded points are not in Π yet): the AND of
+        // its owners is negative when every one is −1. No branch per cell.
+        blockHolds.resize(static_cast<std::size_t>(blockCols) * static_cast<std::size_t>(blockRows));
+        for (int jb = 0; jb < blockRows; ++jb) {
+          const int py0 = jb << kBlockShift;
+          const int py1 = std::min(py0 + kBlock, rows);
+          for (int i = 0; i < blockCols; ++i) {
+            const int px0 = i << kBlockShift;
+            const int px1 = std::min(px0 + kBlock, cols);
+            int all = -1;
+            for (int cy = py0; cy < py1; ++cy) {
+              const int* own = owner.data() + static_cast<std::size_t>(cy) * static_cast<std::size_t>(cols);
+              for (int cx = px0; cx < px1; ++cx) all &= own[cx];
+            }
+            blockHolds[static_cast<std::size_t>(jb * blockCols + i)] = all >= 0 ? 1 : 0;
+          }
         }
         blocksReady = true;
       }
@@ -413,7 +696,7 @@ void BlobObjectiveSelector::Buffers::assignErodedPoints() {
       const int bx = x >> kBlockShift;
       const int by = y >> kBlockShift;
       const auto scanBlock = [&](int i, int jb) {
-        if (blockCount[static_cast<std::size_t>(jb * blockCols + i)] == 0) return;
+        if (blockHolds[static_cast<std::size_t>(jb * blockCols + i)] == 0) return;
         const int px0 = i << kBlockShift;
         const int py0 = jb << kBlockShift;
         const int px1 = std::min(px0 + kBlock, cols) - 1;
@@ -487,57 +770,17 @@ void BlobObjectiveSelector::update(const CoverageMap& map, const std::vector<Vec
     b.reset(map.domainPtr());
     objectives_.clear();
   }
-  const int rows = b.rows;
-  const int cols = b.cols;
   int* owner = b.owner.data();
   std::uint8_t* uncovered = b.uncovered.data();
   std::uint8_t* blob = b.blob.data();
-  const std::uint8_t* mask = d.maskData();
   const double* target = d.targetData();
   const double* phi = d.phiData();
 
-  // π⁰ (Section III): covered when (Λ* − Λ) ≤ 𝔗·Λ*. In the same pass: per slot, its cells, how
-  // many are still uncovered and their error; the uncovered cells in no π_j start D_blob (line
-  // 14: D_blob = D_x − Π − π⁰), in the blob image, with their count and bounding box.
-  std::fill(b.slotCells.begin(), b.slotCells.end(), 0);
-  std::fill(b.slotUncovered.begin(), b.slotUncovered.end(), 0);
-  std::fill(b.slotError.begin(), b.slotError.end(), 0.0);
-  b.pixels.clear();
-  std::size_t uncoveredCount = 0;
-  std::size_t blobCount = 0;
-  Buffers::Box roi = Buffers::Box::empty();
-  for (int r = 0; r < rows; ++r) {
-    const std::size_t row = static_cast<std::size_t>(r) * static_cast<std::size_t>(cols);
-    std::uint8_t* brow = blob + b.padded(0, r);
-    const std::size_t before = blobCount;
-    int first = cols;
-    int last = -1;
-    for (int c = 0; c < cols; ++c) {
-      const std::size_t i = row + static_cast<std::size_t>(c);
-      // As isUncovered(), with the domain's arrays hoisted out of the loop.
-      const double e = target[i] - map.value(i);
-      const bool u = mask[i] != 0 && e > tolerance * target[i];
-      uncovered[i] = u ? 1 : 0;
-      uncoveredCount += u ? 1 : 0;
-      const int s = owner[i];
-      if (s >= 0) {
-        const auto si = static_cast<std::size_t>(s);
-        ++b.slotCells[si];
-        b.slotUncovered[si] += u ? 1 : 0;
-        b.slotError[si] += phi[i] * e * e;
-      } else if (u) {
-        brow[c] = 1;
-        ++blobCount;
-        first = std::min(first, c);
-        last = c;
-      }
-    }
-    if (blobCount != before) {
-      roi.add(first, r);
-      roi.add(last, r);
-    }
-  }
-  // A sparse D_blob is worked on as a list of its pixels, in raster order.
+  // π⁰ (Section III) and line 14's D_blob = D_x − Π − π⁰ before the drops; the statistics of
+  // every slot.
+  b.scanGrid(map, tolerance);
+  std::size_t blobCount = b.blobCount;
+  Buffers::Box roi = b.blobBox;
   const auto boxArea = [](const Buffers::Box& box) {
     return box.x1 < box.x0 ? std::size_t{0}
                            : static_cast<std::size_t>(box.x1 - box.x0 + 1) *
@@ -547,63 +790,51 @@ void BlobObjectiveSelector::update(const CoverageMap& map, const std::vector<Vec
     const std::size_t area = boxArea(box);
     return area >= kDenseMinArea && count * kDenseFraction >= area;
   };
+  // A sparse D_blob is worked on as a list of its pixels, in raster order.
   const bool listed = !isDense(blobCount, roi);
-  if (listed && blobCount > 0) {
-    for (int y = roi.y0; y <= roi.y1; ++y) {
-      const std::uint8_t* brow = blob + b.padded(0, y);
-      for (int x = roi.x0; x <= roi.x1; ++x) {
-        if (brow[x] != 0) b.pixels.push_back(Buffers::Px{b.padded(x, y), x, y});
-      }
-    }
-  }
+  b.pixels.clear();
+  if (listed) b.listBlob();
 
   // Lines 1–5: drop ψ_j ∈ π⁰, and (MODEL-NOTES §6) objectives with nothing left to cover.
   // Lines 6–13: of two objectives closer than R, drop the younger (MODEL-NOTES §6; the paper's
   // loop as printed drops both). Oldest first, so an objective is dropped only for one that
   // stays. A dropped objective's points are released: the uncovered ones join D_blob.
+  //
+  // ψ_j's cell is in π_j (its centroid pixel, claimed with its blob), and π_j loses no cell
+  // while it lives: an objective whose ψ_j is uncovered still has something to cover, so the
+  // first test settles both, and |π_j| is still the count it had after the last update.
   b.kept.clear();
   b.keptSlot.clear();
   b.keptBox.clear();
-  b.keptError.clear();
   const double merge2 = params_.mergeDistance * params_.mergeDistance;
   for (std::size_t j = 0; j < objectives_.size(); ++j) {
     const Objective& o = objectives_[j];
     const int s = b.objSlot[j];
     const auto si = static_cast<std::size_t>(s);
-    bool drop = !uncovered[d.linearIndex(o.cell.cx, o.cell.cy)] || b.slotUncovered[si] == 0;
+    bool drop = !uncovered[d.linearIndex(o.cell.cx, o.cell.cy)];
     drop = drop || std::any_of(b.kept.begin(), b.kept.end(), [&](const Objective& k) {
              return (k.position - o.position).squaredNorm() < merge2;
            });
     if (drop) {
-      const Buffers::Box& box = b.objBox[j];
-      for (int y = box.y0; y <= box.y1; ++y) {
-        for (int x = box.x0; x <= box.x1; ++x) {
-          const std::size_t i = static_cast<std::size_t>(y * cols + x);
-          if (owner[i] != s) continue;
-          owner[i] = -1;
-          if (!uncovered[i]) continue;
-          const int pi = b.padded(x, y);
-          blob[static_cast<std::size_t>(pi)] = 1;
-          ++blobCount;
-          roi.add(x, y);
-          if (listed) b.pixels.push_back(Buffers::Px{pi, x, y});
-        }
-      }
+      blobCount += b.release(s, b.objBox[j], listed, roi);
       b.slotIndex[si] = -1;
       b.freeSlots.push_back(s);
       continue;
     }
     b.slotIndex[si] = static_cast<int>(b.kept.size());
     b.kept.push_back(o);
-    b.kept.back().cells = b.slotCells[si];
     b.keptSlot.push_back(s);
     b.keptBox.push_back(b.objBox[j]);
-    b.keptError.push_back(b.slotError[si]);
   }
   objectives_.swap(b.kept);
   b.objSlot.swap(b.keptSlot);
   b.objBox.swap(b.keptBox);
-  b.objError.swap(b.keptError);
+  // The error over each π_j that stays (the dropped ones' cells are released by now).
+  b.sumSlotErrors(map);
+  b.objError.resize(objectives_.size());
+  for (std::size_t j = 0; j < objectives_.size(); ++j) {
+    b.objError[j] = b.slotError[static_cast<std::size_t>(b.objSlot[j])];
+  }
 
   // Line 14 is done (D_blob in the blob image); the first blob pass sees its bounding box.
   bool dense = !listed;
@@ -709,7 +940,7 @@ void BlobObjectiveSelector::update(const CoverageMap& map, const std::vector<Vec
   out.assign(agents.size(), ObjectiveAssignment{});
   if (objectives_.empty()) {
     // Section III: no objective (symmetry): the nearest uncovered point until it breaks.
-    if (uncoveredCount == 0) return;
+    if (std::find(b.uncovered.begin(), b.uncovered.end(), 1) == b.uncovered.end()) return;
     for (std::size_t i = 0; i < agents.size(); ++i) {
       const std::optional<CellIndex> c = nearestUncoveredCell(map, tolerance, agents[i]);
       if (c) out[i].point = d.cellCentre(c->cx, c->cy);
