@@ -183,6 +183,50 @@ TEST(BlobObjectiveSelector, CloseObjectivesAreMergedOnTheNextUpdate) {
   EXPECT_EQ(idsOf(far.objectives()), (std::vector<int>{0, 1}));
 }
 
+TEST(BlobObjectiveSelector, BlobsAcrossTheRowChunksAndAtTheLastCell) {
+  // A 23×5 grid: the pass over a row takes 16 cells, then 4, then the last 3 one by one.
+  // A = [14, 17] × {1} straddles the first two steps; B = [19, 22] × {4} the last two, and
+  // ends at the grid's last cell. Λ = 10 on both: Φ (Λ* − Λ)² h² = 1600 per cell.
+  auto d = test::squareDomain(23, 5, 50.0);
+  std::vector<double> v = test::coveredValues(*d);
+  fillRect(*d, v, 14, 1, 17, 1, 10.0);
+  fillRect(*d, v, 19, 4, 22, 4, 10.0);
+  const CoverageMap map = mapWith(d, v);
+  BlobObjectiveSelector s{ObjectiveParams{}};
+  std::vector<ObjectiveAssignment> out;
+  s.update(map, {}, out);
+  const auto& o = s.objectives();
+  ASSERT_EQ(idsOf(o), (std::vector<int>{0, 1}));
+  // Centroid pixels (15.5, 1) → cell (16, 1) and (20.5, 4) → cell (21, 4).
+  EXPECT_DOUBLE_EQ(o[0].position.x(), 16.0);
+  EXPECT_DOUBLE_EQ(o[0].position.y(), 1.5);
+  EXPECT_EQ(o[0].cell, (CellIndex{16, 1}));
+  EXPECT_DOUBLE_EQ(o[1].position.x(), 21.0);
+  EXPECT_DOUBLE_EQ(o[1].position.y(), 4.5);
+  EXPECT_EQ(o[1].cell, (CellIndex{21, 4}));
+  for (const Objective& j : o) {
+    EXPECT_EQ(j.cells, 4u);
+    EXPECT_DOUBLE_EQ(j.error, 4 * 1600.0);
+  }
+  EXPECT_EQ(s.ownerOf(13, 1), -1);
+  EXPECT_EQ(s.ownerOf(14, 1), 0);
+  EXPECT_EQ(s.ownerOf(17, 1), 0);
+  EXPECT_EQ(s.ownerOf(18, 4), -1);
+  EXPECT_EQ(s.ownerOf(22, 4), 1);
+
+  // The centroids are √34 ≈ 5.8 apart, less than R = 10: B is dropped, its cells (the grid's
+  // last ones among them) released, and they come back as id 2 with the same cells and error.
+  s.update(map, {}, out);
+  ASSERT_EQ(idsOf(o), (std::vector<int>{0, 2}));
+  EXPECT_EQ(o[1].cell, (CellIndex{21, 4}));
+  EXPECT_EQ(o[1].cells, 4u);
+  EXPECT_DOUBLE_EQ(o[0].error, 4 * 1600.0);
+  EXPECT_DOUBLE_EQ(o[1].error, 4 * 1600.0);
+  EXPECT_EQ(s.ownerOf(19, 4), 1);
+  EXPECT_EQ(s.ownerOf(22, 4), 1);
+  EXPECT_EQ(s.ownerOf(16, 1), 0);
+}
+
 TEST(BlobObjectiveSelector, UShapeIsSplitByErosionIntoObjectivesInsideIt) {
   // Arms [2, 6] × [2, 20] and [19, 23] × [2, 20] (95 cells each), bar [7, 18] × [2, 3] (24).
   // Centroid pixel (12.5, 2150/214 = 10.05): cell (13, 10), not in the U. One erosion removes

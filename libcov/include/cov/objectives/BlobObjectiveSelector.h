@@ -15,8 +15,8 @@ namespace cov {
 /// rule named in ObjectiveParams::assignment (MODEL-NOTES §6).
 ///
 /// The image work (labelling, erosion, nearest blob) is done here on the pixels of D_blob only,
-/// not on whole images: after one pass over the grid for π⁰, the cost follows what is
-/// uncovered and unclaimed. Images follow the grid: row = cy, column = cx, one pixel per cell.
+/// not on whole images: after one branch-free pass over the grid for π⁰ and one over the runs
+/// of Π for its errors, the cost follows what is uncovered and unclaimed. Images follow the grid: row = cy, column = cx, one pixel per cell.
 /// The buffers are kept between updates, so an update on a map of the same size allocates
 /// nothing once they have grown.
 class BlobObjectiveSelector : public ObjectiveSelector {
