@@ -84,7 +84,8 @@ void scanRow(const RowInput& in, std::uint8_t* uncovered, std::uint8_t* blob, in
 #ifdef __SSE2__
   // 16 cells a step, without a branch per cell (the compiler does not vectorise the mix of
   // double compares and byte stores on SSE2): the 8 double masks and 4 owner masks are packed
-  // to bytes. About 4 instructions per cell against 15 for the scalar loop.
+  // to bytes. About 9 instructions per cell, against some 20 and a mispredicted branch at
+  // every edge of Π for the scalar loop.
   const __m128d s2 = _mm_set1_pd(in.s);
   const __m128d tolerance2 = _mm_set1_pd(in.tolerance);
   const __m128d zero2 = _mm_setzero_pd();
@@ -238,7 +239,7 @@ struct BlobObjectiveSelector::Buffers {
   Box blobBox;                               // and their bounding box
   std::vector<std::uint8_t> blob;       // padded: D_blob (lines 14–24)
   std::vector<int> label;               // padded (and kLabelSlack more): component labels
-  int nextLabel{1};                     // labels only grow: an older label means "unvisited"
+  int nextLabel{1};                     // labels only grow: older passes never clash
 
   // Per slot.
   std::vector<int> slotIndex;  // objective index, −1: free
