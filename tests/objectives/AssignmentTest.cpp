@@ -1,6 +1,11 @@
 #include <cov/objectives/Assignment.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <random>
 #include <stdexcept>
 
 namespace cov {
@@ -124,6 +129,66 @@ TEST(AssignmentRule, UnknownNameThrowsNamingTheValueAndTheChoices) {
     EXPECT_NE(what.find("\"Error_Closest\""), std::string::npos) << what;
     EXPECT_NE(what.find("error_closest"), std::string::npos) << what;
     EXPECT_NE(what.find("error_over_distance"), std::string::npos) << what;
+  }
+}
+
+TEST(Assignment, ErrorClosestBreaksTiesOfErrorByObjectiveOrder) {
+  // One agent, two objectives of equal error: the first listed wins, wherever the agent is.
+  std::vector<int> out;
+  std::vector<std::size_t> scratch;
+  const std::vector<Objective> tied{objectiveAt(0, 0, 9), objectiveAt(5, 0, 9), objectiveAt(9, 0, 1)};
+  assignObjectives(AssignmentRule::kErrorClosest, {Vec2(5, 0)}, tied, out, scratch);
+  EXPECT_EQ(out, (std::vector<int>{0}));
+  // A NaN error ranks as the sort ranks it; every agent still gets an objective.
+  const std::vector<Objective> nan{objectiveAt(0, 0, std::nan("")), objectiveAt(5, 0, 3),
+                                   objectiveAt(9, 0, 4)};
+  assignObjectives(AssignmentRule::kErrorClosest, {Vec2(5, 0), Vec2(9, 0)}, nan, out, scratch);
+  EXPECT_GE(out[0], 0);
+  EXPECT_GE(out[1], 0);
+  EXPECT_NE(out[0], out[1]);
+}
+
+TEST(Assignment, ErrorClosestRanksOnlyWhatOneRoundUsesAsAFullSortWould) {
+  // The rule written out with a full stable sort, against the library's, on many objectives
+  // with many equal errors and fewer agents (one round), then more agents (several rounds).
+  const auto reference = [](const std::vector<Vec2>& agents, const std::vector<Objective>& objs) {
+    std::vector<std::size_t> order(objs.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return objs[a].error > objs[b].error; });
+    std::vector<int> out(agents.size(), -1);
+    std::size_t left = agents.size();
+    while (left > 0) {
+      for (const std::size_t j : order) {
+        if (left == 0) break;
+        int best = -1;
+        double bestD2 = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < agents.size(); ++i) {
+          const double d2 = (agents[i] - objs[j].position).squaredNorm();
+          if (out[i] < 0 && (d2 < bestD2 || best < 0)) {
+            bestD2 = d2;
+            best = static_cast<int>(i);
+          }
+        }
+        out[static_cast<std::size_t>(best)] = static_cast<int>(j);
+        --left;
+      }
+    }
+    return out;
+  };
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> coord(0, 99), error(1, 6);
+  std::vector<int> out;
+  std::vector<std::size_t> scratch;
+  for (const std::size_t agents : {1u, 6u, 13u, 80u}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<Objective> objs;
+      for (int j = 0; j < 40; ++j) objs.push_back(objectiveAt(coord(rng), coord(rng), error(rng)));
+      std::vector<Vec2> a;
+      for (std::size_t i = 0; i < agents; ++i) a.emplace_back(coord(rng), coord(rng));
+      assignObjectives(AssignmentRule::kErrorClosest, a, objs, out, scratch);
+      ASSERT_EQ(out, reference(a, objs)) << agents << " agents, trial " << trial;
+    }
   }
 }
 

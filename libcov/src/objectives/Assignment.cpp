@@ -15,14 +15,39 @@ constexpr const char* kErrorOverDistanceName = "error_over_distance";
 
 // The paper's rule (Section III, MODEL-NOTES §6): objectives by error, highest first, each to
 // the closest agent still free; cycle from the top while agents are left.
+//
+// Only the first min(agents, objectives) of the order are used when there are at least as
+// many objectives as agents (one round), so only those are ranked: kept sorted by insertion,
+// O(objectives·agents) with no allocation once `order` has grown, against a sort of every
+// objective. The order is that of a stable sort by decreasing error (ties by index); with
+// more agents than objectives, or a NaN error (no order to select by), everything is sorted.
 void assignErrorClosest(const std::vector<Vec2>& agents, const std::vector<Objective>& objectives,
-                        std::vector<int>& out) {
-  std::vector<std::size_t> order(objectives.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  // Stable, so that equal errors keep the caller's order (deterministic runs).
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return objectives[a].error > objectives[b].error;
-  });
+                        std::vector<int>& out, std::vector<std::size_t>& order) {
+  const std::size_t n = objectives.size();
+  const bool nan = std::any_of(objectives.begin(), objectives.end(),
+                               [](const Objective& o) { return std::isnan(o.error); });
+  if (agents.size() >= n || nan) {
+    order.resize(n);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    // Stable, so that equal errors keep the caller's order (deterministic runs).
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return objectives[a].error > objectives[b].error;
+    });
+  } else {
+    const std::size_t k = agents.size();
+    order.clear();
+    for (std::size_t j = 0; j < n; ++j) {
+      const double e = objectives[j].error;
+      if (order.size() == k && !(e > objectives[order.back()].error)) continue;
+      // After every entry of error ≥ e: j is the highest index so far.
+      std::size_t at = order.size();
+      while (at > 0 && objectives[order[at - 1]].error < e) --at;
+      if (order.size() < k) order.push_back(j);
+      std::copy_backward(order.begin() + static_cast<std::ptrdiff_t>(at), order.end() - 1,
+                         order.end());
+      order[at] = j;
+    }
+  }
 
   std::size_t freeAgents = agents.size();
   while (freeAgents > 0) {
@@ -114,11 +139,18 @@ std::string assignmentRuleName(AssignmentRule rule) {
 
 void assignObjectives(AssignmentRule rule, const std::vector<Vec2>& agents,
                       const std::vector<Objective>& objectives, std::vector<int>& out) {
+  std::vector<std::size_t> scratch;
+  assignObjectives(rule, agents, objectives, out, scratch);
+}
+
+void assignObjectives(AssignmentRule rule, const std::vector<Vec2>& agents,
+                      const std::vector<Objective>& objectives, std::vector<int>& out,
+                      std::vector<std::size_t>& scratch) {
   out.assign(agents.size(), -1);
   if (objectives.empty() || agents.empty()) return;
   switch (rule) {
     case AssignmentRule::kErrorClosest:
-      assignErrorClosest(agents, objectives, out);
+      assignErrorClosest(agents, objectives, out, scratch);
       return;
     case AssignmentRule::kErrorOverDistance:
       assignErrorOverDistance(agents, objectives, out);

@@ -262,7 +262,8 @@ struct BlobObjectiveSelector::Buffers {
   std::vector<Component> components;
   std::vector<std::size_t> order;
   std::vector<std::size_t> rejected;
-  std::vector<int> assigned;  // per agent: objective index
+  std::vector<int> assigned;          // per agent: objective index
+  std::vector<std::size_t> ranking;  // assignObjectives()'s buffer
   // Dense passes, per OpenCV label: the slot of its new objective (−1: rejected), the objective's
   // index and its error.
   std::vector<int> labelSlot, labelIndex;
@@ -948,7 +949,7 @@ void BlobObjectiveSelector::update(const CoverageMap& map, const std::vector<Vec
     }
     return;
   }
-  assignObjectives(rule_, agents, objectives_, b.assigned);
+  assignObjectives(rule_, agents, objectives_, b.assigned, b.ranking);
   for (std::size_t i = 0; i < agents.size(); ++i) {
     const Objective& o = objectives_[static_cast<std::size_t>(b.assigned[i])];
     out[i].point = o.position;

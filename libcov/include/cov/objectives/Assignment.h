@@ -44,5 +44,10 @@ constexpr double kAssignmentMinDistance = 1e-9;
 ///             objective, or −1 for every agent when there is no objective
 void assignObjectives(AssignmentRule rule, const std::vector<Vec2>& agents,
                       const std::vector<Objective>& objectives, std::vector<int>& out);
+/// The same with the caller's buffer for the ranking, which keeps its capacity: a caller
+/// that assigns at every update allocates nothing once it has grown.
+void assignObjectives(AssignmentRule rule, const std::vector<Vec2>& agents,
+                      const std::vector<Objective>& objectives, std::vector<int>& out,
+                      std::vector<std::size_t>& scratch);
 
 }  // namespace cov
