@@ -27,6 +27,16 @@ struct Sums {
   int cells{0};
 };
 
+// ⌈x⌉ and ⌊x⌋ for |x| < 2³¹ without a call (SSE2 has no rounding instruction).
+int floorToInt(double x) {
+  const int i = static_cast<int>(x);
+  return i - (x < i ? 1 : 0);
+}
+int ceilToInt(double x) {
+  const int i = static_cast<int>(x);
+  return i + (x > i ? 1 : 0);
+}
+
 // The bounding box of the disk, clipped to the grid.
 struct Box {
   int x0, y0, x1, y1;  // inclusive
@@ -93,7 +103,7 @@ struct Acc {
 
 // One group of cells: adds to the sums and returns σ. The fields' lanes are read only when
 // they are not uniform.
-template <bool Uniform, class V, class Shape>
+template <bool Uniform, bool CountCells, class V, class Shape>
 COV_LANES_INLINE V group(Acc<V>& s, const Shape& shape, V dx, double dy, double dy2,
                          double invR2, double scale, V in, V mi, V phiI, V targetI,
                          V invTargetI) {
@@ -116,7 +126,7 @@ COV_LANES_INLINE V group(Acc<V>& s, const Shape& shape, V dx, double dy, double 
     s.gx += w * gf * dx;
     s.gy += w * gf * dy;
   }
-  s.cells += withinRim(rho2) * in;
+  if constexpr (CountCells) s.cells += withinRim(rho2) * in;
   return sv;
 }
 
@@ -143,6 +153,7 @@ COV_LANES_INLINE void accumulateRows(const Pass& q, const Shape& shape, Sums& ou
   const V step = lanes::iota<V>() * h;
   const double dx0 = g.xMin + (q.box.x0 + 0.5) * h - q.p.x();
   Acc<V> s;
+  int rowCells = 0;  // FullMask: cells within R, counted row by row
   double* row = q.out;
   for (int cy = q.box.y0; cy <= q.box.y1; ++cy, row += n) {
     const double dy = g.yMin + (cy + 0.5) * h - q.p.y();
@@ -151,32 +162,55 @@ COV_LANES_INLINE void accumulateRows(const Pass& q, const Shape& shape, Sums& ou
     // side (truncation is not floor for negative values); the shape's cut at the rim does the
     // exact selection. The rest of the patch row is zero. ~30 operations a row.
     const double half = dy2 < 1.0 ? q.radius * std::sqrt(1.0 - dy2) * invH : -1.0;
-    int k0 = static_cast<int>(-dx0 * invH - half) - 1;
-    int k1 = static_cast<int>(-dx0 * invH + half) + 2;  // one past the last
+    const double centre = -dx0 * invH;  // p in the row's column coordinate k
+    int k0 = static_cast<int>(centre - half) - 1;
+    int k1 = static_cast<int>(centre + half) + 2;  // one past the last
     k0 = k0 < 0 ? 0 : k0;
     k1 = k1 > n ? n : k1;
     if (half < 0.0 || k1 <= k0) k0 = k1 = n;
-    for (int k = 0; k < k0; ++k) row[k] = 0.0;
-    for (int k = k1; k < n; ++k) row[k] = 0.0;
+    if constexpr (FullMask) {
+      // Every cell is in D_x: the row's cells within R are the run k ∈ [⌈c − half⌉, ⌊c + half⌋]
+      // on the box, counted here instead of by a test in every group.
+      if (half >= 0.0) {
+        const int lo = std::max(0, ceilToInt(centre - half));
+        const int hi = std::min(n - 1, floorToInt(centre + half));
+        rowCells += hi >= lo ? hi - lo + 1 : 0;
+      }
+    }
+    // Zeros either side of the span, in whole groups where the row is wide enough (a group
+    // that overlaps the span is overwritten by the span's groups below).
+    if (n >= W) {
+      int z = 0;
+      for (; z + W <= k0; z += W) lanes::store(row + z, V{});
+      if (z < k0) lanes::store(row + std::max(0, k0 - W), V{});
+      z = k1;
+      for (; z + W <= n; z += W) lanes::store(row + z, V{});
+      if (z < n) lanes::store(row + n - W, V{});
+    } else {
+      for (int k = 0; k < k0; ++k) row[k] = 0.0;
+      for (int k = k1; k < n; ++k) row[k] = 0.0;
+    }
     const std::size_t first = d.linearIndex(q.box.x0, cy);
     // One group at column k with weights `in` (the mask, times the tail's lane weights).
-    const auto at = [&](int k, V in) COV_LANES_INLINE_LAMBDA {
+    const auto at = [&](int k, V dx, V in) COV_LANES_INLINE_LAMBDA {
       const std::size_t i = first + static_cast<std::size_t>(k);
-      const V dx = dx0 + k * h + step;
       const V mi = lanes::load<V>(q.m + i);
       if constexpr (Uniform) {
-        return group<true>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi, V{}, V{}, V{});
+        return group<true, !FullMask>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi, V{}, V{}, V{});
       } else {
-        return group<false>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi,
+        return group<false, !FullMask>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi,
                             lanes::load<V>(phi + i), lanes::load<V>(target + i),
                             lanes::load<V>(invTarget + i));
       }
     };
     const auto mask = [&](int k) COV_LANES_INLINE_LAMBDA {
-      return FullMask ? lanes::splat<V>(1.0) : lanes::load<V>(inside + first + static_cast<std::size_t>(k));
+      return FullMask ? lanes::splat<V>(1.0)
+                      : lanes::load<V>(inside + first + static_cast<std::size_t>(k));
     };
     int k = k0;
-    for (; k + W <= k1; k += W) lanes::store(row + k, at(k, mask(k)));
+    // x − p of the group's cells, advanced by a group's width (a few roundings over a row).
+    V dx = dx0 + k * h + step;
+    for (; k + W <= k1; k += W, dx += W * h) lanes::store(row + k, at(k, dx, mask(k)));
     if (k < k1) {
       const int rest = k1 - k;
       if (k1 >= W) {
@@ -184,19 +218,19 @@ COV_LANES_INLINE void accumulateRows(const Pass& q, const Shape& shape, Sums& ou
         // the span) weigh 0 in the sums and keep their value in the patch.
         const int t = k1 - W;
         const V keep = lanes::lastLanes<V>(rest);
-        lanes::store(row + t, lanes::select(keep, at(t, mask(t) * keep), lanes::load<V>(row + t)));
+        const V sv = at(t, dx0 + t * h + step, mask(t) * keep);
+        lanes::store(row + t, lanes::select(keep, sv, lanes::load<V>(row + t)));
       } else {
         // A row narrower than a group: zero-padded lanes (Λ* = 1 there keeps 1/Λ* finite;
         // `inside` = 0 zeroes every term).
         const std::size_t i = first + static_cast<std::size_t>(k);
-        const V dx = dx0 + k * h + step;
         const V in = lanes::loadPartial<V>(inside + i, rest);
         const V mi = lanes::loadPartial<V>(q.m + i, rest);
         V sv;
         if constexpr (Uniform) {
-          sv = group<true>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi, V{}, V{}, V{});
+          sv = group<true, !FullMask>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi, V{}, V{}, V{});
         } else {
-          sv = group<false>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi,
+          sv = group<false, !FullMask>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi,
                             lanes::loadPartial<V>(phi + i, rest),
                             lanes::loadPartial<V>(target + i, rest, 1.0),
                             lanes::loadPartial<V>(invTarget + i, rest, 1.0));
@@ -220,7 +254,7 @@ COV_LANES_INLINE void accumulateRows(const Pass& q, const Shape& shape, Sums& ou
     out.gx = lanes::sum(s.gx);
     out.gy = lanes::sum(s.gy);
   }
-  out.cells = static_cast<int>(lanes::sum(s.cells));
+  out.cells = FullMask ? rowCells : static_cast<int>(lanes::sum(s.cells));
 }
 
 // The two instantiations of the pass: baseline and, where the CPU has it, AVX2 (Lanes.h).
