@@ -18,17 +18,17 @@ TEST(Metrics, QuantilesInterpolateBetweenOrderStatistics) {
   EXPECT_THROW(quantile(empty, 0.5), std::invalid_argument);
 }
 
+// min, q1, median, q3, max and mean, in that order.
+void expectBox(const BoxStats& b, const std::vector<double>& want) {
+  const double got[6] = {b.min, b.q1, b.median, b.q3, b.max, b.mean};
+  for (int k = 0; k < 6; ++k) EXPECT_DOUBLE_EQ(got[k], want[static_cast<std::size_t>(k)]) << k;
+}
+
 TEST(Metrics, CoverageDistributionOfAKnownMap) {
   auto d = test::squareDomain(5, 1, 50.0);
   CoverageMap m = test::paperMap(d);
   m.setValues({10, 20, 30, 40, 50}, 0.0);
-  const BoxStats b = coverageDistribution(m);
-  EXPECT_DOUBLE_EQ(b.min, 10);
-  EXPECT_DOUBLE_EQ(b.q1, 20);
-  EXPECT_DOUBLE_EQ(b.median, 30);
-  EXPECT_DOUBLE_EQ(b.q3, 40);
-  EXPECT_DOUBLE_EQ(b.max, 50);
-  EXPECT_DOUBLE_EQ(b.mean, 30);
+  expectBox(coverageDistribution(m), {10, 20, 30, 40, 50, 30});
 }
 
 TEST(Metrics, CoverageDistributionInterpolatesAndSkipsCellsOutsideTheDomain) {
@@ -38,15 +38,8 @@ TEST(Metrics, CoverageDistributionInterpolatesAndSkipsCellsOutsideTheDomain) {
   m.setValues({70, 10, 60, 20, 50, 30, 40}, 0.0);
   // Sorted: 10 20 30 40 50 60; positions p·5 = 1.25, 2.5, 3.75 fall between order statistics.
   DistributionScratch scratch;
-  for (int call = 0; call < 2; ++call) {  // the buffer is reused, the result the same
-    const BoxStats b = coverageDistribution(m, scratch);
-    EXPECT_DOUBLE_EQ(b.min, 10);
-    EXPECT_DOUBLE_EQ(b.q1, 22.5);
-    EXPECT_DOUBLE_EQ(b.median, 35);
-    EXPECT_DOUBLE_EQ(b.q3, 47.5);
-    EXPECT_DOUBLE_EQ(b.max, 60);
-    EXPECT_DOUBLE_EQ(b.mean, 35);
-  }
+  for (int call = 0; call < 2; ++call)  // the buffer is reused, the result the same
+    expectBox(coverageDistribution(m, scratch), {10, 22.5, 35, 47.5, 60, 35});
   EXPECT_EQ(scratch.values.size(), 6u);
 }
 
