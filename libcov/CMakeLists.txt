@@ -11,9 +11,7 @@ target_include_directories(cov
 # The per-step loops run on vector lanes with an AVX2 variant chosen at run time
 # (src/util/Lanes.h); -Wno-psabi: the four-lane helpers are always inlined into the AVX2
 # functions, so GCC's note on their calling convention does not apply.
-# -fopenmp-simd: `#pragma omp simd` on the loops the compiler vectorises itself (no OpenMP
-# runtime).
-target_compile_options(cov PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi -fopenmp-simd>)
+target_compile_options(cov PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>)
 target_link_libraries(cov
   PUBLIC Eigen3::Eigen mrpt::containers mrpt::config
   PRIVATE mrpt::maps opencv_core opencv_imgproc opencv_imgcodecs)

@@ -136,7 +136,8 @@ TEST(Assignment, ErrorClosestBreaksTiesOfErrorByObjectiveOrder) {
   // One agent, two objectives of equal error: the first listed wins, wherever the agent is.
   std::vector<int> out;
   std::vector<std::size_t> scratch;
-  const std::vector<Objective> tied{objectiveAt(0, 0, 9), objectiveAt(5, 0, 9), objectiveAt(9, 0, 1)};
+  const std::vector<Objective> tied{objectiveAt(0, 0, 9), objectiveAt(5, 0, 9),
+                                    objectiveAt(9, 0, 1)};
   assignObjectives(AssignmentRule::kErrorClosest, {Vec2(5, 0)}, tied, out, scratch);
   EXPECT_EQ(out, (std::vector<int>{0}));
   // A NaN error ranks as the sort ranks it; every agent still gets an objective.

@@ -146,37 +146,30 @@ COV_LANES_INLINE void depositRows(const Deposit& q, double& s1Out, double& s2Out
   const int n = q.x1 - q.x0;
   V s1{}, s2{};
   for (int cy = q.y0; cy < q.y1; ++cy) {
-    const double* src = p.increments.data() +
-                        static_cast<std::size_t>(cy - p.cy0) * static_cast<std::size_t>(p.width) +
-                        static_cast<std::size_t>(q.x0 - p.cx0);
+    const double* srcRow =
+        p.increments.data() +
+        static_cast<std::size_t>(cy - p.cy0) * static_cast<std::size_t>(p.width) +
+        static_cast<std::size_t>(q.x0 - p.cx0);
     const std::size_t first = q.d.linearIndex(q.x0, cy);
-    // One group at column c, its increments weighted by `weight` (the tail's lanes).
-    const auto at = [&](int c, V weight) COV_LANES_INLINE_LAMBDA {
+    // The group of `count` cells (width<V>, fewer only in a row narrower than a group) at
+    // column c, its increments weighted by `weight` (the lanes of a row's last group);
+    // padding lanes have inside = 0.
+    const auto at = [&](int c, V weight, int count) COV_LANES_INLINE_LAMBDA {
       const std::size_t i = first + static_cast<std::size_t>(c);
-      const V mi = lanes::load<V>(q.m + i);
-      const V phiI = Uniform ? V{} : lanes::load<V>(phi + i);
-      const V targetI = Uniform ? V{} : lanes::load<V>(target + i);
-      const V in = lanes::load<V>(inside + i) * weight;
-      lanes::store(q.m + i, depositGroup<Uniform>(lanes::load<V>(src + c), in, mi, phiI, targetI,
-                                                  q.k, s1, s2));
+      const V mi = lanes::loadFirst<V>(q.m + i, count);
+      const V phiI = Uniform ? V{} : lanes::loadFirst<V>(phi + i, count);
+      const V targetI = Uniform ? V{} : lanes::loadFirst<V>(target + i, count);
+      const V in = lanes::loadFirst<V>(inside + i, count) * weight;
+      const V src = lanes::loadFirst<V>(srcRow + c, count);
+      lanes::storeFirst(q.m + i, depositGroup<Uniform>(src, in, mi, phiI, targetI, q.k, s1, s2),
+                        count);
     };
     int c = 0;
-    for (; c + W <= n; c += W) at(c, lanes::splat<V>(1.0));
+    for (; c + W <= n; c += W) at(c, lanes::splat<V>(1.0), W);
     if (c < n && n >= W) {
-      // The last group laid over the row's last W cells; the lanes already done add 0.
-      at(n - W, lanes::lastLanes<V>(n - c));
+      at(n - W, lanes::lastLanes<V>(n - c), W);  // laid over the row's last W cells
     } else if (c < n) {
-      // A row narrower than a group: padded lanes (inside = 0 there).
-      const int rest = n - c;
-      const std::size_t i = first + static_cast<std::size_t>(c);
-      const V mi = lanes::loadPartial<V>(q.m + i, rest);
-      const V phiI = Uniform ? V{} : lanes::loadPartial<V>(phi + i, rest);
-      const V targetI = Uniform ? V{} : lanes::loadPartial<V>(target + i, rest);
-      lanes::storePartial(q.m + i,
-                          depositGroup<Uniform>(lanes::loadPartial<V>(src + c, rest),
-                                                lanes::loadPartial<V>(inside + i, rest), mi,
-                                                phiI, targetI, q.k, s1, s2),
-                          rest);
+      at(c, lanes::splat<V>(1.0), n - c);
     }
   }
   s1Out = lanes::sum(s1);

@@ -130,13 +130,12 @@ COV_LANES_INLINE V group(Acc<V>& s, const Shape& shape, V dx, double dy, double 
   return sv;
 }
 
-// The pass over the disk's bounding box, templated on the lanes, on the shape (a final shape
-// class's σ and g inline into the loop) and on whether the fields are uniform. Every cell of
-// the box is written (the patch needs no clearing pass), and the cells of each row within R
-// of p, give or take a cell, are visited (σ = g = 0 beyond the rim).
-// Cost: ~πR²/h² cells in groups of width<V>, ~25 vector operations a group (uniform fields;
-// ~30 with Φ and Λ* read per cell). A row's last, partial group runs on zero-padded lanes: a
-// cell with `inside` = 0 adds nothing to any sum.
+// The pass over the disk's bounding box, templated on the lanes, on whether the fields are
+// uniform and every cell inside, and on the shape (a final shape class's σ and g inline into
+// the loop). Every cell of the box is written (the patch needs no clearing pass), and the
+// cells of each row within R of p, give or take a cell, are visited (σ = g = 0 beyond the
+// rim). Cost: ~πR²/h² cells in groups of width<V>, ~25 vector operations a group (uniform
+// fields; ~30 with Φ and Λ* read per cell), and ~30 operations a row.
 template <class V, bool Uniform, bool FullMask, class Shape>
 COV_LANES_INLINE void accumulateRows(const Pass& q, const Shape& shape, Sums& out) {
   constexpr int W = lanes::width<V>;
@@ -191,16 +190,20 @@ COV_LANES_INLINE void accumulateRows(const Pass& q, const Shape& shape, Sums& ou
       for (int k = k1; k < n; ++k) row[k] = 0.0;
     }
     const std::size_t first = d.linearIndex(q.box.x0, cy);
-    // One group at column k with weights `in` (the mask, times the tail's lane weights).
-    const auto at = [&](int k, V dx, V in) COV_LANES_INLINE_LAMBDA {
+    // The group of `count` cells (width<V>, fewer only in a row narrower than a group) at
+    // column k, weighted by `in`: the mask, times the lane weights of a row's last group.
+    // Padding lanes have in = 0, and Λ* = 1 keeps 1/Λ* finite there.
+    const auto at = [&](int k, V dx, V in, int count) COV_LANES_INLINE_LAMBDA {
       const std::size_t i = first + static_cast<std::size_t>(k);
-      const V mi = lanes::load<V>(q.m + i);
+      const V mi = lanes::loadFirst<V>(q.m + i, count);
       if constexpr (Uniform) {
-        return group<true, !FullMask>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi, V{}, V{}, V{});
+        return group<true, !FullMask>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi, V{}, V{},
+                                      V{});
       } else {
         return group<false, !FullMask>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi,
-                            lanes::load<V>(phi + i), lanes::load<V>(target + i),
-                            lanes::load<V>(invTarget + i));
+                                       lanes::loadFirst<V>(phi + i, count),
+                                       lanes::loadFirst<V>(target + i, count, 1.0),
+                                       lanes::loadFirst<V>(invTarget + i, count, 1.0));
       }
     };
     const auto mask = [&](int k) COV_LANES_INLINE_LAMBDA {
@@ -210,33 +213,18 @@ COV_LANES_INLINE void accumulateRows(const Pass& q, const Shape& shape, Sums& ou
     int k = k0;
     // x − p of the group's cells, advanced by a group's width (a few roundings over a row).
     V dx = dx0 + k * h + step;
-    for (; k + W <= k1; k += W, dx += W * h) lanes::store(row + k, at(k, dx, mask(k)));
-    if (k < k1) {
+    for (; k + W <= k1; k += W, dx += W * h) lanes::store(row + k, at(k, dx, mask(k), W));
+    if (k < k1 && k1 >= W) {
+      // The last group laid over the row's last W cells: lanes already done (or outside the
+      // span) weigh 0 in the sums and keep their value in the patch.
+      const int t = k1 - W;
+      const V keep = lanes::lastLanes<V>(k1 - k);
+      const V sv = at(t, dx0 + t * h + step, mask(t) * keep, W);
+      lanes::store(row + t, lanes::select(keep, sv, lanes::load<V>(row + t)));
+    } else if (k < k1) {
       const int rest = k1 - k;
-      if (k1 >= W) {
-        // The last group laid over the row's last W cells: lanes already done (or outside
-        // the span) weigh 0 in the sums and keep their value in the patch.
-        const int t = k1 - W;
-        const V keep = lanes::lastLanes<V>(rest);
-        const V sv = at(t, dx0 + t * h + step, mask(t) * keep);
-        lanes::store(row + t, lanes::select(keep, sv, lanes::load<V>(row + t)));
-      } else {
-        // A row narrower than a group: zero-padded lanes (Λ* = 1 there keeps 1/Λ* finite;
-        // `inside` = 0 zeroes every term).
-        const std::size_t i = first + static_cast<std::size_t>(k);
-        const V in = lanes::loadPartial<V>(inside + i, rest);
-        const V mi = lanes::loadPartial<V>(q.m + i, rest);
-        V sv;
-        if constexpr (Uniform) {
-          sv = group<true, !FullMask>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi, V{}, V{}, V{});
-        } else {
-          sv = group<false, !FullMask>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi,
-                            lanes::loadPartial<V>(phi + i, rest),
-                            lanes::loadPartial<V>(target + i, rest, 1.0),
-                            lanes::loadPartial<V>(invTarget + i, rest, 1.0));
-        }
-        lanes::storePartial(row + k, sv, rest);
-      }
+      const V in = lanes::loadFirst<V>(inside + first + static_cast<std::size_t>(k), rest);
+      lanes::storeFirst(row + k, at(k, dx, in, rest), rest);
     }
   }
   out.sigma = lanes::sum(s.a);

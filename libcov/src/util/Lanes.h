@@ -10,9 +10,9 @@
 // helpers below are always inlined and nothing compiled for AVX2 can be reached from the
 // baseline path (libcov builds with -Wno-psabi: GCC's note on passing four-lane vectors
 // outside an AVX function does not apply to functions that are always inlined, and every
-// function that handles them must be). Two lanes, not four, on the baseline: the footprint loop keeps eight sums,
-// and eight four-lane sums would not fit SSE2's sixteen registers (AVX2 has sixteen of
-// twice the width).
+// function that handles them must be). Two lanes, not four, on the baseline: the footprint
+// loop keeps eight sums, and eight four-lane sums would not fit SSE2's sixteen registers
+// (AVX2 has sixteen of twice the width).
 #pragma once
 
 #include <cstddef>
@@ -94,15 +94,19 @@ COV_LANES_INLINE void store(double* p, V v) {
   std::memcpy(p, &v, sizeof v);
 }
 
-/// Fewer than width<V> values from p, the other lanes set to `pad`: a row's last group.
+/// The first `count` (≤ width<V>) values from p, the other lanes set to `pad`, and their
+/// store: a row's last group when the row is narrower than a group. With count = width<V>
+/// known where they are inlined they are load() and store().
 template <class V>
-COV_LANES_INLINE V loadPartial(const double* p, int count, double pad = 0.0) {
+COV_LANES_INLINE V loadFirst(const double* p, int count, double pad = 0.0) {
+  if (count == width<V>) return load<V>(p);
   V v = splat<V>(pad);
   for (int j = 0; j < count; ++j) v[j] = p[j];
   return v;
 }
 template <class V>
-COV_LANES_INLINE void storePartial(double* p, V v, int count) {
+COV_LANES_INLINE void storeFirst(double* p, V v, int count) {
+  if (count == width<V>) return store(p, v);
   for (int j = 0; j < count; ++j) p[j] = v[j];
 }
 
