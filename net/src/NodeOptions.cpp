@@ -61,10 +61,7 @@ NodeOptions parseNodeOptions(int argc, char** argv, bool needsId) {
   std::string url;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(a + " needs a value");
-      return argv[++i];
-    };
+    auto value = [&] { return cov::optionValue(argc, argv, i); };
     if (a == "--lcm-url") url = value();
     else if (a == "--mission") o.mission = value();
     else if (a == "--mode") o.mode = modeFromName(value());

@@ -62,10 +62,7 @@ int run(int argc, char** argv) {
   bool missionGiven = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(a + " needs a value");
-      return argv[++i];
-    };
+    auto value = [&] { return cov::optionValue(argc, argv, i); };
     auto seconds = [&](const std::string& v) { return cov::parseNumber(a, v, 0.0); };
     if (a == "-h" || a == "--help") {
       std::cout << kUsage;

@@ -60,10 +60,7 @@ int run(int argc, char** argv) {
   opt.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(a + " needs a value");
-      return argv[++i];
-    };
+    auto value = [&] { return cov::optionValue(argc, argv, i); };
     if (a == "-h" || a == "--help") {
       throw HelpRequested{};
     } else if (a == "--seed") {

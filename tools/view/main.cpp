@@ -54,10 +54,7 @@ Options parse(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(a + " needs a value");
-      return argv[++i];
-    };
+    auto value = [&] { return cov::optionValue(argc, argv, i); };
     if (a == "-h" || a == "--help") throw cov::HelpRequested{};
     if (a == "--scenario") o.scenario = value();
     else if (a == "--lcm-url") o.url = value();

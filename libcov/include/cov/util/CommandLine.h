@@ -23,6 +23,13 @@ struct UsageError : std::runtime_error {
 /// Thrown by a parser on -h/--help: runMain prints the usage and exits 0.
 struct HelpRequested {};
 
+/// The value of the option at argv[i], the next argument, moving i onto it.
+/// @throw UsageError "OPT needs a value" when there is none.
+inline std::string optionValue(int argc, char** argv, int& i) {
+  if (i + 1 >= argc) throw UsageError(std::string(argv[i]) + " needs a value");
+  return argv[++i];
+}
+
 /// A finite number ≥ lo. @throw UsageError naming the option and the value.
 inline double parseNumber(const std::string& opt, const std::string& v,
                           double lo = -std::numeric_limits<double>::infinity()) {
