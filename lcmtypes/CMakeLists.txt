@@ -1,5 +1,5 @@
 # The messages of the team (package cov), generated at build time into the build tree
-# (PLATFORM-NOTES "CMake"): C++ headers always, Python modules and a Java jar as optional
+# (docs/PLATFORM.md "CMake"): C++ headers always, Python modules and a Java jar as optional
 # targets for log readers and lcm-spy. Generated code never goes into git.
 find_program(LCM_GEN_EXECUTABLE lcm-gen REQUIRED)
 

@@ -1,4 +1,4 @@
-# libcov: the model and controllers of the paper. No messaging here (DESIGN.md).
+# libcov: the model and controllers of the paper. No messaging here (docs/ARCHITECTURE.md).
 file(GLOB_RECURSE COV_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB_RECURSE COV_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/cov/*.h)
 

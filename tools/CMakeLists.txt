@@ -10,7 +10,7 @@ target_include_directories(cov_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cov_report PUBLIC cov::cov PRIVATE nlohmann_json::nlohmann_json)
 
 
-# The team over LCM (issue 4): what cov-launch and the memq in-process run share (the metrics
+# The team over LCM: what cov-launch and the memq in-process run share (the metrics
 # collector, the outputs, runMemqMission), and cov-launch.
 add_library(cov_team STATIC launch/RunCollector.cpp launch/RunOutputs.cpp launch/MemqMission.cpp
                             launch/ChildProcess.cpp)
@@ -30,7 +30,7 @@ add_executable(cov-run run/main.cpp run/Experiment.cpp run/Progress.cpp)
 cov_target_settings(cov-run)
 target_link_libraries(cov-run PRIVATE cov::report cov::team Threads::Threads)
 
-# Logs and the live view (issue 5): the mission rebuilt from its messages (a log file or a
+# Logs and the live view: the mission rebuilt from its messages (a log file or a
 # live bus), shared by cov-analyze and cov-view.
 add_library(cov_analysis STATIC analyze/TeamView.cpp analyze/MissionAnalysis.cpp
                                 analyze/LogReader.cpp)

@@ -1,4 +1,4 @@
-# Messaging tests (issue 4). tests/README.md says what each checks.
+# Messaging tests. tests/README.md says what each checks.
 include(GoogleTest)
 
 # In-process, no network: the LCM boundary on memq:// and the memq mission (test 6).

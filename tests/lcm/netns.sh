@@ -1,5 +1,5 @@
 # Sourced by the multi-process tests: a private network namespace with multicast on its own
-# loopback (PLATFORM-NOTES "LCM"), always deleted on exit. Nothing is sent outside it.
+# loopback (docs/PLATFORM.md "LCM"), always deleted on exit. Nothing is sent outside it.
 #   source netns.sh NAME      then   in_ns CMD ARGS...
 set -euo pipefail
 COV_NS="$1"

@@ -24,7 +24,7 @@ double depositTotal(const AgentController& a) {
 
 TEST(AgentController, DepositIsThePowerTimesTheFootprintAreaInsideOrAtTheEdge) {
   // ∫σ̃ dμ = 1 on Ω ∩ D_x, so Σ ΔΛ h² = K·gain·πR² wherever the agent is: the whole action is
-  // spent on D_x, also with half the disk outside it (MODEL-NOTES §1).
+  // spent on D_x, also with half the disk outside it (docs/MODEL.md §1).
   auto d = test::squareDomain(100, 100, 50.0);
   CoverageMap m = test::paperMap(d);
   const double expected = 500.0 * m.depositGain(0.1) * kPi * 100.0;

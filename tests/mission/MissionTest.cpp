@@ -29,7 +29,7 @@ TEST(Mission, ShortPaperRunReducesTheErrorAndLeavesSaturation) {
   EXPECT_DOUBLE_EQ(s.front().rmsError, 50.0);  // uncovered: ê = Λ*
   EXPECT_DOUBLE_EQ(s[1].meanPower, 3000.0);    // every agent starts saturated (I = B·Λ*)
   const double late = meanOver(s, 200.0, 300.0, [](auto& x) { return x.rmsError; });
-  EXPECT_LT(late, 20.0);  // from 50 down toward the steady ≈ 10 of MODEL-NOTES §7
+  EXPECT_LT(late, 20.0);  // from 50 down toward the steady ≈ 10 of docs/MODEL.md §7
   const double power = meanOver(s, 200.0, 300.0, [](auto& x) { return x.meanPower; });
   EXPECT_LT(power, 2000.0);  // the variable law has left saturation
   EXPECT_GT(power, 100.0);

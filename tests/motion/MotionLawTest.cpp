@@ -29,7 +29,7 @@ TEST(MotionLaw, CoveredNeighbourhoodGoesToTheObjectiveAtFullSpeed) {
   EXPECT_DOUBLE_EQ(c.wLoc, 0.0);
   EXPECT_DOUBLE_EQ(c.wGlo, 1.0);
   const double kg = std::tanh(2.0 * 50.0 / 10.0);  // eq. (10), d = 50
-  EXPECT_NEAR(c.u.x(), 3.0 * kg * 0.6, 1e-12);     // toward the objective (MODEL-NOTES §3)
+  EXPECT_NEAR(c.u.x(), 3.0 * kg * 0.6, 1e-12);     // toward the objective (docs/MODEL.md §3)
   EXPECT_NEAR(c.u.y(), 3.0 * kg * 0.8, 1e-12);
 }
 

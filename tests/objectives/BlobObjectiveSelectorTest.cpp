@@ -170,7 +170,7 @@ TEST(BlobObjectiveSelector, CloseObjectivesAreMergedOnTheNextUpdate) {
 
   s.update(map, {}, out);
   // The younger, id 1, is dropped and its points released; being a blob of their own they come
-  // back in the same pass as a new objective (id 2): the churn MODEL-NOTES §6 describes.
+  // back in the same pass as a new objective (id 2): the churn docs/MODEL.md §6 describes.
   EXPECT_EQ(idsOf(s.objectives()), (std::vector<int>{0, 2}));
   EXPECT_DOUBLE_EQ(s.objectives()[0].position.x(), 3.5);
   EXPECT_DOUBLE_EQ(s.objectives()[1].position.x(), 9.5);

@@ -111,7 +111,7 @@ void expectSameScenario(const Scenario& a, const Scenario& b) {
   for (std::size_t i = 0; i < a.compare.size(); ++i) expectSamePower(a.compare[i], b.compare[i]);
 }
 
-/// The values every preset shares (MODEL-NOTES §7).
+/// The values every preset shares (docs/MODEL.md §7).
 void expectPaperCommon(const Scenario& s) {
   EXPECT_EQ(s.geometry.xMin, 0.0);
   EXPECT_EQ(s.geometry.xMax, 100.0);

@@ -163,7 +163,7 @@ TEST(CovRun, SameSeedGivesTheSameNumbersTwice) {
 }
 
 TEST(CovRun, MemqTransportGivesTheLibraryNumbers) {
-  // The LCM node classes over memq:// (issue 4) against libcov's Mission, same seeds.
+  // The LCM node classes over memq:// against libcov's Mission, same seeds.
   std::vector<nlohmann::json> results;
   for (const char* transport : {"library", "memq"}) {
     const std::string dir = freshDir(std::string("transport-") + transport);

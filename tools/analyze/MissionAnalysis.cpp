@@ -55,7 +55,7 @@ std::uint64_t bigEndian(const unsigned char* p, int bytes) {
 }
 
 // Every message of the team starts with its fingerprint, `int64_t utime` and `string
-// mission` (STYLE.md "Messages"): the mission id, read without decoding the rest, or nothing
+// mission` (docs/ARCHITECTURE.md "Messages"): the mission id, read without decoding the rest, or nothing
 // when the bytes are not such a message.
 std::optional<std::string> peekMission(std::int64_t hash, const void* data, int size) {
   const auto* p = static_cast<const unsigned char*>(data);

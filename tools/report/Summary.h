@@ -19,10 +19,10 @@ struct SettingSummary {
   double timeToSteady{0.0};     //!< first time the seed-mean ê is within 10 % of steadyError
   double integratedError{0.0};  //!< ē at the end (eq. 18), averaged over runs
   double meanPower{0.0};        //!< time mean of the team-mean K over the whole run
-  double meanPowerSteady{0.0};  //!< the same over the last 40 % (MODEL-NOTES §7)
+  double meanPowerSteady{0.0};  //!< the same over the last 40 % (docs/MODEL.md §7)
   double pathLength{0.0};       //!< mean per agent [units]
   double wallSeconds{0.0};      //!< mean per run
-  double meanObjectives{0.0};   //!< live objectives, time and run mean (MODEL-NOTES §6)
+  double meanObjectives{0.0};   //!< live objectives, time and run mean (docs/MODEL.md §6)
 
   // Seed-mean curves, one entry per step (index = step, time[0] = start).
   std::vector<double> time, rmsError, meanError, meanPowerCurve, objectives;

@@ -18,7 +18,7 @@ else()
   message(STATUS "cov-view: no OpenCV highgui: --headless only")
 endif()
 
-# lcm-spy (PLATFORM-NOTES "LCM": Debian's script needs liblcm-java and passes -Xincgc, which
+# lcm-spy (docs/PLATFORM.md "LCM": Debian's script needs liblcm-java and passes -Xincgc, which
 # Java 17 refuses): `cmake --build build --target cov-spy` builds the types jar
 # (lcmtypes' cov_lcmtypes_java) and bin/cov-spy, which runs java -cp lcm.jar:<jar> lcm.spy.Spy.
 if(TARGET cov_lcmtypes_java)

@@ -20,7 +20,7 @@ const AgentDecision& AgentController::decide(const CoverageMap& map, const Vec2&
   d.power = d.footprint.cells > 0 ? power_->power(d.footprint.weightedError) : 0.0;
   d.motion = motion_.command(d.footprint, position, objective);
 
-  // α = K·σ̃ held over the step, integrated exactly (MODEL-NOTES §4); σ̃ = σ/normaliser.
+  // α = K·σ̃ held over the step, integrated exactly (docs/MODEL.md §4); σ̃ = σ/normaliser.
   const double scale = d.footprint.cells > 0
                            ? d.power * map.depositGain(dt) / d.footprint.normaliser
                            : 0.0;

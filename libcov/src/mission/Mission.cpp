@@ -73,7 +73,7 @@ void Mission::step() {
   if (stepIndex_ % objectivePeriodSteps_ == 0) selector_->update(map_, positions_, assignments_);
 
   // Every agent decides from the same map Λ(t); then the map moves to t + dt by the exact
-  // step of eq. (1): decay everything, then add each deposit (MODEL-NOTES §4).
+  // step of eq. (1): decay everything, then add each deposit (docs/MODEL.md §4).
   double powerSum = 0.0;
   for (std::size_t i = 0; i < agents_.size(); ++i)
     powerSum += agents_[i].decide(map_, positions_[i], assignments_[i].point, dt_).power;

@@ -311,7 +311,7 @@ FootprintIntegrals Footprint::evaluate(const CoverageMap& map, const ActionShape
   out.cells = acc.cells;
   if (!(acc.sigma > 0.0)) return out;
 
-  // Footprint measure dμ = dx/(πR²) (MODEL-NOTES §1): ∫σ dμ = Σσ·h²/(πR²). Renormalising σ
+  // Footprint measure dμ = dx/(πR²) (docs/MODEL.md §1): ∫σ dμ = Σσ·h²/(πR²). Renormalising σ
   // to ∫σ dμ = 1 turns every integral into a σ-weighted mean, ∫fσ̃ dμ = Σfσ/Σσ.
   const double mu = h * h / (kPi * r2max);
   out.normaliser = acc.sigma * mu;
@@ -319,7 +319,7 @@ FootprintIntegrals Footprint::evaluate(const CoverageMap& map, const ActionShape
   const double inv = 1.0 / acc.sigma;
   out.weightedError = B * acc.err * inv;  // eq. (6)'s base
   out.varsigma = acc.rel / acc.sigma;     // eq. (12); exactly 1 on an uncovered footprint
-  // ∫ BΦ ∂σ̃/∂p (Λ*−Λ) dμ with ∂σ/∂p = g(ρ²)(x − p)/R² (MODEL-NOTES §3)
+  // ∫ BΦ ∂σ̃/∂p (Λ*−Λ) dμ with ∂σ/∂p = g(ρ²)(x − p)/R² (docs/MODEL.md §3)
   out.gradient = Vec2(acc.gx, acc.gy) * (B * inv / r2max);
 
   // A shape that jumps at the rim (the disk) moves its boundary with p: ∇_p adds

@@ -24,11 +24,11 @@ MotionCommand MotionLaw::command(const FootprintIntegrals& f, const Vec2& p,
   c.wLoc = std::pow(sPlus, params_.beta);  // eq. (13)
   c.wGlo = 1.0 - c.wLoc;                   // eq. (14)
 
-  // eq. (9): the direction of ∇_p I (sign of MODEL-NOTES §3: toward the error).
+  // eq. (9): the direction of ∇_p I (sign of docs/MODEL.md §3: toward the error).
   const double gn = f.gradient.norm();
   if (gn > 0.0 && std::isfinite(gn)) c.uLocHat = f.gradient / gn;
 
-  // eqs. (10)–(11), pointing to the objective (MODEL-NOTES §3).
+  // eqs. (10)–(11), pointing to the objective (docs/MODEL.md §3).
   if (objective) {
     const Vec2 to = *objective - p;
     const double dist = to.norm();

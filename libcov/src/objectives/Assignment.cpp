@@ -13,7 +13,7 @@ namespace {
 constexpr const char* kErrorClosestName = "error_closest";
 constexpr const char* kErrorOverDistanceName = "error_over_distance";
 
-// The paper's rule (Section III, MODEL-NOTES §6): objectives by error, highest first, each to
+// The paper's rule (Section III, docs/MODEL.md §6): objectives by error, highest first, each to
 // the closest agent still free; cycle from the top while agents are left.
 //
 // Only the first min(agents, objectives) of the order are used when there are at least as

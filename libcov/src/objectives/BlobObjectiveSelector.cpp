@@ -498,7 +498,7 @@ void BlobObjectiveSelector::Buffers::sortComponents() {
 
 // Line 23 on what is left of D_blob, the rejected components: a pixel stays when its 3×3
 // neighbourhood is in D_blob, the image's outside counting as empty (the zero border: OpenCV's
-// default border never erodes a blob that touches the image edge, PLATFORM-NOTES, OpenCV).
+// default border never erodes a blob that touches the image edge, docs/PLATFORM.md, OpenCV).
 // Line 16 on a dense D_blob: cv::connectedComponents on the box `roi` of the padded images,
 // its labels written into the label image; then, row by row over runs of one label, each
 // component's area, box, coordinate sums relative to the box's origin and key, as in
@@ -797,8 +797,8 @@ void BlobObjectiveSelector::update(const CoverageMap& map, const std::vector<Vec
   b.pixels.clear();
   if (listed) b.listBlob();
 
-  // Lines 1–5: drop ψ_j ∈ π⁰, and (MODEL-NOTES §6) objectives with nothing left to cover.
-  // Lines 6–13: of two objectives closer than R, drop the younger (MODEL-NOTES §6; the paper's
+  // Lines 1–5: drop ψ_j ∈ π⁰, and (docs/MODEL.md §6) objectives with nothing left to cover.
+  // Lines 6–13: of two objectives closer than R, drop the younger (docs/MODEL.md §6; the paper's
   // loop as printed drops both). Oldest first, so an objective is dropped only for one that
   // stays. A dropped objective's points are released: the uncovered ones join D_blob.
   //

@@ -10,7 +10,7 @@ namespace cov {
 namespace {
 
 // p's cell, clamped to the grid: the search starts there even for an agent off the grid
-// (D_p = R², MODEL-NOTES §4).
+// (D_p = R², docs/MODEL.md §4).
 CellIndex clampedCell(const Domain& d, const Vec2& p) {
   const Domain::Geometry& g = d.geometry();
   const double fx = std::floor((p.x() - g.xMin) / g.resolution);

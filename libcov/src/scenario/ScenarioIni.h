@@ -18,7 +18,7 @@ namespace cov {
 ///
 /// Values are cleaned before they are parsed: a `#` or `;` that starts the value or follows
 /// a blank, outside double quotes, starts a comment; blanks around are dropped; one pair of
-/// enclosing double quotes is removed. MRPT itself keeps inline comments (PLATFORM-NOTES).
+/// enclosing double quotes is removed. MRPT itself keeps inline comments (docs/PLATFORM.md).
 ///
 /// MRPT matches sections and keys without regard to case, so this class does too.
 class ScenarioIni {

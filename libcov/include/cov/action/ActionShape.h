@@ -9,7 +9,7 @@ namespace cov {
 /// The normalised action σ_i(r) of an agent of coverage radius R (Section II-A).
 ///
 /// Written in ρ² = r²/R² ∈ [0, 1] and scaled to mean 1 over the full disk, because every
-/// footprint integral is taken with the measure dμ = dx/(πR²) (MODEL-NOTES §1). At the
+/// footprint integral is taken with the measure dμ = dx/(πR²) (docs/MODEL.md §1). At the
 /// domain's edge the footprint integrator renormalises σ so that ∫_{Ω∩D_x} σ dμ = 1.
 class ActionShape {
  public:
@@ -29,7 +29,7 @@ class ActionShape {
   virtual double rimValue() const = 0;
 };
 
-/// eq. (19): σ = 3/(πR⁶)(r² − R²)², in the footprint measure σ = 3(1 − ρ²)² (MODEL-NOTES §1).
+/// eq. (19): σ = 3/(πR⁶)(r² − R²)², in the footprint measure σ = 3(1 − ρ²)² (docs/MODEL.md §1).
 class QuadraticShape final : public ActionShape {
  public:
   std::string name() const override { return "quadratic"; }
@@ -37,7 +37,7 @@ class QuadraticShape final : public ActionShape {
     const double u = std::max(1.0 - rho2, 0.0);
     return 3.0 * u * u;
   }
-  // dσ/dρ² = −6(1 − ρ²), so g = 12(1 − ρ²): ∂σ/∂p = 12(R² − r²)(x − p)/R⁴ (MODEL-NOTES §3).
+  // dσ/dρ² = −6(1 − ρ²), so g = 12(1 − ρ²): ∂σ/∂p = 12(R² − r²)(x − p)/R⁴ (docs/MODEL.md §3).
   double gradientFactor(double rho2) const override { return 12.0 * std::max(1.0 - rho2, 0.0); }
   double rimValue() const override { return 0.0; }
 };

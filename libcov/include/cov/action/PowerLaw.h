@@ -16,7 +16,7 @@ struct PowerParams {
 };
 
 /// The coverage power K_i of an agent from its weighted footprint error
-/// I = ∫_{Ω_i} B·Φ·σ_i·(Λ* − Λ) dμ (eq. 6, footprint measure: MODEL-NOTES §1).
+/// I = ∫_{Ω_i} B·Φ·σ_i·(Λ* − Λ) dμ (eq. 6, footprint measure: docs/MODEL.md §1).
 class PowerLaw {
  public:
   virtual ~PowerLaw() = default;

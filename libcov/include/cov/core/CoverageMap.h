@@ -11,7 +11,7 @@ namespace cov {
 
 /// The coverage field Λ(t, x) over a Domain, evolving by eq. (1): ∂Λ/∂t = A·Λ + B·α.
 ///
-/// Stored as Λ = s(t)·M on an MRPT grid M with one global scale s (DESIGN.md): decaying the
+/// Stored as Λ = s(t)·M on an MRPT grid M with one global scale s (docs/ARCHITECTURE.md): decaying the
 /// whole field over a step is one multiplication of s, O(1); a write of Λ at a cell writes
 /// M += ΔΛ / s. When s falls below kRenormaliseBelow it is folded back into M (one pass over
 /// the grid, every ln(1/kRenormaliseBelow)/|A| time units: about 1400 at A = −1/200).
@@ -43,7 +43,7 @@ class CoverageMap {
   double value(int cx, int cy) const { return value(domain_->linearIndex(cx, cy)); }
 
   /// The gain that turns an action α held over dt into its deposit, by the exact solution of
-  /// eq. (1) (MODEL-NOTES §4): ΔΛ = α · (B/−A)·(1 − e^{A·dt}).
+  /// eq. (1) (docs/MODEL.md §4): ΔΛ = α · (B/−A)·(1 − e^{A·dt}).
   double depositGain(double dt) const;
 
   /// Decays Λ over dt (Λ ← Λ·e^{A·dt}) and advances the time. O(1), amortised.
@@ -70,7 +70,7 @@ class CoverageMap {
   double squaredError() const;
   /// The same, summed cell by cell: O(cells). For checks and tests.
   double squaredErrorExact() const;
-  /// ê = sqrt(e / ∫Φ dx), the RMS error (eq. 17 as MODEL-NOTES §2 reads it). O(1).
+  /// ê = sqrt(e / ∫Φ dx), the RMS error (eq. 17 as docs/MODEL.md §2 reads it). O(1).
   double rmsError() const;
 
   /// Λ for every cell inside D_x, in index order. Allocates; not for the hot path.

@@ -9,7 +9,7 @@ namespace cov {
 ///
 /// `stamp` is the time at which the increments are part of Λ: the end of the step over which
 /// they were deposited. A map at a later time applies them scaled by e^{A·(t − stamp)}
-/// (DESIGN.md, "Why the map can be shared by deltas"), so patches commute and a late patch
+/// (docs/ARCHITECTURE.md, "Why the map can be shared by deltas"), so patches commute and a late patch
 /// lands exactly where an on-time one would have.
 struct CoveragePatch {
   double stamp{0.0};  //!< [time units]

@@ -66,7 +66,7 @@ class Domain {
   double uniformPhi() const { return uniformPhi_; }
   double uniformTarget() const { return uniformTarget_; }
 
-  /// ∫_{D_x} Φ dx [units²], the normaliser of the RMS error ê (MODEL-NOTES §2).
+  /// ∫_{D_x} Φ dx [units²], the normaliser of the RMS error ê (docs/MODEL.md §2).
   double phiIntegral() const { return phiIntegral_; }
   /// ∫_{D_x} Φ Λ*² dx, the error e of an uncovered domain.
   double uncoveredError() const { return uncoveredError_; }

@@ -10,7 +10,7 @@ namespace cov {
 struct MetricsSample {
   double time{0.0};       //!< [time units]
   double error{0.0};      //!< e, eq. (2)
-  double rmsError{0.0};   //!< ê, eq. (17) as an RMS (MODEL-NOTES §2)
+  double rmsError{0.0};   //!< ê, eq. (17) as an RMS (docs/MODEL.md §2)
   double meanError{0.0};  //!< ē, eq. (18): (1/t)∫₀ᵗ ê dt (trapezoidal; ê(0) at t = 0)
   double meanPower{0.0};  //!< team mean of K_i over the step that ended here
   int objectives{0};      //!< live global objectives

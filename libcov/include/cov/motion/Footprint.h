@@ -8,17 +8,17 @@
 namespace cov {
 
 /// The integrals over an agent's footprint Ω_i ∩ D_x that the power and motion laws need,
-/// all in the footprint measure dμ = dx/(πR²) with σ renormalised to ∫σ dμ = 1 (MODEL-NOTES §1).
+/// all in the footprint measure dμ = dx/(πR²) with σ renormalised to ∫σ dμ = 1 (docs/MODEL.md §1).
 struct FootprintIntegrals {
   double weightedError{0.0};  //!< I = ∫ B Φ σ (Λ* − Λ) dμ, the base of eq. (6)
   double varsigma{0.0};       //!< ς = ∫ Φ σ (Λ* − Λ)/Λ* dμ, eq. (12)
-  Vec2 gradient{0, 0};        //!< ∇_p I (eq. 8 without its scalar factor; MODEL-NOTES §3)
+  Vec2 gradient{0, 0};        //!< ∇_p I (eq. 8 without its scalar factor; docs/MODEL.md §3)
   double normaliser{0.0};     //!< ∫_{Ω∩D_x} σ dμ before renormalising (1 inside, < 1 at edges)
   int cells{0};               //!< cells of Ω ∩ D_x
 };
 
 /// Evaluates an agent's footprint on a map: one pass over the cells whose centre lies within
-/// R of p (MODEL-NOTES §5), O(πR²/h²) — no work outside the disk's rows.
+/// R of p (docs/MODEL.md §5), O(πR²/h²) — no work outside the disk's rows.
 class Footprint {
  public:
   /// Integrals at p. Also writes σ (before renormalising: σ̃ = σ/normaliser) into `sigma`, a

@@ -18,13 +18,13 @@ struct MotionParams {
 struct MotionCommand {
   Vec2 u{0, 0};        //!< u_i of eq. (16) [units/time]
   Vec2 uLocHat{0, 0};  //!< û_loc, eq. (9): unit or zero
-  Vec2 uGlo{0, 0};     //!< u_glo, eq. (11) with MODEL-NOTES §3's sign: |u_glo| ≤ 1
+  Vec2 uGlo{0, 0};     //!< u_glo, eq. (11) with docs/MODEL.md §3's sign: |u_glo| ≤ 1
   double wLoc{0.0};    //!< W_loc, eq. (13)
   double wGlo{1.0};    //!< W_glo, eq. (14)
   double varsigma{0.0};  //!< ς, eq. (12)
 };
 
-/// eqs. (8)–(16) with the signs of MODEL-NOTES §3.
+/// eqs. (8)–(16) with the signs of docs/MODEL.md §3.
 class MotionLaw {
  public:
   /// @throw std::invalid_argument when maxSpeed < 0, beta ≤ 0 or radius ≤ 0.

@@ -8,7 +8,7 @@
 
 namespace cov {
 
-/// How objectives are handed to agents (Section III, MODEL-NOTES §6). Chosen by name from
+/// How objectives are handed to agents (Section III, docs/MODEL.md §6). Chosen by name from
 /// ObjectiveParams::assignment.
 enum class AssignmentRule {
   /// "error_closest", the paper's: objectives by error, highest first, each to the closest agent
@@ -16,7 +16,7 @@ enum class AssignmentRule {
   /// iteratively").
   kErrorClosest,
   /// "error_over_distance": repeatedly the (free agent, objective) pair with the largest
-  /// error / distance. MODEL-NOTES §6: a lower steady error in the reference simulation.
+  /// error / distance. docs/MODEL.md §6: a lower steady error in the reference simulation.
   kErrorOverDistance,
 };
 

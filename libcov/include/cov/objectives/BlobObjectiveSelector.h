@@ -12,7 +12,7 @@ namespace cov {
 
 /// Algorithm 1 (Section III): global objectives Ψ from blobs of uncovered cells, kept from one
 /// update to the next with the cells π_j they stand for, then handed to the agents by the
-/// rule named in ObjectiveParams::assignment (MODEL-NOTES §6).
+/// rule named in ObjectiveParams::assignment (docs/MODEL.md §6).
 ///
 /// The image work (labelling, erosion, nearest blob) is done here on the pixels of D_blob only,
 /// not on whole images: after one branch-free pass over the grid for π⁰ and one over the runs

@@ -9,7 +9,7 @@
 
 namespace cov {
 
-/// Parameters of the global strategy (Section III, MODEL-NOTES §6).
+/// Parameters of the global strategy (Section III, docs/MODEL.md §6).
 struct ObjectiveParams {
   std::string rule{"blobs"};               //!< "blobs" (Algorithm 1) or "nearest_uncovered" ([12])
   std::string assignment{"error_closest"};  //!< "error_closest" or "error_over_distance"

@@ -1,5 +1,5 @@
 // What every program of the project does at its command line: the same checks of option
-// values, and the same policy at `main` (STYLE.md, "Errors"): `PROGRAM: error: ...` on stderr,
+// values, and the same policy at `main` (docs/ARCHITECTURE.md, "Errors"): `PROGRAM: error: ...` on stderr,
 // exit 2 for a usage error, 1 for any other error.
 #pragma once
 

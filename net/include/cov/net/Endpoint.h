@@ -77,7 +77,7 @@ class Endpoint {
     void onRaw(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
       Counters& c = endpoint->counters_;
       int used = -1;
-      // PLATFORM-NOTES: decode returns -1 on a bad fingerprint or short buffer, throws
+      // docs/PLATFORM.md: decode returns -1 on a bad fingerprint or short buffer, throws
       // std::length_error on a negative count and may throw std::bad_alloc on a huge one.
       const int size = static_cast<int>(rbuf->data_size);
       try {

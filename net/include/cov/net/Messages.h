@@ -41,7 +41,7 @@ bool isValid(const status_t& m, const MessageLimits& l);
 
 /// Checks, before decoding, that every array count of an encoded message fits in its bytes.
 /// LCM's generated decode resizes a vector to the count it reads before it checks the buffer,
-/// so a forged count of 2^31 would allocate and zero 16 GiB (PLATFORM-NOTES "LCM"): a
+/// so a forged count of 2^31 would allocate and zero 16 GiB (docs/PLATFORM.md "LCM"): a
 /// receiver must refuse it first. Messages without arrays always pass.
 bool arraysFit(const tick_t*, const void* data, int size);
 bool arraysFit(const coverage_delta_t*, const void* data, int size);

@@ -11,7 +11,7 @@
 
 namespace cov::net {
 
-/// How the team keeps time (DESIGN.md "Time").
+/// How the team keeps time (docs/ARCHITECTURE.md "Time").
 enum class Mode {
   kLockstep,  //!< cov-sim advances a tick when every live agent has answered it: deterministic
   kRealtime,  //!< wall clock × real-time factor; late deltas applied with their age
