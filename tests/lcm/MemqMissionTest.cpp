@@ -1,6 +1,6 @@
 // Test 6: the node classes over memq:// give the in-process Mission's numbers.
-#include <MemqMission.h>
 #include <cov/mission/Mission.h>
+#include <cov/team/MemqMission.h>
 #include <gtest/gtest.h>
 #include <helpers/Scenarios.h>
 
@@ -24,7 +24,8 @@ Reference runLibrary(const Scenario& sc, std::uint64_t seed,
   r.distribution.push_back(coverageDistribution(m.map()));
   while (!m.done()) {
     m.step();
-    if (m.stepIndex() % every == 0 || m.done()) r.distribution.push_back(coverageDistribution(m.map()));
+    if (m.stepIndex() % every == 0 || m.done())
+      r.distribution.push_back(coverageDistribution(m.map()));
   }
   r.samples = m.metrics().samples();
   r.paths = m.pathLengths();
@@ -48,13 +49,14 @@ void expectSame(const Reference& ref, const report::RunResult& run) {
     EXPECT_NEAR(run.distribution[i].box.max, ref.distribution[i].max, 1e-9) << i;
   }
   ASSERT_EQ(run.pathLengths.size(), ref.paths.size());
-  for (std::size_t i = 0; i < ref.paths.size(); ++i) EXPECT_NEAR(run.pathLengths[i], ref.paths[i], 1e-9);
+  for (std::size_t i = 0; i < ref.paths.size(); ++i)
+    EXPECT_NEAR(run.pathLengths[i], ref.paths[i], 1e-9);
 }
 
 TEST(MemqMission, EqualsTheLibraryRunForTheSameSeed) {
   const Scenario sc = test::paperScenario(50.0, 40.0);  // 400 steps, 40 objective updates
   const Reference ref = runLibrary(sc, 5, std::nullopt, 5.0);
-  const report::RunResult run = launch::runMemqMission(sc, 5, std::nullopt, 5.0);
+  const report::RunResult run = team::runMemqMission(sc, 5, std::nullopt, 5.0);
   EXPECT_EQ(run.seed, 5u);
   EXPECT_EQ(run.power, "variable");
   expectSame(ref, run);
@@ -68,7 +70,7 @@ TEST(MemqMission, EqualsTheLibraryRunWithAConstantPowerOverride) {
   k.law = "constant";
   k.k = 500.0;
   const Reference ref = runLibrary(sc, 2, k, 5.0);
-  const report::RunResult run = launch::runMemqMission(sc, 2, k, 5.0);
+  const report::RunResult run = team::runMemqMission(sc, 2, k, 5.0);
   EXPECT_EQ(run.power, "500");
   expectSame(ref, run);
 }

@@ -1,5 +1,5 @@
+#include <cov/report/Plots.h>
 #include <gtest/gtest.h>
-#include <report/Plots.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -128,8 +128,8 @@ TEST(Plots, Fig3WritesAPngFromInterleavedRows) {
       const double t = 5.0 * k;
       const double g = 1.5 * (1.0 + std::cos(t / (40.0 + 10.0 * a))) * std::exp(-t / 500.0);
       const double l = 1.0 + 0.8 * std::sin(t / 9.0 + a);
-      m += std::to_string(t) + "," + std::to_string(a) + "," + std::to_string(0.8 * (g + l)) +
-           "," + std::to_string(g) + "," + std::to_string(l) + "\n";
+      m += std::to_string(t) + "," + std::to_string(a) + "," + std::to_string(0.8 * (g + l)) + "," +
+           std::to_string(g) + "," + std::to_string(l) + "\n";
     }
   writeFile(dir, "motion.csv", m);
   const PlotResult r = plotFig3(dir, "motion.csv", 6, "Simulation 1: motion action");
@@ -141,8 +141,7 @@ TEST(Plots, Fig3AcceptsRowsGroupedByAgent) {
   const std::string dir = freshDir("fig3-grouped");
   std::string m = "t,agent,total,global,local\n";
   for (int a = 1; a <= 2; ++a)
-    for (int k = 0; k <= 10; ++k)
-      m += std::to_string(k) + "," + std::to_string(a) + ",2,1,1.5\n";
+    for (int k = 0; k <= 10; ++k) m += std::to_string(k) + "," + std::to_string(a) + ",2,1,1.5\n";
   writeFile(dir, "motion.csv", m);
   const PlotResult r = plotFig3(dir, "motion.csv", 2, "two agents");
   ASSERT_TRUE(r.ok) << r.message;

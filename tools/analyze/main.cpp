@@ -2,22 +2,19 @@
 // metrics when they were recorded, the team's own map and ê from the deltas alone, the
 // per-channel table, and the coverage map over time (Fig. 1 frames). The outputs are cov-run's
 // (the shared report writers).
-#include "../report/OutputFiles.h"
-#include "../report/Plots.h"
-#include "../report/Summary.h"
-#include "LogReader.h"
-#include "MissionAnalysis.h"
-#include "RunOutputs.h"
-
-#include <cov/util/CommandLine.h>
+#include <cov/analysis/LogReader.h>
+#include <cov/analysis/MissionAnalysis.h>
 #include <cov/net/Clock.h>
 #include <cov/net/EventLoop.h>
 #include <cov/net/LcmUrl.h>
 #include <cov/net/NodeOptions.h>
 #include <cov/net/Team.h>
+#include <cov/report/OutputFiles.h>
+#include <cov/report/Plots.h>
+#include <cov/report/Summary.h>
 #include <cov/scenario/Scenario.h>
-
-#include <nlohmann/json.hpp>
+#include <cov/team/RunOutputs.h>
+#include <cov/util/CommandLine.h>
 
 #include <algorithm>
 #include <chrono>
@@ -28,6 +25,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -82,13 +80,20 @@ Options parse(int argc, char** argv) {
     const std::string a = argv[i];
     auto value = [&] { return cov::optionValue(argc, argv, i); };
     if (a == "-h" || a == "--help") throw cov::HelpRequested{};
-    if (a == "--live") o.live = true;
-    else if (a == "--lcm-url") o.url = value();
-    else if (a == "--scenario") o.scenario = value();
-    else if (a == "--mission") o.mission = value();
-    else if (a == "--out") o.out = value();
-    else if (a == "--from") o.from = cov::parseNumber(a, value());
-    else if (a == "--to") o.to = cov::parseNumber(a, value());
+    if (a == "--live")
+      o.live = true;
+    else if (a == "--lcm-url")
+      o.url = value();
+    else if (a == "--scenario")
+      o.scenario = value();
+    else if (a == "--mission")
+      o.mission = value();
+    else if (a == "--out")
+      o.out = value();
+    else if (a == "--from")
+      o.from = cov::parseNumber(a, value());
+    else if (a == "--to")
+      o.to = cov::parseNumber(a, value());
     else if (a == "--sample-every") {
       o.sampleEvery = cov::parseNumber(a, value());
       if (!(o.sampleEvery > 0.0)) throw UsageError("--sample-every: must be > 0");
@@ -101,17 +106,25 @@ Options parse(int argc, char** argv) {
       std::string item;
       while (std::getline(ss, item, ',')) {
         const double id = cov::parseNumber("--agents", item);
-        if (id < 0 || id != std::floor(id)) throw UsageError("--agents \"" + item + "\": not an agent id");
+        if (id < 0 || id != std::floor(id))
+          throw UsageError("--agents \"" + item + "\": not an agent id");
         o.agents.push_back(static_cast<int>(id));
       }
-    } else if (a == "--no-plots") o.plots = false;
-    else if (a == "--no-frames") o.frames = false;
-    else if (a == "--quiet") o.quiet = true;
-    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
-    else if (o.log.empty()) o.log = a;
-    else throw UsageError("one log only (\"" + a + "\")");
+    } else if (a == "--no-plots")
+      o.plots = false;
+    else if (a == "--no-frames")
+      o.frames = false;
+    else if (a == "--quiet")
+      o.quiet = true;
+    else if (!a.empty() && a[0] == '-')
+      throw UsageError("unknown option " + a);
+    else if (o.log.empty())
+      o.log = a;
+    else
+      throw UsageError("one log only (\"" + a + "\")");
   }
-  if (o.live == !o.log.empty()) throw UsageError(o.live ? "--live takes no log file" : "no log file");
+  if (o.live == !o.log.empty())
+    throw UsageError(o.live ? "--live takes no log file" : "no log file");
   if (!o.url.empty() && !o.live) throw UsageError("--lcm-url needs --live");
   if (o.from > o.to) throw UsageError("--from is after --to");
   if (o.scenario.empty() && !o.live) {
@@ -119,10 +132,12 @@ Options parse(int argc, char** argv) {
     if (fs::exists(beside)) o.scenario = beside.string();
   }
   if (o.scenario.empty())
-    throw UsageError("--scenario is needed (the domain, A, B, Λ* and dt are in no message), "
-                     "and there is no scenario.ini beside the log");
+    throw UsageError(
+        "--scenario is needed (the domain, A, B, Λ* and dt are in no message), "
+        "and there is no scenario.ini beside the log");
   if (o.out.empty())
-    o.out = o.live ? "runs/live-analysis" : (fs::path(o.log).replace_extension("").string() + "-analysis");
+    o.out = o.live ? "runs/live-analysis"
+                   : (fs::path(o.log).replace_extension("").string() + "-analysis");
   return o;
 }
 
@@ -140,17 +155,16 @@ cov::report::RunResult window(cov::report::RunResult r, double from, double to) 
 
 // Writes cov-run's files for one run into dir; false when there is too little to summarise.
 bool writeRun(const std::string& dir, const cov::Scenario& scenario,
-              const cov::report::RunResult& run, bool plots, const std::string& what,
-              bool quiet) {
+              const cov::report::RunResult& run, bool plots, const std::string& what, bool quiet) {
   if (run.samples.size() < 2) {
     std::cerr << "cov-analyze: " << what << ": fewer than two samples in the window, no summary\n";
     return false;
   }
-  cov::launch::writeRunOutputs(dir, scenario, run, plots);
+  cov::team::writeRunOutputs(dir, scenario, run, plots);
   if (!quiet) {
-    std::cout << "\n" << what << " (t = " << run.samples.front().time << " .. "
-              << run.samples.back().time << ", " << run.samples.size() << " samples), in " << dir
-              << "/:\n";
+    std::cout << "\n"
+              << what << " (t = " << run.samples.front().time << " .. " << run.samples.back().time
+              << ", " << run.samples.size() << " samples), in " << dir << "/:\n";
     cov::report::printSummaryTable(std::cout, {cov::report::summariseRun(run)});
   }
   return true;
@@ -166,7 +180,9 @@ int run(int argc, char** argv) {
   const cov::Scenario scenario = cov::Scenario::load(o.scenario);
   const int agents = scenario.agentCount();
   for (int id : o.agents)
-    if (id >= agents) throw UsageError("--agents: no agent " + std::to_string(id) + " in a team of " + std::to_string(agents));
+    if (id >= agents)
+      throw UsageError("--agents: no agent " + std::to_string(id) + " in a team of " +
+                       std::to_string(agents));
   const long steps = static_cast<long>(scenario.steps());
   const long every = o.every > 0 ? o.every : std::max(1L, steps / 50);
   const double target = scenario.target.png.empty() ? scenario.target.value : scenario.target.hi;
@@ -174,19 +190,19 @@ int run(int argc, char** argv) {
   const std::string mapsDir = o.out + "/maps";
   if (o.frames) fs::create_directories(mapsDir);
 
-  cov::analyze::MissionAnalysis analysis(scenario, o.mission, o.sampleEvery);
+  cov::analysis::MissionAnalysis analysis(scenario, o.mission, o.sampleEvery);
   std::vector<Frame> frames;
-  analysis.team().onStep = [&](const cov::analyze::TeamView& v) {
+  analysis.team().onStep = [&](const cov::analysis::TeamView& v) {
     if (!o.frames || v.tick() % every != 0) return;
     const double t = v.map().time();
     if (t < o.from - 1e-9 || t > o.to + 1e-9) return;
     std::vector<cov::report::SnapshotAgent> drawn;
     std::vector<int> assigned;
     for (int i = 0; i < agents; ++i) {
-      const cov::analyze::AgentView& a = v.agents()[static_cast<std::size_t>(i)];
+      const cov::analysis::AgentView& a = v.agents()[static_cast<std::size_t>(i)];
       assigned.push_back(a.objectiveId);
-      const bool chosen = o.agents.empty() ||
-                          std::find(o.agents.begin(), o.agents.end(), i) != o.agents.end();
+      const bool chosen =
+          o.agents.empty() || std::find(o.agents.begin(), o.agents.end(), i) != o.agents.end();
       if (chosen && a.seen) drawn.push_back({a.position, a.radius, a.power});
     }
     char stem[32];
@@ -196,12 +212,12 @@ int run(int argc, char** argv) {
   };
 
   // Read.
-  cov::analyze::LogReader* reader = nullptr;
-  std::unique_ptr<cov::analyze::LogReader> readerOwner;
+  cov::analysis::LogReader* reader = nullptr;
+  std::unique_ptr<cov::analysis::LogReader> readerOwner;
   const auto t0 = std::chrono::steady_clock::now();
   std::int64_t firstUtime = 0, lastUtime = 0;
   if (!o.live) {
-    readerOwner = std::make_unique<cov::analyze::LogReader>(o.log);
+    readerOwner = std::make_unique<cov::analysis::LogReader>(o.log);
     reader = readerOwner.get();
     while (const lcm::LogEvent* e = reader->next()) {
       if (reader->events() == 1) firstUtime = e->timestamp;
@@ -231,7 +247,8 @@ int run(int argc, char** argv) {
   analysis.finish();
   const double readSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double eventsPerSecond = readSeconds > 0 ? static_cast<double>(analysis.events()) / readSeconds : 0.0;
+  const double eventsPerSecond =
+      readSeconds > 0 ? static_cast<double>(analysis.events()) / readSeconds : 0.0;
 
   nlohmann::json info;
   info["source"] = o.live ? "live:" + cov::net::resolveLcmUrl(o.url) : o.log;
@@ -255,8 +272,8 @@ int run(int argc, char** argv) {
       std::cerr << "cov-analyze: warning: the log is truncated: it ends " << reader->trailingBytes()
                 << " bytes into an event, after the last whole event at byte "
                 << reader->goodBytes() << " of " << reader->fileBytes()
-                << " (cut off mid-write, or still being written); analysed the "
-                << reader->events() << " whole events before it\n";
+                << " (cut off mid-write, or still being written); analysed the " << reader->events()
+                << " whole events before it\n";
     if (reader->eventNumberGaps() > 0)
       std::cerr << "cov-analyze: warning: lcm-logger skipped " << reader->eventNumberGaps()
                 << " event numbers\n";
@@ -269,14 +286,14 @@ int run(int argc, char** argv) {
 
   // Channels.
   const auto rows = analysis.channels();
-  cov::analyze::writeChannelsCsv(o.out + "/channels.csv", rows);
+  cov::analysis::writeChannelsCsv(o.out + "/channels.csv", rows);
   if (!o.quiet) {
     std::cout << "\n";
-    cov::analyze::printChannelTable(std::cout, rows);
+    cov::analysis::printChannelTable(std::cout, rows);
   }
 
   // The true metrics (cov-sim) and the team's view (deltas alone).
-  const cov::analyze::TeamView& team = analysis.team();
+  const cov::analysis::TeamView& team = analysis.team();
   const std::int64_t total = static_cast<std::int64_t>(scenario.steps());
   cov::report::RunResult truth;
   if (analysis.hasTruth()) truth = analysis.truth()->prefix(info["log_seconds"].get<double>());
@@ -296,7 +313,9 @@ int run(int argc, char** argv) {
     if (received > static_cast<std::int64_t>(truth.samples.size()))
       std::cerr << "cov-analyze: warning: " << analysis.truth()->missing()
                 << " of cov-sim's metrics samples were lost; the true reports stop at the "
-                   "first gap, t = " << truth.samples.back().time << " (the team/ reports cover "
+                   "first gap, t = "
+                << truth.samples.back().time
+                << " (the team/ reports cover "
                    "the whole log)\n";
     else
       std::cerr << "cov-analyze: cov-sim's metrics end at t = " << truth.samples.back().time
@@ -334,14 +353,18 @@ int run(int argc, char** argv) {
       char title[160];
       std::snprintf(title, sizeof title, "mission %s, the team's map, t = %.1f",
                     analysis.mission().c_str(), f.time);
-      const cov::report::PlotResult p = cov::report::plotCoverageMap(mapsDir, f.stem, target, title);
-      if (p.ok) ++framePlotsOk;
-      else std::cerr << "cov-analyze: warning: frame " << p.png << " not drawn: " << p.message << "\n";
+      const cov::report::PlotResult p =
+          cov::report::plotCoverageMap(mapsDir, f.stem, target, title);
+      if (p.ok)
+        ++framePlotsOk;
+      else
+        std::cerr << "cov-analyze: warning: frame " << p.png << " not drawn: " << p.message << "\n";
     }
     if (framePlotsOk > 1 && std::system("command -v ffmpeg > /dev/null 2>&1") == 0) {
-      const std::string cmd = "ffmpeg -loglevel error -y -framerate 10 -i '" + mapsDir +
-                              "/frame-%04d.png' -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '" +
-                              o.out + "/coverage.mp4'";
+      const std::string cmd =
+          "ffmpeg -loglevel error -y -framerate 10 -i '" + mapsDir +
+          "/frame-%04d.png' -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '" + o.out +
+          "/coverage.mp4'";
       if (std::system(cmd.c_str()) == 0) info["video"] = o.out + "/coverage.mp4";
     }
   }

@@ -2,18 +2,17 @@
 // cov-agent per agent (and lcm-logger); shows progress, writes cov-run's outputs from the
 // true metrics cov-sim publishes, stops every child at the end or on Ctrl-C/SIGTERM and
 // reports their exit codes.
-#include "../report/OutputFiles.h"
-#include "ChildProcess.h"
-#include "RunCollector.h"
-#include "RunOutputs.h"
-
-#include <cov/util/CommandLine.h>
 #include <cov/net/Clock.h>
 #include <cov/net/EventLoop.h>
 #include <cov/net/LcmUrl.h>
 #include <cov/net/NodeOptions.h>
 #include <cov/net/Team.h>
+#include <cov/report/OutputFiles.h>
 #include <cov/scenario/Scenario.h>
+#include <cov/team/RunCollector.h>
+#include <cov/team/RunOutputs.h>
+#include <cov/util/CommandLine.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <ctime>
@@ -21,8 +20,9 @@
 #include <fstream>
 #include <iostream>
 #include <string>
-#include <unistd.h>
 #include <vector>
+
+#include "ChildProcess.h"
 
 namespace {
 
@@ -67,14 +67,22 @@ int run(int argc, char** argv) {
     if (a == "-h" || a == "--help") {
       std::cout << kUsage;
       return 0;
-    } else if (a == "--log") logFile = value();
-    else if (a == "--out") outDir = value();
-    else if (a == "--late-delay") lateDelay = seconds(value());
-    else if (a == "--grace") grace = seconds(value());
-    else if (a == "--timeout") timeout = seconds(value());
-    else if (a == "--dump-maps") dumpMaps = true;
-    else if (a == "--no-plots") plots = false;
-    else if (a == "--progress") progress = true;
+    } else if (a == "--log")
+      logFile = value();
+    else if (a == "--out")
+      outDir = value();
+    else if (a == "--late-delay")
+      lateDelay = seconds(value());
+    else if (a == "--grace")
+      grace = seconds(value());
+    else if (a == "--timeout")
+      timeout = seconds(value());
+    else if (a == "--dump-maps")
+      dumpMaps = true;
+    else if (a == "--no-plots")
+      plots = false;
+    else if (a == "--progress")
+      progress = true;
     else {
       if (a == "--mission") missionGiven = true;
       if (a == "--id" || a == "--dump-map") throw UsageError(a + " is a cov-agent/cov-sim option");
@@ -87,7 +95,8 @@ int run(int argc, char** argv) {
   const cov::Scenario scenario = cov::Scenario::load(o.scenarioPath, o.overrides);
   const int agents = scenario.agentCount();
   for (int i : o.lateAgents)
-    if (i < 0 || i >= agents) throw UsageError("--late-agent " + std::to_string(i) + ": no such agent");
+    if (i < 0 || i >= agents)
+      throw UsageError("--late-agent " + std::to_string(i) + ": no such agent");
   if (outDir.empty()) outDir = defaultOutDir(scenario.name);
   std::filesystem::create_directories(outDir);
   {
@@ -97,7 +106,7 @@ int run(int argc, char** argv) {
 
   lcm::LCM lcm(o.url);
   if (!lcm.good()) throw std::runtime_error("cannot open LCM at \"" + o.url + "\"");
-  cov::launch::RunCollector collector(lcm, scenario, o.mission, o.queueCapacity);
+  cov::team::RunCollector collector(lcm, scenario, o.mission, o.queueCapacity);
   cov::net::installStopHandlers();
 
   const std::string bin = cov::launch::executableDir();
@@ -114,9 +123,9 @@ int run(int argc, char** argv) {
   constexpr int kLoggerNice = -10;
   std::vector<int> lateToStart;
   const double t0 = cov::net::nowSeconds();
-  std::cerr << "cov-launch: " << scenario.name << ", " << agents << " agents, "
-            << scenario.duration << " time units, " << cov::net::modeName(o.mode)
-            << ", mission \"" << o.mission << "\" on " << o.url << "\n";
+  std::cerr << "cov-launch: " << scenario.name << ", " << agents << " agents, " << scenario.duration
+            << " time units, " << cov::net::modeName(o.mode) << ", mission \"" << o.mission
+            << "\" on " << o.url << "\n";
   int exitCode = 0;
   bool stopped = false;
   try {
@@ -124,10 +133,10 @@ int run(int argc, char** argv) {
     // allows: lcm-logger 1.3.1 holds 30 messages per subscription, and drops the next of a
     // lockstep burst whenever the busy nodes keep it off the CPU for longer than that.
     if (!logFile.empty())
-      children.emplace_back(
-          "lcm-logger", "lcm-logger",
-          std::vector<std::string>{"-f", "--lcm-url=" + cov::net::withReceiveBuffer(o.url), logFile},
-          kLoggerNice);
+      children.emplace_back("lcm-logger", "lcm-logger",
+                            std::vector<std::string>{
+                                "-f", "--lcm-url=" + cov::net::withReceiveBuffer(o.url), logFile},
+                            kLoggerNice);
     children.emplace_back("cov-coordinator", bin + "/cov-coordinator",
                           with(common, dumpArg("cov-coordinator")));
     for (int i = 0; i < agents; ++i) {
@@ -137,9 +146,9 @@ int run(int argc, char** argv) {
         lateToStart.push_back(i);
         continue;
       }
-      children.emplace_back(cov::net::agentName(i), bin + "/cov-agent",
-                            with(with(common, {"--id", std::to_string(i)}),
-                                 dumpArg(cov::net::agentName(i))));
+      children.emplace_back(
+          cov::net::agentName(i), bin + "/cov-agent",
+          with(with(common, {"--id", std::to_string(i)}), dumpArg(cov::net::agentName(i))));
     }
     std::vector<std::string> simArgs = with(common, dumpArg("cov-sim"));
     for (int i : o.lateAgents) simArgs.insert(simArgs.end(), {"--late-agent", std::to_string(i)});
@@ -160,9 +169,9 @@ int run(int argc, char** argv) {
       }
       if (!lateToStart.empty() && now - t0 >= lateDelay) {
         for (int i : lateToStart)
-          children.emplace_back(cov::net::agentName(i), bin + "/cov-agent",
-                                with(with(common, {"--id", std::to_string(i)}),
-                                     dumpArg(cov::net::agentName(i))));
+          children.emplace_back(
+              cov::net::agentName(i), bin + "/cov-agent",
+              with(with(common, {"--id", std::to_string(i)}), dumpArg(cov::net::agentName(i))));
         lateToStart.clear();
       }
       const bool ending = simDone || collector.finished();
@@ -192,10 +201,10 @@ int run(int argc, char** argv) {
         exitCode = 1;
         break;
       }
-      const std::int64_t decile = collector.total() > 0
-                                      ? (10 * std::max<std::int64_t>(0, collector.samples() - 1)) /
-                                            collector.total()
-                                      : 0;
+      const std::int64_t decile =
+          collector.total() > 0
+              ? (10 * std::max<std::int64_t>(0, collector.samples() - 1)) / collector.total()
+              : 0;
       if ((progress && now - lastProgress >= 0.5) || decile != lastDecile) {
         if (collector.samples() > 0)
           std::fprintf(stderr, "cov-launch: t = %.1f / %g, rms error %.4g (%lld samples)\n",
@@ -219,15 +228,15 @@ int run(int argc, char** argv) {
   std::cerr << "\ncov-launch: counters: " << collector.endpoint().counters().line() << "\n";
   for (const auto& [name, s] : collector.statuses())
     std::cerr << "cov-launch: last status of " << name << ": state " << int(s.state) << " tick "
-              << s.tick << " received " << s.received << " dropped " << s.dropped
-              << " rejected " << s.rejected << "\n";
+              << s.tick << " received " << s.received << " dropped " << s.dropped << " rejected "
+              << s.rejected << "\n";
   if (exitCode == 0) {
     if (!collector.finished() || collector.missing() != 0) {
       std::cerr << "cov-launch: error: " << collector.missing() << " metrics samples missing\n";
       return 1;
     }
     const cov::report::RunResult r = collector.result(wall);
-    cov::launch::writeRunOutputs(outDir, scenario, r, plots);
+    cov::team::writeRunOutputs(outDir, scenario, r, plots);
     std::cout << "\n";
     cov::report::printSummaryTable(std::cout, {cov::report::summariseRun(r)});
     std::cout << "\nwall time " << wall << " s. Outputs in " << outDir << "/\n";

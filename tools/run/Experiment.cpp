@@ -1,9 +1,9 @@
 #include "Experiment.h"
 
-#include "../report/OutputFiles.h"
-#include "../report/Plots.h"
-#include "../launch/MemqMission.h"
-#include "Progress.h"
+#include <cov/report/OutputFiles.h>
+#include <cov/report/Plots.h>
+#include <cov/team/MemqMission.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -15,7 +15,8 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
-#include <unistd.h>
+
+#include "Progress.h"
 
 namespace cov::run {
 
@@ -39,9 +40,10 @@ SingleRunRecorder::SingleRunRecorder(std::string dir, std::string suffix,
   trajectory_ = std::fopen((dir_ + "/" + trajectoryName_).c_str(), "w");
   motion_ = std::fopen((dir_ + "/" + motionName_).c_str(), "w");
   if (!trajectory_ || !motion_) throw std::runtime_error("cannot write into '" + dir_ + "'");
-  std::fputs("t,agent,x,y,power,varsigma,w_loc,w_glo,u_x,u_y,u_loc_x,u_loc_y,u_glo_x,u_glo_y,"
-             "objective,objective_x,objective_y\n",
-             trajectory_);
+  std::fputs(
+      "t,agent,x,y,power,varsigma,w_loc,w_glo,u_x,u_y,u_loc_x,u_loc_y,u_glo_x,u_glo_y,"
+      "objective,objective_x,objective_y\n",
+      trajectory_);
   std::fputs("t,agent,total,global,local\n", motion_);
 }
 
@@ -60,11 +62,12 @@ void SingleRunRecorder::afterStep(const Mission& m, const std::vector<Vec2>& sta
     const ObjectiveAssignment& a = m.assignments()[i];
     const Vec2& p = startPositions[i];
     const double nan = std::nan("");
-    std::fprintf(trajectory_,
-                 "%.6g,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.6g,%.6g\n",
-                 t, i, p.x(), p.y(), d.power, c.varsigma, c.wLoc, c.wGlo, c.u.x(), c.u.y(),
-                 c.uLocHat.x(), c.uLocHat.y(), c.uGlo.x(), c.uGlo.y(), a.objectiveId,
-                 a.point ? a.point->x() : nan, a.point ? a.point->y() : nan);
+    std::fprintf(
+        trajectory_,
+        "%.6g,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.6g,%.6g\n", t, i,
+        p.x(), p.y(), d.power, c.varsigma, c.wLoc, c.wGlo, c.u.x(), c.u.y(), c.uLocHat.x(),
+        c.uLocHat.y(), c.uGlo.x(), c.uGlo.y(), a.objectiveId, a.point ? a.point->x() : nan,
+        a.point ? a.point->y() : nan);
     // The parts of eq. (16): k(1 − ς⁺)·W_glo·|u_glo| and k(1 − ς⁺)·W_loc·|û_loc| (Fig. 3).
     const double gain =
         m.agents()[i].motionLaw().params().maxSpeed * (1.0 - std::clamp(c.varsigma, 0.0, 1.0));
@@ -176,12 +179,12 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
       const std::size_t s = j / nSeeds, k = j % nSeeds;
       try {
         std::unique_ptr<SingleRunRecorder> rec;
-        if (single) rec = std::make_unique<SingleRunRecorder>(options.outDir, suffix[s], snapshotTimes);
-        report::RunResult r =
-            memq ? launch::runMemqMission(scenario, options.seeds[k], settings[s],
-                                          options.sampleEvery)
-                 : runMission(scenario, domain, options.seeds[k], settings[s],
-                              options.sampleEvery, rec.get());
+        if (single)
+          rec = std::make_unique<SingleRunRecorder>(options.outDir, suffix[s], snapshotTimes);
+        report::RunResult r = memq ? team::runMemqMission(scenario, options.seeds[k], settings[s],
+                                                          options.sampleEvery)
+                                   : runMission(scenario, domain, options.seeds[k], settings[s],
+                                                options.sampleEvery, rec.get());
         std::lock_guard<std::mutex> lock(mutex);
         if (rec) snapshotStems[s] = rec->snapshots();
         pending.emplace(j, std::move(r));
@@ -243,8 +246,9 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
   if (out.size() > 1) {
     report::writeSettingsCsv(dir + "/settings.csv", out);
     if (options.plots)
-      reportPlot(report::plotFig5(dir, labels, series, "settings.csv",
-                                  scenario.name + ": " + std::to_string(nSeeds) + " runs per setting"));
+      reportPlot(
+          report::plotFig5(dir, labels, series, "settings.csv",
+                           scenario.name + ": " + std::to_string(nSeeds) + " runs per setting"));
   }
   return out;
 }

@@ -1,9 +1,8 @@
 #pragma once
 
-#include "../report/RunResult.h"
-#include "../report/Summary.h"
-
 #include <cov/mission/Mission.h>
+#include <cov/report/RunResult.h>
+#include <cov/report/Summary.h>
 #include <cov/scenario/Scenario.h>
 
 #include <cstdint>
@@ -18,7 +17,7 @@ struct ExperimentOptions {
   std::vector<std::uint64_t> seeds;  //!< one seed: a single run with its trajectory and maps
   int jobs{1};                       //!< parallel runs
   std::string outDir;
-  double sampleEvery{5.0};           //!< Λ quantiles and time-series rows [time units]
+  double sampleEvery{5.0};            //!< Λ quantiles and time-series rows [time units]
   std::vector<double> snapshotTimes;  //!< Fig. 1 maps (single run); empty: 1..100 % of duration
   bool plots{true};
   bool progress{true};

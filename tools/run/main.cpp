@@ -1,9 +1,7 @@
 // cov-run: runs a scenario in-process with libcov, one seed or a Monte Carlo batch, and
 // writes summary.json, time series and pictures.
-#include "../report/OutputFiles.h"
-#include "Experiment.h"
-
 #include <cov/objectives/ObjectiveSelector.h>
+#include <cov/report/OutputFiles.h>
 #include <cov/scenario/Scenario.h>
 #include <cov/util/CommandLine.h>
 
@@ -13,12 +11,14 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "Experiment.h"
 
 namespace {
 
@@ -78,7 +78,8 @@ int run(int argc, char** argv) {
       if (!(opt.sampleEvery > 0.0)) throw UsageError("--sample-every must be > 0");
     } else if (a == "--snapshots") {
       std::stringstream ss(value());
-      for (std::string t; std::getline(ss, t, ',');) opt.snapshotTimes.push_back(parseNumber(a, t, 0.0));
+      for (std::string t; std::getline(ss, t, ',');)
+        opt.snapshotTimes.push_back(parseNumber(a, t, 0.0));
     } else if (a == "--transport") {
       opt.transport = value();
       if (opt.transport != "library" && opt.transport != "memq")

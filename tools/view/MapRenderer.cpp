@@ -1,15 +1,14 @@
 #include "MapRenderer.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cstdio>
+#include <opencv2/imgproc.hpp>
 
 namespace cov::view {
 
 MapRenderer::MapRenderer(double target, int width) : target_(target), width_(width) {}
 
-cv::Mat MapRenderer::render(const analyze::TeamView& view, const std::vector<int>& agents) const {
+cv::Mat MapRenderer::render(const analysis::TeamView& view, const std::vector<int>& agents) const {
   const CoverageMap& map = view.map();
   const Domain& d = map.domain();
   const int nx = d.sizeX(), ny = d.sizeY();
@@ -41,7 +40,7 @@ cv::Mat MapRenderer::render(const analyze::TeamView& view, const std::vector<int
     return cv::Point(static_cast<int>((p.x() - g.xMin) * px),
                      header + static_cast<int>((ny * h - (p.y() - g.yMin)) * px));
   };
-  const std::vector<analyze::AgentView>& team = view.agents();
+  const std::vector<analysis::AgentView>& team = view.agents();
   std::vector<int> assigned;
   for (const auto& a : team) assigned.push_back(a.objectiveId);
   // Objectives: rhombi, filled when an agent has them.
@@ -56,7 +55,7 @@ cv::Mat MapRenderer::render(const analyze::TeamView& view, const std::vector<int
   double maxU = 0.0;
   for (const auto& a : team) maxU = std::max(maxU, a.u.norm());
   for (std::size_t i = 0; i < team.size(); ++i) {
-    const analyze::AgentView& a = team[i];
+    const analysis::AgentView& a = team[i];
     const bool chosen = agents.empty() || std::find(agents.begin(), agents.end(),
                                                     static_cast<int>(i)) != agents.end();
     if (!a.seen || !chosen) continue;
@@ -73,8 +72,8 @@ cv::Mat MapRenderer::render(const analyze::TeamView& view, const std::vector<int
                 cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   }
   char text[160];
-  std::snprintf(text, sizeof text, "t = %.1f   rms error %.3f   step %lld / %lld%s",
-                map.time(), map.rmsError(), static_cast<long long>(view.tick()),
+  std::snprintf(text, sizeof text, "t = %.1f   rms error %.3f   step %lld / %lld%s", map.time(),
+                map.rmsError(), static_cast<long long>(view.tick()),
                 static_cast<long long>(view.totalTicks()), view.synced() ? "" : "   (waiting)");
   cv::putText(img, text, cv::Point(6, 17), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
               cv::LINE_AA);

@@ -1,9 +1,8 @@
 #pragma once
 
-#include "TeamView.h"
+#include <cov/analysis/TeamView.h>
 
 #include <opencv2/core.hpp>
-
 #include <vector>
 
 namespace cov::view {
@@ -18,7 +17,7 @@ class MapRenderer {
   MapRenderer(double target, int width = 640);
 
   /// @param agents which agents to draw (empty: all)
-  cv::Mat render(const analyze::TeamView& view, const std::vector<int>& agents = {}) const;
+  cv::Mat render(const analysis::TeamView& view, const std::vector<int>& agents = {}) const;
 
  private:
   double target_;

@@ -1,17 +1,17 @@
 // cov-view: the live view of a running mission (or of lcm-logplayer's replay): the team's
 // coverage map rebuilt from the deltas, the agents, their footprints and objectives, in an
 // OpenCV window, or as PNG frames at a given rate with --headless.
-#include "MapRenderer.h"
-#include "MissionAnalysis.h"
-
-#include <cov/util/CommandLine.h>
+#include <cov/analysis/MissionAnalysis.h>
 #include <cov/net/Clock.h>
 #include <cov/net/EventLoop.h>
 #include <cov/net/LcmUrl.h>
 #include <cov/net/NodeOptions.h>
 #include <cov/scenario/Scenario.h>
+#include <cov/util/CommandLine.h>
 
 #include <opencv2/imgcodecs.hpp>
+
+#include "MapRenderer.h"
 #ifdef COV_VIEW_HAVE_HIGHGUI
 #include <opencv2/highgui.hpp>
 #endif
@@ -56,21 +56,30 @@ Options parse(int argc, char** argv) {
     const std::string a = argv[i];
     auto value = [&] { return cov::optionValue(argc, argv, i); };
     if (a == "-h" || a == "--help") throw cov::HelpRequested{};
-    if (a == "--scenario") o.scenario = value();
-    else if (a == "--lcm-url") o.url = value();
-    else if (a == "--mission") o.mission = value();
-    else if (a == "--out") o.out = value();
-    else if (a == "--headless") o.headless = true;
+    if (a == "--scenario")
+      o.scenario = value();
+    else if (a == "--lcm-url")
+      o.url = value();
+    else if (a == "--mission")
+      o.mission = value();
+    else if (a == "--out")
+      o.out = value();
+    else if (a == "--headless")
+      o.headless = true;
     else if (a == "--rate") {
       o.rate = cov::parseNumber(a, value());
       if (!(o.rate > 0.0)) throw UsageError("--rate: must be > 0");
-    } else if (a == "--max-frames") o.maxFrames = static_cast<long>(cov::parseNumber(a, value()));
-    else if (a == "--width") o.width = static_cast<int>(cov::parseNumber(a, value()));
+    } else if (a == "--max-frames")
+      o.maxFrames = static_cast<long>(cov::parseNumber(a, value()));
+    else if (a == "--width")
+      o.width = static_cast<int>(cov::parseNumber(a, value()));
     else if (a == "--agents") {
       std::stringstream ss(value());
       std::string item;
-      while (std::getline(ss, item, ',')) o.agents.push_back(static_cast<int>(cov::parseNumber(a, item)));
-    } else throw UsageError("unknown argument " + a);
+      while (std::getline(ss, item, ','))
+        o.agents.push_back(static_cast<int>(cov::parseNumber(a, item)));
+    } else
+      throw UsageError("unknown argument " + a);
   }
   if (o.scenario.empty()) throw UsageError("--scenario is needed (the domain is in no message)");
   if (o.headless && o.out.empty()) throw UsageError("--headless needs --out DIR");
@@ -89,7 +98,7 @@ int run(int argc, char** argv) {
   const double target = scenario.target.png.empty() ? scenario.target.value : scenario.target.hi;
   if (!o.out.empty()) std::filesystem::create_directories(o.out);
 
-  cov::analyze::MissionAnalysis analysis(scenario, o.mission, 5.0);
+  cov::analysis::MissionAnalysis analysis(scenario, o.mission, 5.0);
   cov::view::MapRenderer renderer(target, o.width);
   const std::string url = cov::net::resolveLcmUrl(o.url);
   lcm::LCM bus(url);
@@ -127,8 +136,9 @@ int run(int argc, char** argv) {
     if (o.maxFrames > 0 && frames >= o.maxFrames) break;
   }
   bus.unsubscribe(sub);
-  std::cerr << "cov-view: " << frames << " frames, mission \"" << analysis.mission() << "\" at t = "
-            << analysis.team().map().time() << (analysis.ended() ? " (ended)" : "") << "\n";
+  std::cerr << "cov-view: " << frames << " frames, mission \"" << analysis.mission()
+            << "\" at t = " << analysis.team().map().time() << (analysis.ended() ? " (ended)" : "")
+            << "\n";
   return 0;
 }
 

@@ -1,39 +1,37 @@
 #pragma once
 
-#include "RunCollector.h"
-#include "TeamView.h"
-
+#include <cov/analysis/TeamView.h>
 #include <cov/net/Counters.h>
 #include <cov/net/Endpoint.h>
 #include <cov/net/LcmUrl.h>
 #include <cov/scenario/Scenario.h>
-
-#include <lcm/lcm-cpp.hpp>
+#include <cov/team/RunCollector.h>
 
 #include <cstdint>
 #include <iosfwd>
+#include <lcm/lcm-cpp.hpp>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
-namespace cov::analyze {
+namespace cov::analysis {
 
 /// One channel of a log or a live bus, as the channel table reports it.
 struct ChannelRow {
   std::string channel;
-  std::string type;            //!< the lcmtype of one of our channels, "foreign" otherwise
+  std::string type;  //!< the lcmtype of one of our channels, "foreign" otherwise
   std::int64_t messages{0};
   std::int64_t bytes{0};
-  double rateHz{0.0};          //!< messages per second of the events' timestamps
-  net::Counters counters;      //!< ours: accepted, sequence gaps, decode failures, ...
+  double rateHz{0.0};      //!< messages per second of the events' timestamps
+  net::Counters counters;  //!< ours: accepted, sequence gaps, decode failures, ...
 };
 
 /// A mission's messages, fed one raw event at a time (from a log file or a live bus), decoded
 /// through the team's own boundary: each of our channels has a net::Endpoint of its own on a
 /// private memq:// bus, so that undecodable bytes, invalid fields and another mission's
 /// messages are counted per channel, exactly as the nodes count them, and never crash the
-/// analysis. Accepted messages feed the true metrics (launch::RunCollector, cov-sim's
+/// analysis. Accepted messages feed the true metrics (team::RunCollector, cov-sim's
 /// metrics_t) and the team's view (TeamView, from the deltas alone).
 class MissionAnalysis {
  public:
@@ -49,7 +47,6 @@ class MissionAnalysis {
   }
 
  public:
-
   /// One event: channel, the encoded message, its timestamp [µs].
   void onEvent(const std::string& channel, const void* data, int size, std::int64_t utime);
   /// Feeds every message of a live bus into the analysis (a running mission, or an
@@ -74,7 +71,7 @@ class MissionAnalysis {
   TeamView& team() { return team_; }
   const TeamView& team() const { return team_; }
   /// cov-sim's metrics (null until the mission id is known).
-  const launch::RunCollector* truth() const { return collector_.get(); }
+  const team::RunCollector* truth() const { return collector_.get(); }
   bool hasTruth() const { return collector_ && collector_->samples() > 0; }
 
   /// Every channel seen, ours first in a fixed order, then the foreign ones by name.
@@ -96,7 +93,7 @@ class MissionAnalysis {
   net::MessageLimits limits_;
   lcm::LCM memq_;
   TeamView team_;
-  std::unique_ptr<launch::RunCollector> collector_;
+  std::unique_ptr<team::RunCollector> collector_;
   std::map<std::string, std::unique_ptr<Channel>> channels_;
   std::map<std::string, std::int64_t> others_;
   std::int64_t events_{0};
@@ -109,4 +106,4 @@ void writeChannelsCsv(const std::string& path, const std::vector<ChannelRow>& ro
 /// The same as an aligned table.
 void printChannelTable(std::ostream& os, const std::vector<ChannelRow>& rows);
 
-}  // namespace cov::analyze
+}  // namespace cov::analysis

@@ -1,10 +1,9 @@
 #pragma once
 
-#include "../report/RunResult.h"
-
 #include <cov/metrics/Metrics.h>
 #include <cov/net/MapReplica.h>
 #include <cov/objectives/Objective.h>
+#include <cov/report/RunResult.h>
 #include <cov/scenario/Scenario.h>
 
 #include <cstdint>
@@ -14,7 +13,7 @@
 #include <set>
 #include <vector>
 
-namespace cov::analyze {
+namespace cov::analysis {
 
 /// What the team knew of one agent at the map's time.
 struct AgentView {
@@ -96,4 +95,4 @@ class TeamView {
   int objectiveCount_{0};
 };
 
-}  // namespace cov::analyze
+}  // namespace cov::analysis

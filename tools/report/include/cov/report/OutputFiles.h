@@ -1,9 +1,8 @@
 #pragma once
 
-#include "Summary.h"
-
 #include <cov/core/CoverageMap.h>
 #include <cov/objectives/Objective.h>
+#include <cov/report/Summary.h>
 
 #include <cstdint>
 #include <iosfwd>

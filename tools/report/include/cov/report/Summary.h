@@ -1,6 +1,6 @@
 #pragma once
 
-#include "RunResult.h"
+#include <cov/report/RunResult.h>
 
 #include <string>
 #include <vector>
@@ -10,7 +10,7 @@ namespace cov::report {
 /// The figures of one power setting over its runs, as summary.json reports them, and the
 /// seed-mean curves the time series and plots are made of.
 struct SettingSummary {
-  std::string power;            //!< "variable" or the constant
+  std::string power;  //!< "variable" or the constant
   int runs{0};
   double steadyError{0.0};      //!< mean of ê over the last fifth of the run, averaged over runs
   double steadyErrorStd{0.0};   //!< its standard deviation across runs (0 for one run)

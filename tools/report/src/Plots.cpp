@@ -1,5 +1,4 @@
-#include "Plots.h"
-
+#include <cov/report/Plots.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -108,8 +107,8 @@ std::string readCsv(const std::string& dir, const std::string& file,
   table.header = splitCsv(line);
   for (const auto& name : required)
     if (table.column(name) < 0)
-      return "input file '" + path + "': header \"" + trim(line) + "\" lacks column \"" +
-             name + "\"";
+      return "input file '" + path + "': header \"" + trim(line) + "\" lacks column \"" + name +
+             "\"";
   while (std::getline(in, line))
     if (!trim(line).empty()) table.rows.push_back(splitCsv(line));
   if (needRows && table.rows.empty()) return "input file '" + path + "' has no data rows";
@@ -179,8 +178,8 @@ PlotResult failure(const std::string& png, const std::string& message) {
 
 // Writes <dir>/<name>.gp and runs gnuplot on it inside `dir`, so the script names its
 // inputs relative to the folder and can be re-run by hand from there.
-PlotResult runGnuplot(const std::string& dir, const std::string& name,
-                      const std::string& script, const char* function) {
+PlotResult runGnuplot(const std::string& dir, const std::string& name, const std::string& script,
+                      const char* function) {
   const std::string gp = name + ".gp";
   const std::string png = joinPath(dir, name + ".png");
   const std::string prefix = std::string(function) + ": ";
@@ -196,8 +195,7 @@ PlotResult runGnuplot(const std::string& dir, const std::string& name,
 
   const std::string log = gp + ".log";
   const std::string workDir = dir.empty() ? "." : dir;
-  char* const argv[] = {const_cast<char*>(gnuplot.c_str()), const_cast<char*>(gp.c_str()),
-                        nullptr};
+  char* const argv[] = {const_cast<char*>(gnuplot.c_str()), const_cast<char*>(gp.c_str()), nullptr};
   const pid_t pid = ::fork();
   if (pid < 0) return failure(png, prefix + "fork() failed: " + std::strerror(errno));
   if (pid == 0) {
@@ -222,9 +220,8 @@ PlotResult runGnuplot(const std::string& dir, const std::string& name,
   if (WIFEXITED(status) && WEXITSTATUS(status) == 126)
     return failure(png, prefix + "cannot enter '" + workDir + "' or write '" + logPath + "'");
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    const std::string how = WIFEXITED(status)
-                                ? "exit status " + std::to_string(WEXITSTATUS(status))
-                                : "signal " + std::to_string(WTERMSIG(status));
+    const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
+                                              : "signal " + std::to_string(WTERMSIG(status));
     // gnuplot opens the output before it plots: what an error leaves is a blank or half page.
     std::remove(png.c_str());
     return failure(png, prefix + "gnuplot failed on '" + joinPath(dir, gp) + "' (" + how +
@@ -245,11 +242,9 @@ PlotResult runGnuplot(const std::string& dir, const std::string& name,
 // file names, where '_' or '^' must stay literal; Λ, ê, ē are written as UTF-8 instead.
 std::string preamble(const std::string& name, int width, int height, const char* function) {
   auto s = scriptStream();
-  s << "# Written by cov::report::" << function << "; re-run with: gnuplot " << name
-    << ".gp\n"
+  s << "# Written by cov::report::" << function << "; re-run with: gnuplot " << name << ".gp\n"
     << "set encoding utf8\n"
-    << "set terminal pngcairo size " << width << "," << height
-    << " font \"sans,10\" noenhanced\n"
+    << "set terminal pngcairo size " << width << "," << height << " font \"sans,10\" noenhanced\n"
     << "set output " << gpQuote(name + ".png", function) << "\n"
     << "set datafile separator \",\"\n"
     << "set datafile columnheaders\n"
@@ -262,8 +257,8 @@ std::string preamble(const std::string& name, int width, int height, const char*
 
 }  // namespace
 
-PlotResult plotCoverageMap(const std::string& dir, const std::string& snapshotStem,
-                           double target, const std::string& title) {
+PlotResult plotCoverageMap(const std::string& dir, const std::string& snapshotStem, double target,
+                           const std::string& title) {
   const char* fn = "plotCoverageMap()";
   if (snapshotStem.empty()) throw std::invalid_argument("plotCoverageMap(): empty snapshotStem");
   if (!(target > 0.0))
@@ -278,8 +273,7 @@ PlotResult plotCoverageMap(const std::string& dir, const std::string& snapshotSt
   CsvTable agents, objectives, domain;
   std::string err = checkMapFile(dir, mapFile);
   if (err.empty()) err = readCsv(dir, agentsFile, {"agent", "x", "y", "radius"}, false, agents);
-  if (err.empty())
-    err = readCsv(dir, objectivesFile, {"x", "y", "assigned"}, false, objectives);
+  if (err.empty()) err = readCsv(dir, objectivesFile, {"x", "y", "assigned"}, false, objectives);
   if (err.empty()) err = readCsv(dir, domainFile, {"x", "y"}, true, domain);
   if (!err.empty()) return failure(png, std::string(fn) + ": " + err);
 
@@ -305,13 +299,12 @@ PlotResult plotCoverageMap(const std::string& dir, const std::string& snapshotSt
   const bool haveAction = haveAgents && std::isfinite(maxU) && maxU > 0.0 && maxR > 0.0;
   if (haveAgents)
     s << "set table $agents\nplot " << gpQuote(agentsFile, fn)
-      << " using \"x\":\"y\":\"radius\":\"agent\""
-      << (haveAction ? ":\"ux\":\"uy\"" : "") << " with table\n";
+      << " using \"x\":\"y\":\"radius\":\"agent\"" << (haveAction ? ":\"ux\":\"uy\"" : "")
+      << " with table\n";
   if (haveObjectives)
     s << "set table $objectives\nplot " << gpQuote(objectivesFile, fn)
       << " using \"x\":\"y\":\"assigned\" with table\n";
-  s << "set table $domain\nplot " << gpQuote(domainFile, fn)
-    << " using \"x\":\"y\" with table\n"
+  s << "set table $domain\nplot " << gpQuote(domainFile, fn) << " using \"x\":\"y\" with table\n"
     << "unset table\n"
     << "set datafile separator whitespace\n"
     << "set datafile nocolumnheaders\n";
@@ -325,11 +318,12 @@ PlotResult plotCoverageMap(const std::string& dir, const std::string& snapshotSt
     << "set autoscale fix\n"
     << "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n"
     // Fixed range so that snapshots of one run compare; Λ above 2Λ* saturates.
-    << "set cbrange [0:" << num(2.0 * target) << "]\n"
+    << "set cbrange [0:" << num(2.0 * target)
+    << "]\n"
     // Diverging: under-covered blue, Λ* light grey (not white, the page), over-covered red.
     << "set palette defined (0 '#3b4cc0', 0.5 '#dcdcdc', 1 '#b40426')\n"
-    << "set cbtics ('0' 0, '" << num(0.5 * target) << "' " << num(0.5 * target) << ", 'Λ* = "
-    << t << "' " << t << ", '" << num(1.5 * target) << "' " << num(1.5 * target) << ", '"
+    << "set cbtics ('0' 0, '" << num(0.5 * target) << "' " << num(0.5 * target) << ", 'Λ* = " << t
+    << "' " << t << ", '" << num(1.5 * target) << "' " << num(1.5 * target) << ", '"
     << num(2.0 * target) << "' " << num(2.0 * target) << ")\n"
     << "set rmargin 16\nset bmargin 5.5\nset tmargin 2.5\n"
     << "set key at screen 0.5, screen 0.012 center bottom horizontal maxrows 2 Left reverse "
@@ -377,8 +371,7 @@ PlotResult plotFig2(const std::string& dir, const std::string& timeseriesCsv,
 
   const std::string tsq = gpQuote(timeseriesCsv, fn), bq = gpQuote(boxCsv, fn);
   auto s = scriptStream();
-  s << preamble(name, 1800, 560, fn)
-    << "set multiplot layout 1,3 title " << gpQuote(title, fn)
+  s << preamble(name, 1800, 560, fn) << "set multiplot layout 1,3 title " << gpQuote(title, fn)
     << " font \",14\" margins 0.045,0.985,0.12,0.86 spacing 0.065,0\n"
     << "set xlabel 'time [units]'\n"
     << "set key top right opaque box\n";
@@ -400,8 +393,8 @@ PlotResult plotFig2(const std::string& dir, const std::string& timeseriesCsv,
     << "set yrange [0:*]\n"
     << "plot " << tsq << " using \"t\":\"rms_error\" with lines lw 1.5 lc rgb '" << kColours[0]
     << "' title 'ê, eq. (17)', \\\n"
-    << "  " << tsq << " using \"t\":\"mean_error\" with lines lw 1.5 dt 2 lc rgb '"
-    << kColours[3] << "' title 'ē, eq. (18)'\n";
+    << "  " << tsq << " using \"t\":\"mean_error\" with lines lw 1.5 dt 2 lc rgb '" << kColours[3]
+    << "' title 'ē, eq. (18)'\n";
 
   // Right: one box per sampled time, evenly spaced (categorical), as a box-plot chart is
   // read; the tick labels carry the times.
@@ -473,10 +466,10 @@ PlotResult plotFig3(const std::string& dir, const std::string& motionCsv, int ag
 
   const std::string mq = gpQuote(motionCsv, fn);
   auto s = scriptStream();
-  s << preamble(name, width, height, fn)
-    << "set multiplot layout " << nrow << "," << ncol << " title " << gpQuote(title, fn)
-    << " font \",14\" margins " << num(80.0 / width) << ",0.985," << num(bottomFrac) << ","
-    << num(topFrac) << " spacing " << num(45.0 / width) << "," << num(75.0 / height) << "\n"
+  s << preamble(name, width, height, fn) << "set multiplot layout " << nrow << "," << ncol
+    << " title " << gpQuote(title, fn) << " font \",14\" margins " << num(80.0 / width) << ",0.985,"
+    << num(bottomFrac) << "," << num(topFrac) << " spacing " << num(45.0 / width) << ","
+    << num(75.0 / height) << "\n"
     << "set yrange [0:" << num(1.08 * top) << "]\n"
     << "set key at screen 0.5, screen " << num(1.0 - 42.0 / height)
     << " center center horizontal samplen 4 spacing 1.1 width 2\n";
@@ -487,8 +480,8 @@ PlotResult plotFig3(const std::string& dir, const std::string& motionCsv, int ag
   auto curve = [&](double id, const char* column) {
     auto c = scriptStream();
     c << "x0 = y0 = NaN, " << mq << " using (column(\"agent\") == " << num(id)
-      << " ? (x0 = column(\"t\")) : x0):(column(\"agent\") == " << num(id)
-      << " ? (y0 = column(\"" << column << "\")) : y0)";
+      << " ? (x0 = column(\"t\")) : x0):(column(\"agent\") == " << num(id) << " ? (y0 = column(\""
+      << column << "\")) : y0)";
     return c.str();
   };
   int k = 0;
@@ -499,8 +492,8 @@ PlotResult plotFig3(const std::string& dir, const std::string& motionCsv, int ag
     if (k == 1) s << "unset key\n";
     s << (k / ncol == nrow - 1 || k + ncol >= agents ? "set xlabel 'time [units]'\n"
                                                      : "unset xlabel\n")
-      << (k % ncol == 0 ? "set ylabel 'motion action [units/time]'\n" : "unset ylabel\n")
-      << "plot " << curve(id, "total") << " with lines lw 1.5 lc rgb '" << kColours[0]
+      << (k % ncol == 0 ? "set ylabel 'motion action [units/time]'\n" : "unset ylabel\n") << "plot "
+      << curve(id, "total") << " with lines lw 1.5 lc rgb '" << kColours[0]
       << "' title 'total |u|', \\\n"
       << "  " << curve(id, "global") << " with lines lw 2 dt 3 lc rgb '" << kColours[2]
       << "' title 'global part', \\\n"
@@ -512,8 +505,8 @@ PlotResult plotFig3(const std::string& dir, const std::string& motionCsv, int ag
 }
 
 PlotResult plotFig5(const std::string& dir, const std::vector<std::string>& settingLabels,
-                    const std::vector<std::string>& timeseriesCsvs,
-                    const std::string& settingsCsv, const std::string& title) {
+                    const std::vector<std::string>& timeseriesCsvs, const std::string& settingsCsv,
+                    const std::string& title) {
   const char* fn = "plotFig5()";
   if (settingLabels.empty() || timeseriesCsvs.empty())
     throw std::invalid_argument("plotFig5(): empty list of settings");
@@ -538,8 +531,7 @@ PlotResult plotFig5(const std::string& dir, const std::vector<std::string>& sett
 
   const std::string sq = gpQuote(settingsCsv, fn);
   auto s = scriptStream();
-  s << preamble("fig5", 1800, 560, fn)
-    << "set multiplot layout 1,3 title " << gpQuote(title, fn)
+  s << preamble("fig5", 1800, 560, fn) << "set multiplot layout 1,3 title " << gpQuote(title, fn)
     << " font \",14\" margins 0.045,0.985,0.12,0.86 spacing 0.065,0\n";
 
   // Left: the variable law in black and thicker, the paper's proposal against the constants.

@@ -1,8 +1,7 @@
-#include "RunOutputs.h"
-
-#include "../report/OutputFiles.h"
-#include "../report/Plots.h"
-#include "../report/Summary.h"
+#include <cov/report/OutputFiles.h>
+#include <cov/report/Plots.h>
+#include <cov/report/Summary.h>
+#include <cov/team/RunOutputs.h>
 
 #include <cmath>
 #include <cstdio>
@@ -10,20 +9,20 @@
 #include <iostream>
 #include <stdexcept>
 
-namespace cov::launch {
+namespace cov::team {
 
 void writeMetricsCsv(const std::string& path, const report::RunResult& run) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("cannot write '" + path + "'");
   std::fputs("t,rms_error,error,mean_error,mean_power,objectives\n", f);
   for (const MetricsSample& s : run.samples)
-    std::fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", s.time, s.rmsError, s.error,
-                 s.meanError, s.meanPower, s.objectives);
+    std::fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", s.time, s.rmsError, s.error, s.meanError,
+                 s.meanPower, s.objectives);
   if (std::fclose(f) != 0) throw std::runtime_error("error writing '" + path + "'");
 }
 
-void writeRunOutputs(const std::string& dir, const Scenario& scenario,
-                     const report::RunResult& run, bool plots) {
+void writeRunOutputs(const std::string& dir, const Scenario& scenario, const report::RunResult& run,
+                     bool plots) {
   std::filesystem::create_directories(dir);
   const report::SettingSummary s = report::summariseRun(run);
   report::writeSummaryJson(dir + "/summary.json", scenario.name, {run.seed}, {s});
@@ -37,11 +36,11 @@ void writeRunOutputs(const std::string& dir, const Scenario& scenario,
   if (plots) {
     const double target = scenario.target.png.empty() ? scenario.target.value : scenario.target.hi;
     const std::string label = s.power == "variable" ? "variable" : "K=" + s.power;
-    const report::PlotResult p = report::plotFig2(
-        dir, "timeseries.csv", "boxplot.csv", target,
-        scenario.name + ": " + label + " power, 1 run (LCM team)", "fig2");
+    const report::PlotResult p =
+        report::plotFig2(dir, "timeseries.csv", "boxplot.csv", target,
+                         scenario.name + ": " + label + " power, 1 run (LCM team)", "fig2");
     if (!p.ok) std::cerr << "warning: picture " << p.png << " not made: " << p.message << "\n";
   }
 }
 
-}  // namespace cov::launch
+}  // namespace cov::team

@@ -1,18 +1,16 @@
-#include "MemqMission.h"
-
-#include "RunCollector.h"
-
 #include <AgentNode.h>
 #include <CoordinatorNode.h>
 #include <SimNode.h>
 #include <cov/net/Clock.h>
+#include <cov/team/MemqMission.h>
+#include <cov/team/RunCollector.h>
 
 #include <chrono>
 #include <memory>
 #include <stdexcept>
 #include <vector>
 
-namespace cov::launch {
+namespace cov::team {
 
 report::RunResult runMemqMission(const Scenario& scenario, std::uint64_t seed,
                                  const std::optional<PowerParams>& power, double sampleEvery) {
@@ -66,4 +64,4 @@ report::RunResult runMemqMission(const Scenario& scenario, std::uint64_t seed,
   return collector.result(net::nowSeconds() - t0);
 }
 
-}  // namespace cov::launch
+}  // namespace cov::team

@@ -1,11 +1,11 @@
-#include "LogReader.h"
+#include <cov/analysis/LogReader.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
 
-namespace cov::analyze {
+namespace cov::analysis {
 
 LogReader::LogReader(const std::string& path)
     : path_(path), log_(std::make_unique<lcm::LogFile>(path, "r")) {
@@ -16,7 +16,8 @@ const lcm::LogEvent* LogReader::next() {
   const lcm::LogEvent* e = log_->readNextEvent();
   if (e) {
     ++events_;
-    if (lastNumber_ >= 0 && e->eventnum > lastNumber_ + 1) numberGaps_ += e->eventnum - lastNumber_ - 1;
+    if (lastNumber_ >= 0 && e->eventnum > lastNumber_ + 1)
+      numberGaps_ += e->eventnum - lastNumber_ - 1;
     lastNumber_ = e->eventnum;
     goodOffset_ = static_cast<std::int64_t>(std::ftell(log_->getFilePtr()));
     return e;
@@ -27,4 +28,4 @@ const lcm::LogEvent* LogReader::next() {
   return nullptr;
 }
 
-}  // namespace cov::analyze
+}  // namespace cov::analysis

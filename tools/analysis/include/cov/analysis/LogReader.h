@@ -1,12 +1,11 @@
 #pragma once
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <cstdint>
+#include <lcm/lcm-cpp.hpp>
 #include <memory>
 #include <string>
 
-namespace cov::analyze {
+namespace cov::analysis {
 
 /// Reads an lcm-logger file event by event (lcm::LogFile) and tells, at the end, whether the
 /// file ends cleanly. A file cut mid-write (or one that lcm-logger is still writing) ends with
@@ -40,4 +39,4 @@ class LogReader {
   std::int64_t numberGaps_{0};
 };
 
-}  // namespace cov::analyze
+}  // namespace cov::analysis

@@ -1,9 +1,8 @@
 #pragma once
 
-#include "../report/RunResult.h"
-
 #include <cov/net/Endpoint.h>
 #include <cov/net/Messages.h>
+#include <cov/report/RunResult.h>
 #include <cov/scenario/Scenario.h>
 
 #include <cstdint>
@@ -11,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace cov::launch {
+namespace cov::team {
 
 /// Listens to cov-sim's true metrics (metrics_t) and the team's heartbeats, and turns them
 /// into the report::RunResult that cov-run would have made in-process.
@@ -52,4 +51,4 @@ class RunCollector {
   std::map<std::string, status_t> statuses_;
 };
 
-}  // namespace cov::launch
+}  // namespace cov::team

@@ -1,5 +1,4 @@
-#include "MissionAnalysis.h"
-
+#include <cov/analysis/MissionAnalysis.h>
 #include <cov/net/Channels.h>
 #include <cov/net/Messages.h>
 
@@ -11,7 +10,7 @@
 #include <ostream>
 #include <stdexcept>
 
-namespace cov::analyze {
+namespace cov::analysis {
 
 struct MissionAnalysis::Channel {
   std::string name;
@@ -55,8 +54,8 @@ std::uint64_t bigEndian(const unsigned char* p, int bytes) {
 }
 
 // Every message of the team starts with its fingerprint, `int64_t utime` and `string
-// mission` (docs/ARCHITECTURE.md "Messages"): the mission id, read without decoding the rest, or nothing
-// when the bytes are not such a message.
+// mission` (docs/ARCHITECTURE.md "Messages"): the mission id, read without decoding the rest, or
+// nothing when the bytes are not such a message.
 std::optional<std::string> peekMission(std::int64_t hash, const void* data, int size) {
   const auto* p = static_cast<const unsigned char*>(data);
   if (size < 20 || static_cast<std::int64_t>(bigEndian(p, 8)) != hash) return std::nullopt;
@@ -67,8 +66,7 @@ std::optional<std::string> peekMission(std::int64_t hash, const void* data, int 
 
 }  // namespace
 
-MissionAnalysis::MissionAnalysis(const Scenario& scenario, std::string mission,
-                                 double sampleEvery)
+MissionAnalysis::MissionAnalysis(const Scenario& scenario, std::string mission, double sampleEvery)
     : scenario_(scenario), memq_("memq://"), team_(scenario, sampleEvery) {
   if (!memq_.good()) throw std::runtime_error("MissionAnalysis: cannot open memq://");
   const auto domain = scenario.buildDomain();
@@ -87,7 +85,7 @@ MissionAnalysis::~MissionAnalysis() = default;
 
 void MissionAnalysis::start(const std::string& mission) {
   mission_ = mission;
-  collector_ = std::make_unique<launch::RunCollector>(memq_, scenario_, mission, 16);
+  collector_ = std::make_unique<team::RunCollector>(memq_, scenario_, mission, 16);
   auto endpoint = [&](const char* name) -> net::Endpoint& {
     Channel& c = *channels_.at(name);
     c.endpoint = std::make_unique<net::Endpoint>(memq_, mission, kAnalyzerName, 16);
@@ -162,7 +160,8 @@ std::vector<ChannelRow> MissionAnalysis::channels() const {
     r.messages = c.messages;
     r.bytes = c.bytes;
     if (c.lastUtime > c.firstUtime)
-      r.rateHz = static_cast<double>(c.messages - 1) / (1e-6 * static_cast<double>(c.lastUtime - c.firstUtime));
+      r.rateHz = static_cast<double>(c.messages - 1) /
+                 (1e-6 * static_cast<double>(c.lastUtime - c.firstUtime));
     if (c.endpoint) r.counters = c.endpoint->counters();
     r.counters.rejectedDecode += c.undecodedBeforeMission;
     return r;
@@ -176,8 +175,10 @@ std::vector<ChannelRow> MissionAnalysis::channels() const {
 void writeChannelsCsv(const std::string& path, const std::vector<ChannelRow>& rows) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("cannot write '" + path + "'");
-  std::fputs("channel,type,messages,rate_hz,bytes,accepted,seq_gaps,reordered,decode_failures,"
-             "invalid,other_mission\n", f);
+  std::fputs(
+      "channel,type,messages,rate_hz,bytes,accepted,seq_gaps,reordered,decode_failures,"
+      "invalid,other_mission\n",
+      f);
   for (const ChannelRow& r : rows) {
     const net::Counters& c = r.counters;
     std::fprintf(f, "%s,%s,%lld,%.6g,%lld,%lld,%lld,%lld,%lld,%lld,%lld\n", r.channel.c_str(),
@@ -198,13 +199,15 @@ void printChannelTable(std::ostream& os, const std::vector<ChannelRow>& rows) {
   os << std::left << std::setw(W) << "channel" << std::right << std::setw(18) << "type"
      << std::setw(10) << "messages" << std::setw(10) << "rate/s" << std::setw(12) << "bytes"
      << std::setw(9) << "lost" << std::setw(9) << "decode" << std::setw(9) << "invalid"
-     << std::setw(9) << "other" << "\n";
+     << std::setw(9) << "other"
+     << "\n";
   for (const ChannelRow& r : rows) {
     os << std::left << std::setw(W) << r.channel << std::right << std::setw(18) << r.type
        << std::setw(10) << r.messages << std::setw(10) << std::fixed << std::setprecision(1)
        << r.rateHz << std::defaultfloat << std::setw(12) << r.bytes;
     if (r.type == "foreign")
-      os << std::setw(9) << "-" << std::setw(9) << "-" << std::setw(9) << "-" << std::setw(9) << "-";
+      os << std::setw(9) << "-" << std::setw(9) << "-" << std::setw(9) << "-" << std::setw(9)
+         << "-";
     else
       os << std::setw(9) << r.counters.dropped << std::setw(9) << r.counters.rejectedDecode
          << std::setw(9) << r.counters.rejectedInvalid << std::setw(9)
@@ -215,4 +218,4 @@ void printChannelTable(std::ostream& os, const std::vector<ChannelRow>& rows) {
         "field out of range; other: another mission's)\n";
 }
 
-}  // namespace cov::analyze
+}  // namespace cov::analysis

@@ -1,19 +1,18 @@
-#include "TeamView.h"
-
+#include <cov/analysis/TeamView.h>
 #include <cov/net/Team.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace cov::analyze {
+namespace cov::analysis {
 
 TeamView::TeamView(const Scenario& scenario, double sampleEvery, int lagSteps)
     : dt_(scenario.dt),
       total_(static_cast<std::int64_t>(scenario.steps())),
       sampleSteps_(static_cast<std::int64_t>(net::stepsOf(sampleEvery, scenario.dt))),
       lag_(lagSteps),
-      replica_(scenario.buildDomain(), scenario.A, scenario.B, scenario.dt,
-               scenario.agentCount(), net::Mode::kLockstep),
+      replica_(scenario.buildDomain(), scenario.A, scenario.B, scenario.dt, scenario.agentCount(),
+               net::Mode::kLockstep),
       agents_(static_cast<std::size_t>(scenario.agentCount())) {
   const std::vector<int> classes = net::teamClasses(scenario);
   for (std::size_t i = 0; i < agents_.size(); ++i) {
@@ -25,7 +24,8 @@ TeamView::TeamView(const Scenario& scenario, double sampleEvery, int lagSteps)
 
 void TeamView::startTracking() {
   firstTick_ = tick();
-  tracker_.start(map(), static_cast<std::size_t>(std::max<std::int64_t>(0, total_ - firstTick_)) + 1);
+  tracker_.start(map(),
+                 static_cast<std::size_t>(std::max<std::int64_t>(0, total_ - firstTick_)) + 1);
   distribution_.clear();
   if (tick() % sampleSteps_ == 0 || tick() == total_)
     distribution_.push_back({map().time(), coverageDistribution(map())});
@@ -194,4 +194,4 @@ report::RunResult TeamView::result(std::uint64_t seed, const std::string& power)
   return r;
 }
 
-}  // namespace cov::analyze
+}  // namespace cov::analysis

@@ -1,11 +1,10 @@
-#include "RunCollector.h"
-
 #include <cov/net/Channels.h>
 #include <cov/net/Team.h>
+#include <cov/team/RunCollector.h>
 
 #include <stdexcept>
 
-namespace cov::launch {
+namespace cov::team {
 
 RunCollector::RunCollector(lcm::LCM& lcm, const Scenario& scenario, const std::string& mission,
                            int queueCapacity)
@@ -70,4 +69,4 @@ report::RunResult RunCollector::prefix(double wallSeconds) const {
   return r;
 }
 
-}  // namespace cov::launch
+}  // namespace cov::team

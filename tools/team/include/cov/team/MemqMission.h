@@ -1,14 +1,13 @@
 #pragma once
 
-#include "../report/RunResult.h"
-
 #include <cov/action/PowerLaw.h>
+#include <cov/report/RunResult.h>
 #include <cov/scenario/Scenario.h>
 
 #include <cstdint>
 #include <optional>
 
-namespace cov::launch {
+namespace cov::team {
 
 /// One mission run by the LCM node classes (SimNode, CoordinatorNode, one AgentNode per
 /// agent) in this process over lcm::LCM("memq://"), single-threaded and in lockstep: a loop
@@ -21,4 +20,4 @@ namespace cov::launch {
 report::RunResult runMemqMission(const Scenario& scenario, std::uint64_t seed,
                                  const std::optional<PowerParams>& power, double sampleEvery);
 
-}  // namespace cov::launch
+}  // namespace cov::team

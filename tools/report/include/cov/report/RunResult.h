@@ -18,10 +18,10 @@ struct DistributionSample {
 /// LCM team through cov-sim's metrics, or cov-analyze from a log).
 struct RunResult {
   std::uint64_t seed{0};
-  std::string power;                          //!< "variable" or the constant, e.g. "500"
-  std::vector<MetricsSample> samples;         //!< every step, from t = 0
+  std::string power;                             //!< "variable" or the constant, e.g. "500"
+  std::vector<MetricsSample> samples;            //!< every step, from t = 0
   std::vector<DistributionSample> distribution;  //!< at the sampling times
-  std::vector<double> pathLengths;            //!< per agent [units]
+  std::vector<double> pathLengths;               //!< per agent [units]
   double wallSeconds{0.0};
 };
 

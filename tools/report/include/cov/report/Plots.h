@@ -8,7 +8,7 @@ namespace cov::report {
 /// What one picture writer did. A failure of gnuplot (not installed, a script error, a
 /// missing or malformed input file) is an expected outcome, reported here, never thrown.
 struct PlotResult {
-  std::string png;      //!< `<dir>/<name>.png`, the picture written (or that would have been)
+  std::string png;  //!< `<dir>/<name>.png`, the picture written (or that would have been)
   bool ok{false};
   std::string message;  //!< on failure: why, with gnuplot's stderr; on success: "wrote ..."
 };
@@ -27,8 +27,8 @@ struct PlotResult {
 /// optionally, ux,uy: the motion action, drawn as a green line as in Fig. 1, the largest
 /// scaled to one radius), `-objectives.csv` (id,x,y,cells,assigned) and `-domain.csv` (x,y
 /// closed polyline). Header-only agent or objective files are fine (legend entry only).
-PlotResult plotCoverageMap(const std::string& dir, const std::string& snapshotStem,
-                           double target, const std::string& title);
+PlotResult plotCoverageMap(const std::string& dir, const std::string& snapshotStem, double target,
+                           const std::string& title);
 
 /// Fig. 2 panel, to `<name>.png`: mean power vs time, ê (and ē) vs time, box plots of Λ at
 /// the sampled times with Λ* = `target` dashed. `timeseriesCsv`: t,rms_error,mean_error,
@@ -48,7 +48,7 @@ PlotResult plotFig3(const std::string& dir, const std::string& motionCsv, int ag
 /// `timeseriesCsvs[i]`); integrated error ē and mean path length per setting as bar charts
 /// from `settingsCsv` (power,integrated_error,path_length,steady_error,mean_power_steady).
 PlotResult plotFig5(const std::string& dir, const std::vector<std::string>& settingLabels,
-                    const std::vector<std::string>& timeseriesCsvs,
-                    const std::string& settingsCsv, const std::string& title);
+                    const std::vector<std::string>& timeseriesCsvs, const std::string& settingsCsv,
+                    const std::string& title);
 
 }  // namespace cov::report

@@ -1,4 +1,4 @@
-#include "OutputFiles.h"
+#include <cov/report/OutputFiles.h>
 
 #include <algorithm>
 #include <cmath>
@@ -67,9 +67,9 @@ void writeTimeseriesCsv(const std::string& path, const SettingSummary& s) {
   for (const DistributionSample& d : s.distribution) {
     while (i + 1 < s.time.size() && s.time[i] < d.time - 1e-9) ++i;
     const BoxStats& b = d.box;
-    f << s.time[i] << ',' << s.rmsError[i] << ',' << s.meanError[i] << ','
-      << s.meanPowerCurve[i] << ',' << s.objectives[i] << ',' << b.min << ',' << b.q1 << ','
-      << b.median << ',' << b.q3 << ',' << b.max << ',' << b.mean << '\n';
+    f << s.time[i] << ',' << s.rmsError[i] << ',' << s.meanError[i] << ',' << s.meanPowerCurve[i]
+      << ',' << s.objectives[i] << ',' << b.min << ',' << b.q1 << ',' << b.median << ',' << b.q3
+      << ',' << b.max << ',' << b.mean << '\n';
   }
 }
 
@@ -78,14 +78,13 @@ void writeBoxCsv(const std::string& path, const SettingSummary& s,
   auto f = openOut(path);
   f << "t,min,q1,median,q3,max,mean\n";
   for (double t : times) {
-    const auto it = std::min_element(s.distribution.begin(), s.distribution.end(),
-                                     [t](const auto& a, const auto& b) {
-                                       return std::abs(a.time - t) < std::abs(b.time - t);
-                                     });
+    const auto it = std::min_element(
+        s.distribution.begin(), s.distribution.end(),
+        [t](const auto& a, const auto& b) { return std::abs(a.time - t) < std::abs(b.time - t); });
     if (it == s.distribution.end()) continue;
     const BoxStats& b = it->box;
-    f << it->time << ',' << b.min << ',' << b.q1 << ',' << b.median << ',' << b.q3 << ','
-      << b.max << ',' << b.mean << '\n';
+    f << it->time << ',' << b.min << ',' << b.q1 << ',' << b.median << ',' << b.q3 << ',' << b.max
+      << ',' << b.mean << '\n';
   }
 }
 
@@ -148,9 +147,9 @@ void writeSnapshot(const std::string& dir, const std::string& stem, const Covera
 
 void printSummaryTable(std::ostream& os, const std::vector<SettingSummary>& settings) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-9s %5s %15s %14s %9s %8s %8s %9s %8s %8s\n", "power",
-                "runs", "steady ê (±sd)", "min ê (at t)", "t_steady", "ē(end)", "mean K",
-                "K(t≥60%)", "path", "wall s");
+  std::snprintf(line, sizeof line, "%-9s %5s %15s %14s %9s %8s %8s %9s %8s %8s\n", "power", "runs",
+                "steady ê (±sd)", "min ê (at t)", "t_steady", "ē(end)", "mean K", "K(t≥60%)",
+                "path", "wall s");
   os << line;
   for (const auto& s : settings) {
     char steady[32], minE[32];

@@ -1,4 +1,4 @@
-#include "Summary.h"
+#include <cov/report/Summary.h>
 
 #include <algorithm>
 #include <cmath>
