@@ -6,7 +6,10 @@
 #     exactly Section;
 #   - `eq. (N)`, `eqs. (N)–(M)`, `eq. N` name equations that docs/MODEL.md has a heading for
 #     (a heading that starts with "Eq. (N)");
-#   - a relative Markdown link in a .md file points to a file that exists.
+#   - a relative Markdown link in a .md file points to a file that exists;
+#   - a path in backticks in a .md file that starts with one of the repository's top-level
+#     folders (`libcov/src/core/CoverageMap.cpp`, `tests/lcm/`) exists (patterns with * or <
+#     are left alone).
 # Scans the files git knows (tracked, or untracked and not ignored): sources, headers, scripts,
 # CMake files, INI, LCM types, Markdown. Prints every dangling reference as FILE:LINE: ... and
 # exits 1; exits 0 when everything lands.
@@ -121,6 +124,22 @@ for f in "${files[@]}"; do
       bad=1
     fi
   done < <(grep -noE '\]\([^)[:space:]]+' "$f" || true)
+done
+
+# Paths in backticks in .md files, when they start with a top-level folder of the repository.
+top=" $(git ls-files | awk -F/ 'NF > 1 { print $1 }' | sort -u | tr '\n' ' ') "
+for f in "${files[@]}"; do
+  case "$f" in *.md) ;; *) continue ;; esac
+  while IFS=: read -r lno path; do
+    path="${path#\`}"
+    path="${path%\`}"
+    case "$path" in *'*'* | *'<'* | *'{'* | *..* | /*) continue ;; esac
+    case "$top" in *" ${path%%/*} "*) ;; *) continue ;; esac
+    if [ ! -e "$path" ]; then
+      echo "$f:$lno: path $path: no such file or folder"
+      bad=1
+    fi
+  done < <(grep -noE '`[^` ]+/[^` ]*`' "$f" || true)
 done
 
 if [ "$bad" -ne 0 ]; then
