@@ -1,5 +1,7 @@
 # Command-line tools over libcov: libraries first, each on the ones below it only
-# (programs -> analysis -> team -> report -> libcov), then the programs.
+# (programs -> analysis -> team -> report -> libcov; report and cov-launch -> process), then
+# the programs.
+add_subdirectory(process)
 add_subdirectory(report)
 add_subdirectory(team)
 add_subdirectory(analysis)

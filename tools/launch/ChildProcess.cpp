@@ -1,42 +1,39 @@
 #include "ChildProcess.h"
 
 #include <cov/net/Clock.h>
+#include <cov/process/Spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
-#include <cerrno>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
-#include <sys/resource.h>
-#include <sys/wait.h>
+#include <system_error>
 #include <thread>
-#include <unistd.h>
 
 namespace cov::launch {
 
 ChildProcess::ChildProcess(std::string name, const std::string& exe,
                            const std::vector<std::string>& args, int nice)
     : name_(std::move(name)) {
-  std::vector<std::string> all{exe};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_ = fork();
-  if (pid_ < 0) throw std::runtime_error("fork for " + name_ + ": " + std::strerror(errno));
-  if (pid_ == 0) {
-    setpgid(0, 0);
-    if (nice != 0) setpriority(PRIO_PROCESS, 0, nice);  // best effort (see the header)
-    struct sigaction sa {};
-    sa.sa_handler = SIG_DFL;
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
-    execvp(argv[0], argv.data());
-    std::fprintf(stderr, "cov-launch: cannot start %s (%s): %s\n", name_.c_str(), argv[0],
-                 std::strerror(errno));
-    _exit(127);
+  process::SpawnOptions o;
+  o.ownProcessGroup = true;
+  o.defaultStopSignals = true;
+  o.nice = nice;
+  const std::string path = process::findProgram(exe);
+  process::Spawned s;
+  try {
+    s = process::spawn(path.empty() ? exe : path, args, o);
+  } catch (const std::system_error& e) {
+    throw std::runtime_error("fork for " + name_ + ": " + e.code().message());
   }
-  setpgid(pid_, pid_);  // also from the parent: no race with the child's own call
+  pid_ = s.pid;
+  // The child has ended with status 127, which poll() reports as the child's exit.
+  if (!s.started())
+    std::fprintf(stderr, "cov-launch: cannot start %s (%s): %s\n", name_.c_str(), exe.c_str(),
+                 std::strerror(s.error));
 }
 
 bool ChildProcess::poll() {

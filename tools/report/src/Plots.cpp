@@ -1,8 +1,7 @@
+#include <cov/process/Spawn.h>
 #include <cov/report/Plots.h>
-#include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -12,9 +11,11 @@
 #include <cstring>
 #include <fstream>
 #include <locale>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 namespace cov::report {
 
@@ -134,23 +135,6 @@ std::string checkMapFile(const std::string& dir, const std::string& file) {
   return "input file '" + path + "' has no data rows";
 }
 
-// Resolved before fork() so that the child only calls async-signal-safe functions (execv,
-// unlike execvp, searches nothing).
-std::string findOnPath(const std::string& program) {
-  const char* env = std::getenv("PATH");
-  std::stringstream ss(env ? env : "/usr/bin:/bin");
-  std::string dir;
-  while (std::getline(ss, dir, ':')) {
-    if (dir.empty()) dir = ".";
-    const std::string candidate = dir + "/" + program;
-    struct stat st {};
-    if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
-        ::access(candidate.c_str(), X_OK) == 0)
-      return candidate;
-  }
-  return "";
-}
-
 std::string readText(const std::string& path) {
   std::ifstream in(path);
   std::stringstream ss;
@@ -188,37 +172,31 @@ PlotResult runGnuplot(const std::string& dir, const std::string& name, const std
     out << script;
     if (!out) return failure(png, prefix + "cannot write '" + joinPath(dir, gp) + "'");
   }
-  const std::string gnuplot = findOnPath("gnuplot");
+  const std::string gnuplot = process::findProgram("gnuplot");
   if (gnuplot.empty()) return failure(png, prefix + kInstallHint);
   // A stale picture from an earlier run must not pass for this one.
   std::remove(png.c_str());
 
   const std::string log = gp + ".log";
   const std::string workDir = dir.empty() ? "." : dir;
-  char* const argv[] = {const_cast<char*>(gnuplot.c_str()), const_cast<char*>(gp.c_str()), nullptr};
-  const pid_t pid = ::fork();
-  if (pid < 0) return failure(png, prefix + "fork() failed: " + std::strerror(errno));
-  if (pid == 0) {
-    if (::chdir(workDir.c_str()) != 0) ::_exit(126);
-    const int logFd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int nullFd = ::open("/dev/null", O_RDONLY);
-    if (logFd < 0 || nullFd < 0) ::_exit(126);
-    // stdin from /dev/null: a stray `pause` or prompt must not wait for a terminal.
-    ::dup2(nullFd, STDIN_FILENO);
-    ::dup2(logFd, STDOUT_FILENO);
-    ::dup2(logFd, STDERR_FILENO);
-    ::execv(argv[0], argv);
-    ::_exit(127);
+  process::SpawnOptions o;
+  o.workDir = workDir;
+  o.stdinFile = "/dev/null";  // a stray `pause` or prompt must not wait for a terminal
+  o.outputFile = log;
+  process::Spawned child;
+  try {
+    child = process::spawn(gnuplot, {gp}, o);
+  } catch (const std::system_error& e) {
+    return failure(png, prefix + "fork() failed: " + e.code().message());
   }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return failure(png, prefix + "waitpid() failed: " + std::strerror(errno));
-  }
+  const std::optional<int> waited = process::waitFor(child.pid);
+  if (!waited) return failure(png, prefix + "waitpid() failed: " + std::strerror(errno));
+  const int status = *waited;
   const std::string logPath = joinPath(dir, log);
-  const std::string logText = readText(logPath);
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return failure(png, prefix + kInstallHint);
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 126)
+  if (child.failed == process::SpawnStep::kExec) return failure(png, prefix + kInstallHint);
+  if (!child.started())
     return failure(png, prefix + "cannot enter '" + workDir + "' or write '" + logPath + "'");
+  const std::string logText = readText(logPath);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
                                               : "signal " + std::to_string(WTERMSIG(status));
