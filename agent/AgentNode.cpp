@@ -2,7 +2,8 @@
 
 #include <cov/net/Channels.h>
 #include <cov/net/Clock.h>
-#include <cov/net/Team.h>
+#include <cov/mission/Team.h>
+#include <cov/net/ProcessNames.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -21,11 +22,11 @@ AgentNode::AgentNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOpt
       id_(options.agentId),
       agents_(scenario.agentCount()),
       dt_(scenario.dt),
-      periodSteps_(net::objectivePeriodSteps(scenario)),
+      periodSteps_(objectivePeriodSteps(scenario)),
       endpoint_(lcm, options.mission, net::agentName(options.agentId), options.queueCapacity),
       replica_(scenario.buildDomain(), scenario.A, scenario.B, scenario.dt, scenario.agentCount(),
                options.mode),
-      controller_(net::makeAgentController(scenario, options.agentId, options.power)),
+      controller_(makeAgentController(scenario, options.agentId, options.power)),
       keyframeNotBefore_(net::nowUtime() + kKeyframeGuard) {
   limits_ = {agents_, replica_.map().domain().sizeX(), replica_.map().domain().sizeY()};
   endpoint_.subscribe<tick_t>(net::kTickChannel, &AgentNode::onTick, this,

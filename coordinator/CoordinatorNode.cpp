@@ -2,7 +2,8 @@
 
 #include <cov/net/Channels.h>
 #include <cov/net/Clock.h>
-#include <cov/net/Team.h>
+#include <cov/mission/Team.h>
+#include <cov/net/ProcessNames.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -17,8 +18,8 @@ CoordinatorNode::CoordinatorNode(lcm::LCM& lcm, const Scenario& scenario,
     : scenario_(scenario),
       options_(options),
       agents_(scenario.agentCount()),
-      periodSteps_(net::objectivePeriodSteps(scenario)),
-      keyframeSteps_(net::stepsOf(options.keyframeEvery, scenario.dt)),
+      periodSteps_(objectivePeriodSteps(scenario)),
+      keyframeSteps_(stepsOf(options.keyframeEvery, scenario.dt)),
       endpoint_(lcm, options.mission, net::kCoordinatorName, options.queueCapacity),
       replica_(scenario.buildDomain(), scenario.A, scenario.B, scenario.dt, scenario.agentCount(),
                options.mode),

@@ -3,7 +3,7 @@
 # conversions, the map kept from deltas (MapReplica), the node main loop.
 add_library(cov_net STATIC
   src/Counters.cpp src/Endpoint.cpp src/EventLoop.cpp src/LcmUrl.cpp src/MapReplica.cpp
-  src/Messages.cpp src/NodeOptions.cpp src/Team.cpp)
+  src/Messages.cpp src/NodeOptions.cpp)
 add_library(cov::net ALIAS cov_net)
 cov_target_settings(cov_net)
 target_include_directories(cov_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -5,7 +5,8 @@
 #include <cov/net/Clock.h>
 #include <cov/net/MapReplica.h>
 #include <cov/net/ReplicaLifecycle.h>
-#include <cov/net/Team.h>
+#include <cov/mission/Team.h>
+#include <cov/net/ProcessNames.h>
 
 #include <algorithm>
 #include <cmath>
@@ -37,14 +38,14 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
       agents_(scenario.agentCount()),
       dt_(scenario.dt),
       total_(static_cast<std::int64_t>(scenario.steps())),
-      periodSteps_(net::objectivePeriodSteps(scenario)),
-      sampleSteps_(net::stepsOf(options.sampleEvery, scenario.dt)),
+      periodSteps_(objectivePeriodSteps(scenario)),
+      sampleSteps_(stepsOf(options.sampleEvery, scenario.dt)),
       map_(scenario.buildDomain(), scenario.A, scenario.B),
-      powerName_(net::powerName(scenario, options.power)),
+      powerName_(teamPowerName(scenario, options.power)),
       seed_(options.seed.value_or(scenario.seed)) {
   if (agents_ <= 0) throw std::invalid_argument("cov-sim: the team has no agent");
   limits_ = {agents_, map_.domain().sizeX(), map_.domain().sizeY()};
-  const std::vector<int> classes = net::teamClasses(scenario_);
+  const std::vector<int> classes = teamClasses(scenario_);
   for (int c : classes) {
     const AgentClass& k = scenario_.classes[static_cast<std::size_t>(c)];
     auto power = std::make_unique<CommandedPower>();

@@ -49,11 +49,9 @@ std::string fmt(double x) {
 }  // namespace
 
 PowerParams powerFromName(const std::string& value) {
-  PowerParams p;
-  if (value == "variable") return p;
-  p.law = "constant";
-  p.k = parseNumber("--power", value, 0.0);
-  return p;
+  const std::optional<PowerParams> p = powerSettingFromName(value);
+  if (!p) throw UsageError("--power \"" + value + "\": expected variable or a number >= 0");
+  return *p;
 }
 
 NodeOptions parseNodeOptions(int argc, char** argv, bool needsId) {
@@ -97,7 +95,7 @@ std::vector<std::string> nodeArguments(const NodeOptions& o) {
                              "--mode", modeName(o.mode)};
   if (o.seed) a.insert(a.end(), {"--seed", std::to_string(*o.seed)});
   for (const auto& s : o.overrides) a.insert(a.end(), {"--set", s});
-  if (o.power) a.insert(a.end(), {"--power", o.power->law == "variable" ? "variable" : fmt(o.power->k)});
+  if (o.power) a.insert(a.end(), {"--power", powerSettingName(*o.power)});
   a.insert(a.end(), {"--rtf", fmt(o.rtf), "--deadline", fmt(o.deadline), "--start-timeout",
                      fmt(o.startTimeout), "--keyframe-every", fmt(o.keyframeEvery), "--tile",
                      std::to_string(o.tileSize), "--sample-every", fmt(o.sampleEvery),

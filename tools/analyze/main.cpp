@@ -4,11 +4,11 @@
 // (the shared report writers).
 #include <cov/analysis/LogReader.h>
 #include <cov/analysis/MissionAnalysis.h>
+#include <cov/mission/Team.h>
 #include <cov/net/Clock.h>
 #include <cov/net/EventLoop.h>
 #include <cov/net/LcmUrl.h>
 #include <cov/net/NodeOptions.h>
-#include <cov/net/Team.h>
 #include <cov/report/OutputFiles.h>
 #include <cov/report/Plots.h>
 #include <cov/report/Summary.h>
@@ -299,7 +299,7 @@ int run(int argc, char** argv) {
   if (analysis.hasTruth()) truth = analysis.truth()->prefix(info["log_seconds"].get<double>());
   const std::uint64_t seed = truth.samples.empty() ? scenario.seed : truth.seed;
   const std::string power =
-      truth.samples.empty() ? cov::net::powerName(scenario, std::nullopt) : truth.power;
+      truth.samples.empty() ? cov::teamPowerName(scenario, std::nullopt) : truth.power;
   cov::report::RunResult teamRun = team.result(seed, power);
   teamRun.wallSeconds = info["log_seconds"].get<double>();
   info["truth_samples"] = truth.samples.size();

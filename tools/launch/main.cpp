@@ -6,7 +6,7 @@
 #include <cov/net/EventLoop.h>
 #include <cov/net/LcmUrl.h>
 #include <cov/net/NodeOptions.h>
-#include <cov/net/Team.h>
+#include <cov/net/ProcessNames.h>
 #include <cov/report/OutputFiles.h>
 #include <cov/scenario/Scenario.h>
 #include <cov/team/RunCollector.h>

@@ -161,8 +161,7 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
   std::vector<report::SettingAccumulator> acc;
   std::vector<std::string> suffix;
   for (const auto& s : settings) {
-    const std::string name = s ? (s->law == "variable" ? "variable" : ConstantPower(s->k).name())
-                               : makePowerLaw(scenario.classes.front().power)->name();
+    const std::string name = teamPowerName(scenario, s);
     acc.emplace_back(name);
     suffix.push_back(settings.size() > 1 ? "-" + report::settingLabel(name) : "");
   }

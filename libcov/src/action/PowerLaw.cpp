@@ -1,4 +1,5 @@
 #include <cov/action/PowerLaw.h>
+#include <cov/util/Numbers.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,9 +11,12 @@ namespace cov {
 VariablePower::VariablePower(double C, int q, double kMin, double kMax)
     : c_(C), exponent_(2 * q - 1), kMin_(kMin), kMax_(kMax) {
   std::ostringstream os;
-  if (!(C > 0.0) || !std::isfinite(C)) os << "C=" << C << " must be > 0";
-  else if (q < 1) os << "q=" << q << " must be an integer >= 1";
-  else if (!(kMin <= kMax)) os << "K_min=" << kMin << " must be <= K_max=" << kMax;
+  if (!(C > 0.0) || !std::isfinite(C))
+    os << "C=" << C << " must be > 0";
+  else if (q < 1)
+    os << "q=" << q << " must be an integer >= 1";
+  else if (!(kMin <= kMax))
+    os << "K_min=" << kMin << " must be <= K_max=" << kMax;
   if (!os.str().empty()) throw std::invalid_argument("VariablePower: " + os.str());
 }
 
@@ -32,11 +36,7 @@ ConstantPower::ConstantPower(double k) : k_(k) {
   }
 }
 
-std::string ConstantPower::name() const {
-  std::ostringstream os;
-  os << k_;
-  return os.str();
-}
+std::string ConstantPower::name() const { return shortestText(k_); }
 
 std::unique_ptr<PowerLaw> makePowerLaw(const PowerParams& params) {
   if (params.law == "variable")
@@ -44,6 +44,21 @@ std::unique_ptr<PowerLaw> makePowerLaw(const PowerParams& params) {
   if (params.law == "constant") return std::make_unique<ConstantPower>(params.k);
   throw std::invalid_argument("makePowerLaw(): unknown power law \"" + params.law +
                               "\" (known: variable, constant)");
+}
+
+std::string powerSettingName(const PowerParams& params) { return makePowerLaw(params)->name(); }
+
+std::optional<PowerParams> powerSettingFromName(const std::string& name, const PowerParams& base) {
+  PowerParams p = base;
+  if (name == "variable") {
+    p.law = "variable";
+    return p;
+  }
+  const std::optional<double> k = numberFromText(name);
+  if (!k || !(*k >= 0.0)) return std::nullopt;
+  p.law = "constant";
+  p.k = *k + 0.0;  // "-0" is the setting "0"
+  return p;
 }
 
 }  // namespace cov

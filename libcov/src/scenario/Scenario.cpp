@@ -1,13 +1,14 @@
 #include <cov/scenario/Scenario.h>
+#include <cov/util/Numbers.h>
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <sstream>
 
 #include "scenario/ScenarioIni.h"
@@ -17,11 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kDomainKeys{"x_min", "x_max", "y_min", "y_max", "resolution",
-                                           "mask"};
-const std::vector<std::string> kCoverageKeys{"A",          "B",            "target",
-                                             "target_map", "target_range", "priority",
-                                             "priority_map", "priority_range"};
+const std::vector<std::string> kDomainKeys{"x_min", "x_max",      "y_min",
+                                           "y_max", "resolution", "mask"};
+const std::vector<std::string> kCoverageKeys{
+    "A", "B", "target", "target_map", "target_range", "priority", "priority_map", "priority_range"};
 const std::vector<std::string> kMissionKeys{"dt", "duration", "seed"};
 const std::vector<std::string> kObjectivesKeys{"rule", "assignment", "period", "tolerance",
                                                "merge_distance"};
@@ -48,13 +48,6 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
   return out;
 }
 
-/// The shortest text that reads back to the same double.
-std::string num(double v) {
-  std::array<char, 64> buf{};
-  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  return std::string(buf.data(), res.ptr);
-}
-
 bool contains(const std::vector<std::string>& known, const std::string& key) {
   const std::string l = lower(key);
   return std::any_of(known.begin(), known.end(),
@@ -79,9 +72,9 @@ std::string resolvePng(const ScenarioIni& ini, const std::string& sec, const std
 }
 
 /// Λ* or Φ: a constant `valueKey` or a map `mapKey` with its range `rangeKey`.
-FieldSpec readField(const ScenarioIni& ini, const std::string& valueKey,
-                    const std::string& mapKey, const std::string& rangeKey,
-                    const std::string& baseDir, FieldSpec field, bool isPhi) {
+FieldSpec readField(const ScenarioIni& ini, const std::string& valueKey, const std::string& mapKey,
+                    const std::string& rangeKey, const std::string& baseDir, FieldSpec field,
+                    bool isPhi) {
   const std::string sec = "coverage";
   const bool hasMap = ini.has(sec, mapKey);
   if (hasMap && ini.has(sec, valueKey)) {
@@ -128,8 +121,9 @@ AgentClass readClass(const ScenarioIni& ini, const std::string& sec, const Domai
   for (const auto& [x, y] : ini.getPoints(sec, "starts")) {
     if (x < g.xMin || x > g.xMax || y < g.yMin || y > g.yMax) {
       ini.fail(sec, "starts",
-               "start (" + num(x) + ", " + num(y) + ") is outside the domain [" + num(g.xMin) +
-                   ", " + num(g.xMax) + "] x [" + num(g.yMin) + ", " + num(g.yMax) + "]");
+               "start (" + shortestText(x) + ", " + shortestText(y) + ") is outside the domain [" +
+                   shortestText(g.xMin) + ", " + shortestText(g.xMax) + "] x [" +
+                   shortestText(g.yMin) + ", " + shortestText(g.yMax) + "]");
     }
     c.starts.emplace_back(x, y);
   }
@@ -172,8 +166,8 @@ AgentClass readClass(const ScenarioIni& ini, const std::string& sec, const Domai
   if (!(p.kMin >= 0.0)) ini.fail(sec, "K_min", "must be >= 0");
   p.kMax = ini.getDouble(sec, "K_max", p.kMax);
   if (!(p.kMax >= p.kMin)) {
-    if (ini.has(sec, "K_max")) ini.fail(sec, "K_max", "must be >= K_min = " + num(p.kMin));
-    ini.fail(sec, "K_min", "must be <= K_max = " + num(p.kMax));
+    if (ini.has(sec, "K_max")) ini.fail(sec, "K_max", "must be >= K_min = " + shortestText(p.kMin));
+    ini.fail(sec, "K_min", "must be <= K_max = " + shortestText(p.kMax));
   }
   if (ini.has(sec, "K") && p.law != "constant") ini.fail(sec, "K", "only with power = constant");
   p.k = ini.getDouble(sec, "K", p.k);
@@ -192,8 +186,7 @@ void checkNames(const ScenarioIni& ini, const std::vector<std::string>& classes)
       const auto keys = ini.keys(sec);
       if (keys.empty()) continue;
       throw ScenarioError(ini.origin() + ": " + keys.front() + " = \"" +
-                          ini.getString(sec, keys.front(), "") +
-                          "\": key outside any section");
+                          ini.getString(sec, keys.front(), "") + "\": key outside any section");
     }
     if (!contains(known, sec)) {
       ini.failSection(sec, "unknown section (known: " + join(known, ", ") + ")");
@@ -228,8 +221,7 @@ std::vector<std::string> readClassNames(const ScenarioIni& ini) {
         })) {
       ini.fail("team", "classes", "class \"" + n + "\": use letters, digits, '_' and '-'");
     }
-    if (std::find(kFixedSections.begin(), kFixedSections.end(), lower(n)) !=
-        kFixedSections.end()) {
+    if (std::find(kFixedSections.begin(), kFixedSections.end(), lower(n)) != kFixedSections.end()) {
       ini.fail("team", "classes", "class \"" + n + "\" has the name of a fixed section");
     }
     for (std::size_t j = 0; j < i; ++j) {
@@ -250,7 +242,7 @@ std::vector<std::string> readClassNames(const ScenarioIni& ini) {
 
 int Scenario::agentCount() const {
   int n = 0;
-  for (const AgentClass& c : classes) n += c.count;
+  for (const AgentClass& c : classes) n += c.size();
   return n;
 }
 
@@ -274,14 +266,14 @@ std::shared_ptr<Domain> Scenario::buildDomain() const {
     wrap("[domain] mask = \"" + maskPng + "\"", [&] { d->loadMaskPng(maskPng); });
   }
   if (target.png.empty()) {
-    wrap("[coverage] target = \"" + num(target.value) + "\"",
+    wrap("[coverage] target = \"" + shortestText(target.value) + "\"",
          [&] { d->setTarget(target.value); });
   } else {
     wrap("[coverage] target_map = \"" + target.png + "\"",
          [&] { d->loadTargetPng(target.png, target.lo, target.hi); });
   }
   if (priority.png.empty()) {
-    wrap("[coverage] priority = \"" + num(priority.value) + "\"",
+    wrap("[coverage] priority = \"" + shortestText(priority.value) + "\"",
          [&] { d->setPhi(priority.value); });
   } else {
     wrap("[coverage] priority_map = \"" + priority.png + "\"",
@@ -320,13 +312,13 @@ Scenario Scenario::parse(const std::string& text, const std::string& origin,
   g.resolution = ini.getDouble("domain", "resolution", g.resolution);
   if (!(g.xMax > g.xMin)) {
     ini.fail("domain", ini.has("domain", "x_max") ? "x_max" : "x_min",
-             "must have x_min < x_max (x_min = " + num(g.xMin) + ", x_max = " + num(g.xMax) +
-                 ")");
+             "must have x_min < x_max (x_min = " + shortestText(g.xMin) +
+                 ", x_max = " + shortestText(g.xMax) + ")");
   }
   if (!(g.yMax > g.yMin)) {
     ini.fail("domain", ini.has("domain", "y_max") ? "y_max" : "y_min",
-             "must have y_min < y_max (y_min = " + num(g.yMin) + ", y_max = " + num(g.yMax) +
-                 ")");
+             "must have y_min < y_max (y_min = " + shortestText(g.yMin) +
+                 ", y_max = " + shortestText(g.yMax) + ")");
   }
   if (!(g.resolution > 0.0)) ini.fail("domain", "resolution", "must be > 0");
   if (g.resolution > std::min(g.xMax - g.xMin, g.yMax - g.yMin)) {
@@ -348,7 +340,8 @@ Scenario Scenario::parse(const std::string& text, const std::string& origin,
   if (!(s.dt > 0.0)) ini.fail("mission", "dt", "must be > 0");
   s.duration = ini.getDouble("mission", "duration", s.duration);
   if (!(s.duration > 0.0)) ini.fail("mission", "duration", "must be > 0");
-  if (!(s.duration >= s.dt)) ini.fail("mission", "duration", "must be >= dt = " + num(s.dt));
+  if (!(s.duration >= s.dt))
+    ini.fail("mission", "duration", "must be >= dt = " + shortestText(s.dt));
   s.seed = ini.getUint64("mission", "seed", s.seed);
 
   // [team] and one section per class
@@ -377,19 +370,12 @@ Scenario Scenario::parse(const std::string& text, const std::string& origin,
       ini.fail("compare", "power", "must list \"variable\" and/or constant powers K >= 0");
     }
     for (const std::string& e : entries) {
-      PowerParams p = s.classes.front().power;
-      if (e == "variable") {
-        p.law = "variable";
-      } else {
-        const auto k = ScenarioIni::parseDouble(e);
-        if (!k || *k < 0.0) {
-          ini.fail("compare", "power",
-                   "entry \"" + e + "\" must be \"variable\" or a constant power K >= 0");
-        }
-        p.law = "constant";
-        p.k = *k;
+      const std::optional<PowerParams> p = powerSettingFromName(e, s.classes.front().power);
+      if (!p) {
+        ini.fail("compare", "power",
+                 "entry \"" + e + "\" must be \"variable\" or a constant power K >= 0");
       }
-      s.compare.push_back(p);
+      s.compare.push_back(*p);
     }
   }
   return s;
@@ -399,38 +385,38 @@ std::string Scenario::dump() const {
   std::ostringstream o;
   o << "# Effective values of " << file << "\n\n";
   o << "[domain]\n"
-    << "x_min = " << num(geometry.xMin) << "\n"
-    << "x_max = " << num(geometry.xMax) << "\n"
-    << "y_min = " << num(geometry.yMin) << "\n"
-    << "y_max = " << num(geometry.yMax) << "\n"
-    << "resolution = " << num(geometry.resolution) << "\n";
+    << "x_min = " << shortestText(geometry.xMin) << "\n"
+    << "x_max = " << shortestText(geometry.xMax) << "\n"
+    << "y_min = " << shortestText(geometry.yMin) << "\n"
+    << "y_max = " << shortestText(geometry.yMax) << "\n"
+    << "resolution = " << shortestText(geometry.resolution) << "\n";
   if (!maskPng.empty()) o << "mask = \"" << maskPng << "\"\n";
 
   o << "\n[coverage]\n"
-    << "A = " << num(A) << "\n"
-    << "B = " << num(B) << "\n";
+    << "A = " << shortestText(A) << "\n"
+    << "B = " << shortestText(B) << "\n";
   const auto field = [&](const FieldSpec& f, const char* key) {
     if (f.png.empty()) {
-      o << key << " = " << num(f.value) << "\n";
+      o << key << " = " << shortestText(f.value) << "\n";
     } else {
       o << key << "_map = \"" << f.png << "\"\n"
-        << key << "_range = \"" << num(f.lo) << " " << num(f.hi) << "\"\n";
+        << key << "_range = \"" << shortestText(f.lo) << " " << shortestText(f.hi) << "\"\n";
     }
   };
   field(target, "target");
   field(priority, "priority");
 
   o << "\n[mission]\n"
-    << "dt = " << num(dt) << "\n"
-    << "duration = " << num(duration) << "\n"
+    << "dt = " << shortestText(dt) << "\n"
+    << "duration = " << shortestText(duration) << "\n"
     << "seed = " << seed << "\n";
 
   o << "\n[objectives]\n"
     << "rule = " << objectives.rule << "\n"
     << "assignment = " << objectives.assignment << "\n"
-    << "period = " << num(objectives.period) << "\n"
-    << "tolerance = " << num(objectives.tolerance) << "\n"
-    << "merge_distance = " << num(objectives.mergeDistance) << "\n";
+    << "period = " << shortestText(objectives.period) << "\n"
+    << "tolerance = " << shortestText(objectives.tolerance) << "\n"
+    << "merge_distance = " << shortestText(objectives.mergeDistance) << "\n";
 
   o << "\n[team]\nclasses =";
   for (const AgentClass& c : classes) o << " " << c.name;
@@ -441,27 +427,26 @@ std::string Scenario::dump() const {
     if (!c.starts.empty()) {
       o << "starts = \"";
       for (std::size_t i = 0; i < c.starts.size(); ++i) {
-        o << (i ? "; " : "") << num(c.starts[i].x()) << " " << num(c.starts[i].y());
+        o << (i ? "; " : "") << shortestText(c.starts[i].x()) << " "
+          << shortestText(c.starts[i].y());
       }
       o << "\"\n";
     }
-    o << "radius = " << num(c.motion.radius) << "\n"
-      << "max_speed = " << num(c.motion.maxSpeed) << "\n"
-      << "beta = " << num(c.motion.beta) << "\n"
+    o << "radius = " << shortestText(c.motion.radius) << "\n"
+      << "max_speed = " << shortestText(c.motion.maxSpeed) << "\n"
+      << "beta = " << shortestText(c.motion.beta) << "\n"
       << "shape = " << c.shape << "\n"
       << "power = " << c.power.law << "\n"
-      << "C = " << num(c.power.C) << "\n"
+      << "C = " << shortestText(c.power.C) << "\n"
       << "q = " << c.power.q << "\n"
-      << "K_min = " << num(c.power.kMin) << "\n"
-      << "K_max = " << num(c.power.kMax) << "\n";
-    if (c.power.law == "constant") o << "K = " << num(c.power.k) << "\n";
+      << "K_min = " << shortestText(c.power.kMin) << "\n"
+      << "K_max = " << shortestText(c.power.kMax) << "\n";
+    if (c.power.law == "constant") o << "K = " << shortestText(c.power.k) << "\n";
   }
 
   if (!compare.empty()) {
     o << "\n[compare]\npower =";
-    for (const PowerParams& p : compare) {
-      o << " " << (p.law == "variable" ? std::string("variable") : num(p.k));
-    }
+    for (const PowerParams& p : compare) o << " " << powerSettingName(p);
     o << "\n";
   }
   return o.str();

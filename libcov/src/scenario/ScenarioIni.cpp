@@ -1,11 +1,10 @@
 #include "scenario/ScenarioIni.h"
 
 #include <cov/scenario/Scenario.h>
+#include <cov/util/Numbers.h>
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
-#include <cmath>
 #include <sstream>
 
 namespace cov {
@@ -34,13 +33,6 @@ std::vector<std::string> splitWords(const std::string& s) {
   }
   if (!cur.empty()) out.push_back(cur);
   return out;
-}
-
-// from_chars refuses a leading '+', which a person may well write.
-const char* skipPlus(const std::string& t) {
-  const char* b = t.data();
-  if (t.size() > 1 && t[0] == '+' && t[1] != '-' && t[1] != '+') ++b;
-  return b;
 }
 
 }  // namespace
@@ -160,8 +152,7 @@ std::optional<std::string> ScenarioIni::clean(const std::string& raw) {
   }
   if (quoted) return std::nullopt;
   std::string v = trim(raw.substr(0, end));
-  if (v.size() >= 2 && v.front() == '"' && v.back() == '"' &&
-      v.find('"', 1) == v.size() - 1) {
+  if (v.size() >= 2 && v.front() == '"' && v.back() == '"' && v.find('"', 1) == v.size() - 1) {
     v = trim(v.substr(1, v.size() - 2));
   }
   return v;
@@ -173,8 +164,8 @@ std::optional<std::string> ScenarioIni::value(const std::string& section,
   const std::string raw = rawValue(section, key);
   const auto v = clean(raw);
   if (!v) {
-    std::string msg = origin_ + ": [" + section + "] " + key + " = " + trim(raw) +
-                      ": unbalanced double quote";
+    std::string msg =
+        origin_ + ": [" + section + "] " + key + " = " + trim(raw) + ": unbalanced double quote";
     const std::string o = overrideOf(section, key);
     if (!o.empty()) msg += " (set by override \"" + o + "\")";
     throw ScenarioError(msg);
@@ -182,31 +173,11 @@ std::optional<std::string> ScenarioIni::value(const std::string& section,
   return v;
 }
 
-std::optional<double> ScenarioIni::parseDouble(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  double v = 0.0;
-  const char* b = skipPlus(text);
-  const char* e = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(b, e, v);
-  if (ec != std::errc() || ptr != e || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-std::optional<long long> ScenarioIni::parseInt(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  long long v = 0;
-  const char* b = skipPlus(text);
-  const char* e = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(b, e, v);
-  if (ec != std::errc() || ptr != e) return std::nullopt;
-  return v;
-}
-
 double ScenarioIni::getDouble(const std::string& section, const std::string& key,
                               double fallback) const {
   const auto v = value(section, key);
   if (!v) return fallback;
-  const auto d = parseDouble(*v);
+  const auto d = numberFromText(*v);
   if (!d) fail(section, key, "must be a number");
   return *d;
 }
@@ -215,7 +186,7 @@ long long ScenarioIni::getInt(const std::string& section, const std::string& key
                               long long fallback) const {
   const auto v = value(section, key);
   if (!v) return fallback;
-  const auto i = parseInt(*v);
+  const auto i = integerFromText<long long>(*v);
   if (!i) fail(section, key, "must be an integer");
   return *i;
 }
@@ -224,12 +195,9 @@ std::uint64_t ScenarioIni::getUint64(const std::string& section, const std::stri
                                      std::uint64_t fallback) const {
   const auto v = value(section, key);
   if (!v) return fallback;
-  std::uint64_t u = 0;
-  const char* b = skipPlus(*v);
-  const char* e = v->data() + v->size();
-  const auto [ptr, ec] = std::from_chars(b, e, u);
-  if (v->empty() || ec != std::errc() || ptr != e) fail(section, key, "must be an integer >= 0");
-  return u;
+  const auto u = integerFromText<std::uint64_t>(*v);
+  if (!u) fail(section, key, "must be an integer >= 0");
+  return *u;
 }
 
 std::string ScenarioIni::getString(const std::string& section, const std::string& key,
@@ -248,7 +216,7 @@ std::vector<double> ScenarioIni::getNumbers(const std::string& section, const st
                                             std::size_t n) const {
   std::vector<double> out;
   for (const std::string& w : getWords(section, key)) {
-    const auto d = parseDouble(w);
+    const auto d = numberFromText(w);
     if (!d) fail(section, key, "\"" + w + "\" is not a number");
     out.push_back(*d);
   }
@@ -268,8 +236,8 @@ std::vector<std::pair<double, double>> ScenarioIni::getPoints(const std::string&
     std::optional<double> x;
     std::optional<double> y;
     if (w.size() == 2) {
-      x = parseDouble(w[0]);
-      y = parseDouble(w[1]);
+      x = numberFromText(w[0]);
+      y = numberFromText(w[1]);
     }
     if (!x || !y) {
       fail(section, key,

@@ -69,9 +69,6 @@ class ScenarioIni {
   /// The first override that names a section the file lacks ("" when none did).
   std::string overrideCreating(const std::string& section) const;
 
-  /// Parsers shared with the checks; nothing when `text` is not entirely a number.
-  static std::optional<double> parseDouble(const std::string& text);
-  static std::optional<long long> parseInt(const std::string& text);
   /// Removes comments, blanks and one pair of enclosing quotes. @throw on an open quote.
   static std::optional<std::string> clean(const std::string& raw);
 

@@ -1,5 +1,5 @@
 #include <cov/analysis/TeamView.h>
-#include <cov/net/Team.h>
+#include <cov/mission/Team.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,12 +9,12 @@ namespace cov::analysis {
 TeamView::TeamView(const Scenario& scenario, double sampleEvery, int lagSteps)
     : dt_(scenario.dt),
       total_(static_cast<std::int64_t>(scenario.steps())),
-      sampleSteps_(static_cast<std::int64_t>(net::stepsOf(sampleEvery, scenario.dt))),
+      sampleSteps_(static_cast<std::int64_t>(stepsOf(sampleEvery, scenario.dt))),
       lag_(lagSteps),
       replica_(scenario.buildDomain(), scenario.A, scenario.B, scenario.dt, scenario.agentCount(),
                net::Mode::kLockstep),
       agents_(static_cast<std::size_t>(scenario.agentCount())) {
-  const std::vector<int> classes = net::teamClasses(scenario);
+  const std::vector<int> classes = teamClasses(scenario);
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     const AgentClass& c = scenario.classes[static_cast<std::size_t>(classes[i])];
     agents_[i].radius = c.motion.radius;

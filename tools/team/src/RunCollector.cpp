@@ -1,5 +1,5 @@
 #include <cov/net/Channels.h>
-#include <cov/net/Team.h>
+#include <cov/net/ProcessNames.h>
 #include <cov/team/RunCollector.h>
 
 #include <stdexcept>

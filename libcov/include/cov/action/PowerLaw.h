@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace cov {
@@ -20,7 +21,8 @@ struct PowerParams {
 class PowerLaw {
  public:
   virtual ~PowerLaw() = default;
-  virtual std::string name() const = 0;    //!< "variable" or the constant, e.g. "500"
+  /// The name of the setting: "variable", or the constant K as shortestText() writes it.
+  virtual std::string name() const = 0;
   virtual double power(double weightedError) const = 0;
 };
 
@@ -53,5 +55,16 @@ class ConstantPower final : public PowerLaw {
 
 /// @throw std::invalid_argument naming the law or the parameter out of range.
 std::unique_ptr<PowerLaw> makePowerLaw(const PowerParams& params);
+
+/// The name of a power setting, which identifies it in [compare], --power, file names and
+/// summary.json: "variable", or the constant K in the shortest text that reads back to the
+/// same double ("500", "333.3333", "1000001", "1e+06"). powerSettingFromName() reads it back.
+/// @throw std::invalid_argument as makePowerLaw.
+std::string powerSettingName(const PowerParams& params);
+
+/// The setting a name stands for: "variable" is `base` with the variable law, a number K ≥ 0
+/// is `base` with the constant law and k = K; nothing for any other text.
+std::optional<PowerParams> powerSettingFromName(const std::string& name,
+                                                const PowerParams& base = {});
 
 }  // namespace cov

@@ -3,6 +3,7 @@
 #include <cov/core/CoverageMap.h>
 #include <cov/metrics/Metrics.h>
 #include <cov/mission/AgentController.h>
+#include <cov/mission/Team.h>
 #include <cov/objectives/ObjectiveSelector.h>
 #include <cov/scenario/Scenario.h>
 
@@ -73,9 +74,5 @@ class Mission {
   std::size_t stepIndex_{0};
   double startTime_{0.0};
 };
-
-/// Starts for a team: explicit ones where a class gives them, else uniform over D_x (cells
-/// inside the mask) from a 64-bit Mersenne Twister seeded with `seed`. Same seed, same starts.
-std::vector<Vec2> teamStarts(const Scenario& scenario, const Domain& domain, std::uint64_t seed);
 
 }  // namespace cov

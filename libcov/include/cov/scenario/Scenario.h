@@ -30,12 +30,15 @@ struct FieldSpec {
 
 /// One class of agents: every agent of the class shares these parameters.
 struct AgentClass {
-  std::string name;              //!< its section in the file
+  std::string name;                //!< its section in the file
   std::string shape{"quadratic"};  //!< σ: "quadratic" (eq. 19) or "disk"
-  MotionParams motion;           //!< k_i, β, R
-  PowerParams power;             //!< eq. (6) or constant
-  int count{0};                  //!< agents in the class
-  std::vector<Vec2> starts;      //!< explicit starts (count of them), else random starts
+  MotionParams motion;             //!< k_i, β, R
+  PowerParams power;               //!< eq. (6) or constant
+  int count{0};                    //!< agents in the class
+  std::vector<Vec2> starts;        //!< explicit starts (count of them), else random starts
+
+  /// Agents in the class: one per explicit start, else `count`.
+  int size() const { return starts.empty() ? count : static_cast<int>(starts.size()); }
 };
 
 /// Everything a mission needs, read from an INI file (MRPT's config classes).
@@ -55,7 +58,7 @@ struct Scenario {
   std::string maskPng;  //!< empty: every cell inside
   double A{-1.0 / 200.0};
   double B{1.0 / 400.0};
-  FieldSpec target{50.0, {}, 0.0, 1.0};  //!< Λ*
+  FieldSpec target{50.0, {}, 0.0, 1.0};   //!< Λ*
   FieldSpec priority{1.0, {}, 0.0, 1.0};  //!< Φ
 
   double dt{0.1};         //!< [time units]
@@ -68,7 +71,7 @@ struct Scenario {
   /// Power settings to compare ([compare] power); empty: the classes' own laws only.
   std::vector<PowerParams> compare;
 
-  int agentCount() const;
+  int agentCount() const;     //!< the sum of the classes' size()
   std::size_t steps() const;  //!< round(duration / dt)
 
   /// The Domain with its mask, Λ* and Φ maps loaded. @throw ScenarioError on a bad PNG.

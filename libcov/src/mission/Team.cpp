@@ -1,0 +1,78 @@
+#include <cov/mission/Team.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace cov {
+
+namespace {
+// A uniform double in [0, 1) from 53 random bits: the same numbers on every platform
+// (std::uniform_real_distribution is not specified bit for bit).
+double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+}  // namespace
+
+std::vector<Vec2> teamStarts(const Scenario& scenario, const Domain& domain, std::uint64_t seed) {
+  if (domain.insideCount() == 0) throw std::invalid_argument("teamStarts(): D_x has no cell");
+  std::mt19937_64 rng(seed);
+  const auto& g = domain.geometry();
+  std::vector<Vec2> starts;
+  for (const AgentClass& c : scenario.classes) {
+    if (!c.starts.empty()) {
+      starts.insert(starts.end(), c.starts.begin(), c.starts.end());
+      continue;
+    }
+    for (int k = 0; k < c.count; ++k) {
+      for (;;) {  // rejection sampling over the mask; ends because D_x has a cell
+        const Vec2 p(g.xMin + unit(rng) * (g.xMax - g.xMin),
+                     g.yMin + unit(rng) * (g.yMax - g.yMin));
+        const auto cell = domain.cellAt(p);
+        if (cell && domain.inside(cell->cx, cell->cy)) {
+          starts.push_back(p);
+          break;
+        }
+      }
+    }
+  }
+  return starts;
+}
+
+std::vector<int> teamClasses(const Scenario& scenario) {
+  std::vector<int> out;
+  for (std::size_t ci = 0; ci < scenario.classes.size(); ++ci)
+    out.insert(out.end(), static_cast<std::size_t>(scenario.classes[ci].size()),
+               static_cast<int>(ci));
+  return out;
+}
+
+AgentController makeAgentController(const AgentClass& c, const std::optional<PowerParams>& power) {
+  return AgentController(makeActionShape(c.shape), makePowerLaw(power.value_or(c.power)), c.motion);
+}
+
+AgentController makeAgentController(const Scenario& scenario, int id,
+                                    const std::optional<PowerParams>& power) {
+  const std::vector<int> classes = teamClasses(scenario);
+  if (id < 0 || id >= static_cast<int>(classes.size()))
+    throw std::invalid_argument("makeAgentController(): agent " + std::to_string(id) +
+                                " is not in the team of " + std::to_string(classes.size()));
+  const auto ci = static_cast<std::size_t>(classes[static_cast<std::size_t>(id)]);
+  return makeAgentController(scenario.classes[ci], power);
+}
+
+std::string teamPowerName(const Scenario& scenario, const std::optional<PowerParams>& power) {
+  if (power) return powerSettingName(*power);
+  const std::vector<int> classes = teamClasses(scenario);
+  if (classes.empty()) throw std::invalid_argument("teamPowerName(): the team has no agent");
+  return powerSettingName(scenario.classes[static_cast<std::size_t>(classes.front())].power);
+}
+
+std::size_t stepsOf(double interval, double dt) {
+  return std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(interval / dt)));
+}
+
+std::size_t objectivePeriodSteps(const Scenario& scenario) {
+  return stepsOf(scenario.objectives.period, scenario.dt);
+}
+
+}  // namespace cov
