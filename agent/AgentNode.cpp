@@ -1,8 +1,8 @@
 #include "AgentNode.h"
 
+#include <cov/mission/Team.h>
 #include <cov/net/Channels.h>
 #include <cov/net/Clock.h>
-#include <cov/mission/Team.h>
 #include <cov/net/ProcessNames.h>
 
 #include <algorithm>

@@ -1,12 +1,12 @@
 #include "SimNode.h"
 
 #include <cov/mission/Mission.h>
+#include <cov/mission/Team.h>
 #include <cov/net/Channels.h>
 #include <cov/net/Clock.h>
 #include <cov/net/MapReplica.h>
-#include <cov/net/ReplicaLifecycle.h>
-#include <cov/mission/Team.h>
 #include <cov/net/ProcessNames.h>
+#include <cov/net/ReplicaLifecycle.h>
 
 #include <algorithm>
 #include <cmath>
