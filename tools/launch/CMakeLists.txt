@@ -1,4 +1,4 @@
 # cov-launch: a whole mission as processes (cov-sim, cov-coordinator, the agents, lcm-logger).
-add_executable(cov-launch main.cpp ChildProcess.cpp)
+add_executable(cov-launch main.cpp Launcher.cpp ChildProcess.cpp)
 cov_target_settings(cov-launch)
 target_link_libraries(cov-launch PRIVATE cov::team cov::process)

@@ -1,0 +1,262 @@
+#include "Launcher.h"
+
+#include <cov/net/Clock.h>
+#include <cov/net/EventLoop.h>
+#include <cov/net/LcmUrl.h>
+#include <cov/net/ProcessNames.h>
+#include <cov/report/OutputFiles.h>
+#include <cov/team/RunOutputs.h>
+#include <cov/util/CommandLine.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+namespace cov::launch {
+
+namespace {
+
+// The logger runs ahead of the nodes when the system allows (see startChildren).
+constexpr int kLoggerNice = -10;
+
+std::string defaultOutDir(const std::string& scenarioName) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return "runs/" + scenarioName + "-lcm-" + stamp;
+}
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+Scenario loadChecked(const LaunchOptions& o) {
+  Scenario s = Scenario::load(o.node.scenarioPath, o.node.overrides);
+  for (int i : o.node.lateAgents)
+    if (i < 0 || i >= s.agentCount())
+      throw UsageError("--late-agent " + std::to_string(i) + ": no such agent");
+  return s;
+}
+
+// The outputs folder with the effective scenario, written before anything is started.
+std::string prepareOutputs(const std::string& outDir, const Scenario& scenario) {
+  const std::string dir = outDir.empty() ? defaultOutDir(scenario.name) : outDir;
+  std::filesystem::create_directories(dir);
+  std::ofstream f(dir + "/scenario.ini");
+  f << scenario.dump();
+  return dir;
+}
+
+lcm::LCM& opened(lcm::LCM& lcm, const std::string& url) {
+  if (!lcm.good()) throw std::runtime_error("cannot open LCM at \"" + url + "\"");
+  return lcm;
+}
+
+}  // namespace
+
+LaunchOptions parseLaunchOptions(int argc, char** argv) {
+  // Launcher flags are taken out; the rest is parsed as the nodes' own options.
+  LaunchOptions o;
+  o.progress = isatty(STDERR_FILENO) != 0;
+  std::vector<char*> nodeArgv{argv[0]};
+  bool missionGiven = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&] { return optionValue(argc, argv, i); };
+    auto seconds = [&](const std::string& v) { return parseNumber(a, v, 0.0); };
+    if (a == "-h" || a == "--help") throw HelpRequested{};
+    if (a == "--log")
+      o.logFile = value();
+    else if (a == "--out")
+      o.outDir = value();
+    else if (a == "--late-delay")
+      o.lateDelay = seconds(value());
+    else if (a == "--grace")
+      o.grace = seconds(value());
+    else if (a == "--timeout")
+      o.timeout = seconds(value());
+    else if (a == "--dump-maps")
+      o.dumpMaps = true;
+    else if (a == "--no-plots")
+      o.plots = false;
+    else if (a == "--progress")
+      o.progress = true;
+    else {
+      if (a == "--mission") missionGiven = true;
+      if (a == "--id" || a == "--dump-map") throw UsageError(a + " is a cov-agent/cov-sim option");
+      nodeArgv.push_back(argv[i]);
+    }
+  }
+  o.node = net::parseNodeOptions(static_cast<int>(nodeArgv.size()), nodeArgv.data(), false);
+  if (!missionGiven) o.node.mission = "cov-" + std::to_string(getpid());
+  return o;
+}
+
+Launcher::Launcher(LaunchOptions options)
+    : o_(std::move(options)),
+      scenario_(loadChecked(o_)),
+      agents_(scenario_.agentCount()),
+      outDir_(prepareOutputs(o_.outDir, scenario_)),
+      lcm_(o_.node.url),
+      collector_(opened(lcm_, o_.node.url), scenario_, o_.node.mission, o_.node.queueCapacity) {
+  net::installStopHandlers();
+  bin_ = executableDir();
+  common_ = net::nodeArguments(o_.node);
+}
+
+int Launcher::run() {
+  t0_ = net::nowSeconds();
+  std::cerr << "cov-launch: " << scenario_.name << ", " << agents_ << " agents, "
+            << scenario_.duration << " time units, " << net::modeName(o_.node.mode)
+            << ", mission \"" << o_.node.mission << "\" on " << o_.node.url << "\n";
+  int exitCode = 0;
+  try {
+    startChildren();
+    exitCode = waitForTheTeam();
+  } catch (...) {
+    stopChildren(children_, o_.grace);
+    throw;
+  }
+  const double wall = net::nowSeconds() - t0_;
+  const bool stopped = exitCode == 130;
+  exitCode = collectChildren(exitCode, stopped);
+  return exitCode == 0 ? report(wall) : exitCode;
+}
+
+std::vector<std::string> Launcher::dumpArguments(const std::string& process) const {
+  if (!o_.dumpMaps) return {};
+  return {"--dump-map", outDir_ + "/map-" + process + ".txt"};
+}
+
+void Launcher::startAgent(int i) {
+  children_.emplace_back(
+      net::agentName(i), bin_ + "/cov-agent",
+      with(with(common_, {"--id", std::to_string(i)}), dumpArguments(net::agentName(i))));
+}
+
+void Launcher::startChildren() {
+  // The logger gets the nodes' receive buffer, and runs ahead of them when the system
+  // allows: lcm-logger 1.3.1 holds 30 messages per subscription, and drops the next of a
+  // lockstep burst whenever the busy nodes keep it off the CPU for longer than that.
+  if (!o_.logFile.empty())
+    children_.emplace_back(
+        "lcm-logger", "lcm-logger",
+        std::vector<std::string>{"-f", "--lcm-url=" + net::withReceiveBuffer(o_.node.url),
+                                 o_.logFile},
+        kLoggerNice);
+  children_.emplace_back("cov-coordinator", bin_ + "/cov-coordinator",
+                         with(common_, dumpArguments("cov-coordinator")));
+  const std::vector<int>& late = o_.node.lateAgents;
+  for (int i = 0; i < agents_; ++i) {
+    if (std::find(late.begin(), late.end(), i) != late.end())
+      lateToStart_.push_back(i);
+    else
+      startAgent(i);
+  }
+  std::vector<std::string> simArgs = with(common_, dumpArguments("cov-sim"));
+  for (int i : late) simArgs.insert(simArgs.end(), {"--late-agent", std::to_string(i)});
+  children_.emplace_back("cov-sim", bin_ + "/cov-sim", simArgs);
+}
+
+void Launcher::startLateAgents(double now) {
+  if (lateToStart_.empty() || now - t0_ < o_.lateDelay) return;
+  for (int i : lateToStart_) startAgent(i);
+  lateToStart_.clear();
+}
+
+// A child that ended is a failure unless it is cov-sim ending well, or any child ending well
+// once the mission is over.
+bool Launcher::childDied() {
+  const bool ending = simDone_ || collector_.finished();
+  bool failed = false;
+  for (auto& c : children_) {
+    if (c.running() && c.poll()) {
+      if (c.name() == "cov-sim" && c.succeeded()) {
+        simDone_ = true;
+      } else if (!(ending && c.succeeded())) {
+        std::cerr << "cov-launch: " << c.name() << " died: " << c.describe() << "\n";
+        failed = true;
+      }
+    }
+  }
+  return failed;
+}
+
+// Over when cov-sim has ended, the others too and every sample is in, or 5 s after the end
+// was first seen (lcm-logger runs until it is stopped).
+bool Launcher::teamFinished(double now) {
+  if (!simDone_ && !collector_.finished()) return false;
+  if (endSeen_ == 0.0) endSeen_ = now;
+  bool others = false;
+  for (auto& c : children_) others = others || (c.running() && c.name() != "lcm-logger");
+  return (simDone_ && !others && collector_.finished()) || now - endSeen_ > 5.0;
+}
+
+void Launcher::showProgress(double now) {
+  const std::int64_t decile =
+      collector_.total() > 0
+          ? (10 * std::max<std::int64_t>(0, collector_.samples() - 1)) / collector_.total()
+          : 0;
+  if (!(o_.progress && now - lastProgress_ >= 0.5) && decile == lastDecile_) return;
+  if (collector_.samples() > 0)
+    std::fprintf(stderr, "cov-launch: t = %.1f / %g, rms error %.4g (%lld samples)\n",
+                 collector_.lastTime(), scenario_.duration, collector_.lastRmsError(),
+                 static_cast<long long>(collector_.samples()));
+  lastProgress_ = now;
+  lastDecile_ = decile;
+}
+
+int Launcher::waitForTheTeam() {
+  for (;;) {
+    net::handleFor(lcm_, 0.02);
+    const double now = net::nowSeconds();
+    if (net::stopRequested()) {
+      std::cerr << "cov-launch: interrupted, stopping the team\n";
+      return 130;
+    }
+    startLateAgents(now);
+    if (childDied()) return 1;
+    if (teamFinished(now)) return 0;
+    if (o_.timeout > 0.0 && now - t0_ > o_.timeout) {
+      std::cerr << "cov-launch: timeout after " << o_.timeout << " s\n";
+      return 1;
+    }
+    showProgress(now);
+  }
+}
+
+int Launcher::collectChildren(int exitCode, bool stopped) {
+  stopChildren(children_, o_.grace);
+  std::cerr << "cov-launch: exit codes:";
+  for (const auto& c : children_) {
+    std::cerr << " " << c.name() << "=" << c.describe() << ";";
+    if (!stopped && !c.succeeded() && c.name() != "lcm-logger") exitCode = exitCode ? exitCode : 1;
+  }
+  std::cerr << "\ncov-launch: counters: " << collector_.endpoint().counters().line() << "\n";
+  for (const auto& [name, s] : collector_.statuses())
+    std::cerr << "cov-launch: last status of " << name << ": state " << int(s.state) << " tick "
+              << s.tick << " received " << s.received << " dropped " << s.dropped << " rejected "
+              << s.rejected << "\n";
+  return exitCode;
+}
+
+int Launcher::report(double wall) const {
+  if (!collector_.finished() || collector_.missing() != 0) {
+    std::cerr << "cov-launch: error: " << collector_.missing() << " metrics samples missing\n";
+    return 1;
+  }
+  const report::RunResult r = collector_.result(wall);
+  team::writeRunOutputs(outDir_, scenario_, r, o_.plots);
+  std::cout << "\n";
+  report::printSummaryTable(std::cout, {report::summariseRun(r)});
+  std::cout << "\nwall time " << wall << " s. Outputs in " << outDir_ << "/\n";
+  return 0;
+}
+
+}  // namespace cov::launch
