@@ -35,3 +35,6 @@ target_compile_definitions(cov_run_tests PRIVATE
   COV_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(cov_run_tests cov-run)
 gtest_discover_tests(cov_run_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The team rebuilt from its messages (cov::analysis).
+add_subdirectory(analysis)
