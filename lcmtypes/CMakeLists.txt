@@ -1,7 +1,8 @@
 # The messages of the team (package cov), generated at build time into the build tree
 # (docs/PLATFORM.md "CMake"): C++ headers always, Python modules and a Java jar as optional
 # targets for log readers and lcm-spy. Generated code never goes into git.
-find_program(LCM_GEN_EXECUTABLE lcm-gen REQUIRED)
+include(${PROJECT_SOURCE_DIR}/cmake/CovLcmGen.cmake)
+cov_find_lcm_gen()
 
 file(GLOB COV_LCM_TYPES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cov/*.lcm)
 set(COV_LCM_CPP_DIR ${CMAKE_CURRENT_BINARY_DIR}/cpp)
