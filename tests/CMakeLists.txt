@@ -1,20 +1,53 @@
 include(GoogleTest)
 
-# One executable for the unit tests of libcov (one file per class, tests/<area>/<Name>Test.cpp):
-# a single link keeps the build short on 2 cores.
-file(GLOB_RECURSE COV_UNIT_TESTS CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/core/*Test.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/action/*Test.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/motion/*Test.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/objectives/*Test.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/metrics/*Test.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*Test.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/mission/*Test.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/report/*Test.cpp)
+# Every folder of tests/ is built without being listed here, so a new one cannot be forgotten:
+# - an area with a build of its own (a CMakeLists.txt, or a <Name>Tests.cmake that is
+#   included) is added as it is;
+# - every other *Test.cpp under tests/ is a unit test (one file per class), in cov_unit_tests;
+# - the configure fails on any other file outside those areas (a script or a source that no
+#   test would run), except headers and notes (helpers/, README.md).
+set(COV_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+file(GLOB COV_TEST_OWN_BUILDS CONFIGURE_DEPENDS ${COV_TESTS_DIR}/*/CMakeLists.txt
+     ${COV_TESTS_DIR}/*/*Tests.cmake)
+set(COV_TEST_OWN_AREAS)
+foreach(build_file ${COV_TEST_OWN_BUILDS})
+  get_filename_component(area ${build_file} DIRECTORY)
+  list(APPEND COV_TEST_OWN_AREAS ${area})
+endforeach()
+
+function(cov_in_own_area path out)
+  set(${out} FALSE PARENT_SCOPE)
+  foreach(area ${COV_TEST_OWN_AREAS})
+    string(FIND "${path}" "${area}/" at)
+    if(at EQUAL 0)
+      set(${out} TRUE PARENT_SCOPE)
+    endif()
+  endforeach()
+endfunction()
+
+# The unit tests, and the check that nothing else lies outside the areas of their own.
+file(GLOB_RECURSE COV_TEST_FILES CONFIGURE_DEPENDS ${COV_TESTS_DIR}/*/*)
+set(COV_UNIT_TESTS)
+foreach(file ${COV_TEST_FILES})
+  cov_in_own_area(${file} own)
+  if(own)
+    continue()
+  endif()
+  file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR} ${file})
+  if(file MATCHES "Test\\.cpp$")
+    list(APPEND COV_UNIT_TESTS ${file})
+  elseif(NOT file MATCHES "\\.(h|md)$")
+    message(FATAL_ERROR " ${name}: no test builds or runs it. Name a unit test <Class>Test.cpp, "
+                        "or give its folder a CMakeLists.txt (tests/README.md)")
+  endif()
+endforeach()
+
+# One executable for the unit tests of libcov and the reports: a single link keeps the build
+# short on 2 cores.
 add_executable(cov_unit_tests ${COV_UNIT_TESTS})
 cov_target_settings(cov_unit_tests)
-target_include_directories(cov_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(cov_unit_tests PRIVATE ${COV_TESTS_DIR})
 target_link_libraries(cov_unit_tests PRIVATE cov::cov cov::report GTest::gtest_main opencv_core
                                              opencv_imgproc opencv_imgcodecs)
 # Test data is found through compile definitions, never through the working directory.
@@ -24,17 +57,11 @@ target_compile_definitions(cov_unit_tests PRIVATE
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 gtest_discover_tests(cov_unit_tests DISCOVERY_TIMEOUT 60)
 
-# cov-run end to end, as a user runs it.
-find_package(nlohmann_json 3 REQUIRED)
-add_executable(cov_run_tests tools/CovRunTest.cpp)
-cov_target_settings(cov_run_tests)
-target_link_libraries(cov_run_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(cov_run_tests PRIVATE
-  COV_RUN_EXE="$<TARGET_FILE:cov-run>"
-  COV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
-  COV_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-add_dependencies(cov_run_tests cov-run)
-gtest_discover_tests(cov_run_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
-
-# The team rebuilt from its messages (cov::analysis).
-add_subdirectory(analysis)
+foreach(build_file ${COV_TEST_OWN_BUILDS})
+  get_filename_component(area ${build_file} DIRECTORY)
+  if(build_file MATCHES "CMakeLists\\.txt$")
+    add_subdirectory(${area})
+  else()
+    include(${build_file})
+  endif()
+endforeach()

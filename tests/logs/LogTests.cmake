@@ -1,4 +1,4 @@
-# Log tests: included by the top-level CMakeLists after tests/lcm. tests/README.md
+# Log tests: included by tests/CMakeLists.txt, like every area of tests/. tests/README.md
 # says what each checks. One mission is recorded by a real lcm-logger in a network namespace (fixture
 # logs.record); the others analyse that log, damaged copies of it, and a replay.
 set(COV_LOGS_DIR ${CMAKE_CURRENT_LIST_DIR})
