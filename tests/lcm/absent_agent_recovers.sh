@@ -29,13 +29,23 @@ grep -E "absent|cov-agent-3|cov-sim: done" "$WORK/launch.log"
 [ "$rc" -eq 0 ] || { echo "cov-launch exit code $rc"; tail -20 "$WORK/launch.log"; exit 1; }
 grep -q "cov-sim: agent 3 missed the deadline" "$WORK/launch.log" || { echo "agent 3 never absent"; exit 1; }
 line=$(grep "cov-agent-3: done" "$WORK/launch.log")
-# Whether its socket overflowed depends on how many messages the others sent during the
-# freeze (the machine's load): a lost delta must be repaired by a keyframe; with none lost
-# (seen on a loaded CI run) there is nothing to rebuild, and the map check below still holds.
-if echo "$line" | grep -q "missing 0,"; then
+# What agent 3's map copy did. Every loss it noticed (a delta still missing at the deadline,
+# counted in `missing`, or ticks missed on the bus, which leave `missing` alone) printed "lost
+# deltas before tick N: rebuilding" and started one rebuild, counted in `resyncs`; a rebuild
+# ends with "synced from keyframe". How many deltas the freeze cost depends on the machine's
+# load (none on one loaded CI run): with no loss there is nothing to rebuild, and the map
+# check below still holds.
+losses=$(grep -c "cov-agent-3: lost deltas before tick" "$WORK/launch.log" || true)
+syncs=$(grep -c "cov-agent-3: synced from keyframe" "$WORK/launch.log" || true)
+resyncs=$(echo "$line" | sed -E 's/.*, resyncs ([0-9]+).*/\1/')
+missing=$(echo "$line" | sed -E 's/.* missing ([0-9]+),.*/\1/')
+echo "agent 3: $losses losses noticed, resyncs $resyncs, $syncs keyframe syncs, missing $missing"
+[ "$resyncs" -eq "$losses" ] || { echo "agent 3: resyncs $resyncs, but $losses rebuilds logged"; exit 1; }
+if [ "$losses" -eq 0 ]; then
+  [ "$missing" -eq 0 ] || { echo "agent 3 missed $missing deltas and never rebuilt its map"; exit 1; }
   echo "agent 3 lost no delta during its freeze: no rebuild needed"
 else
-  echo "$line" | grep -q "resyncs [1-9]" || { echo "agent 3 lost deltas and did not rebuild its map"; exit 1; }
+  [ "$syncs" -ge "$losses" ] || { echo "agent 3 started $losses rebuilds, finished $syncs"; exit 1; }
 fi
 decisions=$(echo "$line" | sed -E 's/.*, ([0-9]+) decisions.*/\1/')
 [ "$decisions" -gt 100 ] && [ "$decisions" -le 4000 ] || { echo "agent 3: $decisions decisions"; exit 1; }

@@ -2,7 +2,7 @@
 # Test 1: lockstep, the paper's Sim 1 team, 100 time units, over udpm in a private namespace.
 # The ê(t) series of cov-launch equals the in-process Mission's (the series cov-run reports)
 # to 1e-9, cov-run's own files agree to their printed precision, and every process's final
-# map equals cov-sim's true map.
+# map equals cov-sim's true map; no process counted a drop.
 #   lockstep_equals_inprocess.sh BIN_DIR SCENARIO WORK_DIR
 BIN="$1" SCEN="$2" WORK="$3"
 source "$(dirname "$0")/netns.sh" "covt1-$$"
@@ -19,5 +19,10 @@ compare_columns "$WORK/cov-run/timeseries.csv" "$WORK/launch/timeseries.csv" 1e-
 maps=("$WORK"/launch/map-cov-agent-*.txt "$WORK/launch/map-cov-coordinator.txt")
 [ "${#maps[@]}" -eq 7 ] || { echo "expected 7 maps, got ${#maps[@]}"; exit 1; }
 compare_maps 1e-9 "$WORK/launch/map-cov-sim.txt" "${maps[@]}"
-! grep -E "counters:.*dropped [1-9]" "$WORK/launch.log"
+# Every process (cov-sim, cov-coordinator, 6 agents, cov-launch) printed its counters, none a drop.
+[ "$(grep -c 'counters:' "$WORK/launch.log")" -eq 9 ] || { echo "expected 9 counter lines"; exit 1; }
+if grep -E "counters: received [0-9]+ dropped [1-9]" "$WORK/launch.log"; then
+  echo "a process counted a drop"
+  exit 1
+fi
 echo "PASS"
