@@ -1,7 +1,9 @@
 cmake_minimum_required(VERSION 3.22)
 project(persistent_coverage VERSION 0.1.0 LANGUAGES CXX)
 
-option(COV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
+# OFF for users: a newer compiler's new warnings must not break their build. scripts/test.sh
+# (and so CI) turns it ON.
+option(COV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(COV_BUILD_TESTS "Build the unit and integration tests" ON)
 option(COV_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
@@ -21,6 +23,7 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 include(cmake/CovTargetSettings.cmake)
+include(cmake/CovSanitizers.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(mrpt-containers REQUIRED)
@@ -55,4 +58,4 @@ endif()
 
 message(STATUS "persistent_coverage ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, "
                "warnings as errors ${COV_WARNINGS_AS_ERRORS}, tests ${COV_BUILD_TESTS}, "
-               "bench ${COV_BUILD_BENCH}, OpenCV ${OpenCV_VERSION}, MRPT ${mrpt-containers_VERSION}")
+               "bench ${COV_BUILD_BENCH}, sanitizers '${COV_SANITIZE}', OpenCV ${OpenCV_VERSION}, MRPT ${mrpt-containers_VERSION}")
