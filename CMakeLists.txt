@@ -25,11 +25,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 include(cmake/CovTargetSettings.cmake)
 include(cmake/CovSanitizers.cmake)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(mrpt-containers REQUIRED)
-find_package(mrpt-config REQUIRED)
-find_package(mrpt-maps REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+include(GNUInstallDirs)
+include(cmake/CovLibcovDependencies.cmake)
+cov_find_libcov_dependencies(find_package REQUIRED)
 
 add_subdirectory(libcov)
 find_package(PkgConfig REQUIRED)
@@ -55,6 +53,8 @@ if(COV_BUILD_BENCH)
     message(STATUS "Google Benchmark not found: bench/ is skipped (apt-get install libbenchmark-dev)")
   endif()
 endif()
+
+include(cmake/CovInstall.cmake)
 
 message(STATUS "persistent_coverage ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, "
                "warnings as errors ${COV_WARNINGS_AS_ERRORS}, tests ${COV_BUILD_TESTS}, "

@@ -20,6 +20,11 @@ add_custom_command(
   VERBATIM)
 add_custom_target(cov_lcmtypes_cpp DEPENDS ${COV_LCM_HEADERS})
 
+# Installed (the layout: cmake/CovInstall.cmake): the .lcm sources, and the C++ headers beside
+# libcov's, in include/cov/ as the generated code includes them ("cov/tick_t.hpp").
+install(FILES ${COV_LCM_TYPES} DESTINATION ${CMAKE_INSTALL_DATADIR}/cov/lcmtypes/cov)
+install(FILES ${COV_LCM_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cov)
+
 # The headers as SYSTEM includes: the generated code is not held to the project's warnings.
 add_library(cov_lcmtypes INTERFACE)
 add_library(cov::lcmtypes ALIAS cov_lcmtypes)
