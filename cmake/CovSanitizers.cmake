@@ -10,4 +10,12 @@ if(COV_SANITIZE)
   add_compile_options(-fsanitize=${COV_SANITIZE} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${COV_SANITIZE})
+  # UBSan's vptr check is left out: with it, GCC 12's code for LCM 1.3.1's untyped
+  # subscriptions (lcm-cpp-impl.hpp, LCMMHUntypedSubscription::cb_func) is reported on every
+  # message and, when let go on, calls the handler on a null object; a program of a dozen
+  # lines with LCM alone does the same, and runs clean without the check.
+  if(COV_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize=vptr)
+    add_link_options(-fno-sanitize=vptr)
+  endif()
 endif()
