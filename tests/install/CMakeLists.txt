@@ -7,4 +7,5 @@ add_test(NAME install.consumer
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work -DGENERATOR=${CMAKE_GENERATOR}
                  -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/InstallAndConsume.cmake)
-set_tests_properties(install.consumer PROPERTIES TIMEOUT 300 LABELS install)
+# Alone: its compile of the consumer would take the CPU from the wall-clock tests beside it.
+set_tests_properties(install.consumer PROPERTIES TIMEOUT 300 LABELS install RUN_SERIAL TRUE)
