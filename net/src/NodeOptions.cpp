@@ -34,7 +34,7 @@ const char* nodeOptionsHelp() {
          "  --queue N           messages per subscription before LCM drops (10000)\n"
          "  --late-agent I      cov-sim: start without waiting for agent I (repeatable)\n"
          "  --dump-map FILE     write the final map as text\n"
-         "  --quiet             no start-up dump\n";
+         "  --quiet             cov-sim: no start-up line; cov-agent: no late-start note\n";
 }
 
 namespace {

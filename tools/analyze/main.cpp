@@ -28,7 +28,9 @@ constexpr const char* kUsage =
     "  --agents I,J     the agents drawn in the frames (default: all)\n"
     "  --sample-every T the Λ distribution samples of the team view (default 5, cov-launch's)\n"
     "  --no-plots       no gnuplot pictures (data files only)\n"
-    "  --no-frames      no map frames\n";
+    "  --no-frames      no map frames\n"
+    "  --quiet          no tables on stdout (the channel table, the summaries); files and the\n"
+    "                   notes on stderr are unchanged\n";
 
 }  // namespace
 

@@ -20,6 +20,11 @@
 
 namespace cov::run {
 
+namespace {
+// The motion parts of a single run (Fig. 3's input), written by the recorder.
+std::string motionFileName(const std::string& suffix) { return "motion" + suffix + ".csv"; }
+}  // namespace
+
 std::vector<std::optional<PowerParams>> powerSettings(const Scenario& scenario) {
   std::vector<std::optional<PowerParams>> out;
   for (const PowerParams& p : scenario.compare) out.emplace_back(p);
@@ -30,15 +35,11 @@ std::vector<std::optional<PowerParams>> powerSettings(const Scenario& scenario) 
 // ---------------------------------------------------------------------------------------------
 SingleRunRecorder::SingleRunRecorder(std::string dir, std::string suffix,
                                      std::vector<double> snapshotTimes)
-    : dir_(std::move(dir)),
-      suffix_(suffix),
-      trajectoryName_("trajectory" + suffix + ".csv"),
-      motionName_("motion" + suffix + ".csv"),
-      times_(std::move(snapshotTimes)) {
+    : dir_(std::move(dir)), suffix_(suffix), times_(std::move(snapshotTimes)) {
   std::sort(times_.begin(), times_.end());
   std::filesystem::create_directories(dir_ + "/maps");
-  trajectory_ = std::fopen((dir_ + "/" + trajectoryName_).c_str(), "w");
-  motion_ = std::fopen((dir_ + "/" + motionName_).c_str(), "w");
+  trajectory_ = std::fopen((dir_ + "/trajectory" + suffix_ + ".csv").c_str(), "w");
+  motion_ = std::fopen((dir_ + "/" + motionFileName(suffix_)).c_str(), "w");
   if (!trajectory_ || !motion_) throw std::runtime_error("cannot write into '" + dir_ + "'");
   std::fputs(
       "t,agent,x,y,power,varsigma,w_loc,w_glo,u_x,u_y,u_loc_x,u_loc_y,u_glo_x,u_glo_y,"
@@ -172,7 +173,8 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
   std::atomic<std::size_t> nextJob{0};
   std::exception_ptr failure;
 
-  Progress progress(static_cast<int>(nJobs), options.progress && isatty(STDERR_FILENO));
+  std::optional<Progress> progress;  // none with --quiet
+  if (options.progress) progress.emplace(static_cast<int>(nJobs), isatty(STDERR_FILENO) != 0);
   auto worker = [&]() {
     for (std::size_t j = nextJob++; j < nJobs; j = nextJob++) {
       const std::size_t s = j / nSeeds, k = j % nSeeds;
@@ -198,7 +200,7 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
         if (!failure) failure = std::current_exception();
         nextJob = nJobs;  // the others finish their run and stop
       }
-      progress.tick();
+      if (progress) progress->tick();
     }
   };
   const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(nJobs)));
@@ -206,7 +208,7 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
   for (int i = 1; i < jobs; ++i) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
-  progress.finish();
+  if (progress) progress->finish();
   if (failure) std::rethrow_exception(failure);
 
   std::vector<report::SettingSummary> out;
@@ -237,7 +239,7 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
             dir, stem, target,
             scenario.name + " (" + labels.back() + "): coverage at t = " +
                 std::to_string(std::stoi(stem.substr(stem.rfind('t') + 1)))));
-      reportPlot(report::plotFig3(dir, "motion" + suffix[s] + ".csv", scenario.agentCount(),
+      reportPlot(report::plotFig3(dir, motionFileName(suffix[s]), scenario.agentCount(),
                                   scenario.name + " (" + labels.back() + "): motion action",
                                   "fig3" + suffix[s]));
     }

@@ -38,15 +38,12 @@ class SingleRunRecorder {
   void afterStep(const Mission& m, const std::vector<Vec2>& startPositions);
   /// The snapshot stems written so far (relative to dir).
   const std::vector<std::string>& snapshots() const { return stems_; }
-  const std::string& trajectoryFile() const { return trajectoryName_; }
-  const std::string& motionFile() const { return motionName_; }
 
  private:
   void snapshot(const Mission& m);
 
   std::string dir_;
   std::string suffix_;
-  std::string trajectoryName_, motionName_;
   std::vector<double> times_;
   std::size_t nextSnapshot_{0};
   std::vector<std::string> stems_;

@@ -193,6 +193,9 @@ void writeChannelsCsv(const std::string& path, const std::vector<ChannelRow>& ro
 }
 
 void printChannelTable(std::ostream& os, const std::vector<ChannelRow>& rows) {
+  // The rates' one decimal must not stay on the caller's stream ("t = 0 .. 1e+02" after it).
+  const std::ios_base::fmtflags flags = os.flags();
+  const std::streamsize precision = os.precision();
   std::size_t w = 7;
   for (const ChannelRow& r : rows) w = std::max(w, r.channel.size());
   const int W = static_cast<int>(w);
@@ -216,6 +219,8 @@ void printChannelTable(std::ostream& os, const std::vector<ChannelRow>& rows) {
   }
   os << "(lost: sequence gaps over the sender streams; decode: undecodable bytes; invalid: a "
         "field out of range; other: another mission's)\n";
+  os.flags(flags);
+  os.precision(precision);
 }
 
 }  // namespace cov::analysis

@@ -38,7 +38,6 @@ class SettingAccumulator {
   explicit SettingAccumulator(std::string power) : power_(std::move(power)) {}
   /// @throw std::invalid_argument when a run's time grid differs from the first run's.
   void add(const RunResult& run);
-  int runs() const { return runs_; }
   SettingSummary finish() const;
 
  private:
