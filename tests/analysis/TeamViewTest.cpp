@@ -84,36 +84,27 @@ tick_t tick(std::int64_t k, std::vector<pose_t> poses, std::vector<int> contribu
   return m;
 }
 
-// One objective (id 7 at (1.5, 0.5), 3 cells) for agent 0; agent 1 has none.
-objectives_t oneObjective(std::int64_t k) {
+// Tick k's objectives. With `oneBlob`: objective 7 at (1.5, 0.5), 3 cells, agent 0's; else
+// none. Agent 1 never has one.
+objectives_t objectives(std::int64_t k, bool oneBlob) {
   objectives_t m;
   m.tick = k;
   m.t = static_cast<double>(k);
   m.n_agents = 2;
-  m.objective_id = {7, -1};
-  m.has_point = {true, false};
-  m.point_x = {1.5, 0.0};
-  m.point_y = {0.5, 0.0};
-  m.n_blobs = 1;
-  m.blob_id = {7};
-  m.blob_x = {1.5};
-  m.blob_y = {0.5};
-  m.blob_cells = {3};
-  m.blob_error = {12.5};
-  m.blob_born = {0.0};
-  return m;
-}
-
-objectives_t noObjective(std::int64_t k) {
-  objectives_t m;
-  m.tick = k;
-  m.t = static_cast<double>(k);
-  m.n_agents = 2;
-  m.objective_id = {-1, -1};
-  m.has_point = {false, false};
-  m.point_x = {0.0, 0.0};
-  m.point_y = {0.0, 0.0};
-  m.n_blobs = 0;
+  m.objective_id = {oneBlob ? 7 : -1, -1};
+  m.has_point = {oneBlob, false};
+  m.point_x = {oneBlob ? 1.5 : 0.0, 0.0};
+  m.point_y = {oneBlob ? 0.5 : 0.0, 0.0};
+  m.n_blobs = 0;  // LCM leaves the counts of a new message uninitialised
+  if (oneBlob) {
+    m.n_blobs = 1;
+    m.blob_id = {7};
+    m.blob_x = {1.5};
+    m.blob_y = {0.5};
+    m.blob_cells = {3};
+    m.blob_error = {12.5};
+    m.blob_born = {0.0};
+  }
   return m;
 }
 
@@ -130,9 +121,9 @@ TEST(TeamView, RebuildsMapErrorPowerObjectivesAndPathsFromTheAgentsMessages) {
   // Step 0: commands, the objectives of tick 0, then the two deltas.
   v.onCommand(command(0, 0, 100.0, 3.0, 4.0));  // |u| = 5 > k = 1: 1 unit travelled
   v.onCommand(command(1, 0, 300.0, 0.3, 0.4));  // |u| = 0.5
-  v.onObjectives(oneObjective(0));
+  v.onObjectives(objectives(0, true));
   // Tick 1's update may come before step 0 is complete: step 0 still has tick 0's.
-  v.onObjectives(noObjective(1));
+  v.onObjectives(objectives(1, false));
   v.onDelta(delta(0, 0, 0, 0, 4.0));
   EXPECT_TRUE(v.synced());  // tick 0's delta: the map starts empty at t = 0
   EXPECT_EQ(v.tick(), 0);   // agent 1's delta of step 0 is still missing

@@ -1,5 +1,6 @@
 #include "Analyzer.h"
 
+#include <cov/analysis/AgentList.h>
 #include <cov/mission/Team.h>
 #include <cov/net/Clock.h>
 #include <cov/net/EventLoop.h>
@@ -103,16 +104,9 @@ AnalyzeOptions parseAnalyzeOptions(int argc, char** argv) {
       const double n = parseNumber(a, value());
       if (n < 1 || n != std::floor(n)) throw UsageError("--every: expected a whole number >= 1");
       o.every = static_cast<long>(n);
-    } else if (a == "--agents") {
-      std::stringstream ss(value());
-      std::string item;
-      while (std::getline(ss, item, ',')) {
-        const double id = parseNumber("--agents", item);
-        if (id < 0 || id != std::floor(id))
-          throw UsageError("--agents \"" + item + "\": not an agent id");
-        o.agents.push_back(static_cast<int>(id));
-      }
-    } else if (a == "--no-plots")
+    } else if (a == "--agents")
+      o.agents = analysis::parseAgentList(a, value());
+    else if (a == "--no-plots")
       o.plots = false;
     else if (a == "--no-frames")
       o.frames = false;
@@ -148,7 +142,7 @@ Analyzer::Analyzer(AnalyzeOptions options)
       scenario_(Scenario::load(o_.scenario)),
       agents_(scenario_.agentCount()),
       every_(o_.every > 0 ? o_.every : std::max(1L, static_cast<long>(scenario_.steps()) / 50)),
-      target_(scenario_.target.png.empty() ? scenario_.target.value : scenario_.target.hi),
+      target_(report::pictureTarget(scenario_)),
       mapsDir_(o_.out + "/maps"),
       analysis_(scenario_, o_.mission, o_.sampleEvery) {
   for (int id : o_.agents)
@@ -186,9 +180,8 @@ void Analyzer::recordFrame(const analysis::TeamView& v) {
   for (int i = 0; i < agents_; ++i) {
     const analysis::AgentView& a = v.agents()[static_cast<std::size_t>(i)];
     assigned.push_back(a.objectiveId);
-    const bool chosen =
-        o_.agents.empty() || std::find(o_.agents.begin(), o_.agents.end(), i) != o_.agents.end();
-    if (chosen && a.seen) drawn.push_back({a.position, a.radius, a.power});
+    if (analysis::isListed(o_.agents, i) && a.seen)
+      drawn.push_back({a.position, a.radius, a.power});
   }
   char stem[32];
   std::snprintf(stem, sizeof stem, "frame-%04zu", frames_.size());

@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -23,13 +22,6 @@ namespace {
 
 // The logger runs ahead of the nodes when the system allows (see startChildren).
 constexpr int kLoggerNice = -10;
-
-std::string defaultOutDir(const std::string& scenarioName) {
-  const std::time_t now = std::time(nullptr);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-  return "runs/" + scenarioName + "-lcm-" + stamp;
-}
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
@@ -46,7 +38,8 @@ Scenario loadChecked(const LaunchOptions& o) {
 
 // The outputs folder with the effective scenario, written before anything is started.
 std::string prepareOutputs(const std::string& outDir, const Scenario& scenario) {
-  const std::string dir = outDir.empty() ? defaultOutDir(scenario.name) : outDir;
+  const std::string dir =
+      outDir.empty() ? report::defaultOutputDir(scenario.name + "-lcm") : outDir;
   std::filesystem::create_directories(dir);
   std::ofstream f(dir + "/scenario.ini");
   f << scenario.dump();

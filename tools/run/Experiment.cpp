@@ -126,17 +126,7 @@ report::RunResult runMission(const Scenario& scenario, std::shared_ptr<const Dom
 
 // ---------------------------------------------------------------------------------------------
 namespace {
-
-std::vector<double> fractionsOf(double duration, std::initializer_list<double> f) {
-  std::vector<double> out;
-  for (double x : f) out.push_back(std::round(x * duration * 10.0) / 10.0);
-  return out;
-}
-
-void reportPlot(const report::PlotResult& r) {
-  if (!r.ok) std::cerr << "warning: picture " << r.png << " not made: " << r.message << "\n";
-}
-
+void reportPlot(const report::PlotResult& r) { report::warnIfNotMade(r, std::cerr); }
 }  // namespace
 
 std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
@@ -154,7 +144,7 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
   const bool single = nSeeds == 1 && !memq;
   const std::vector<double> snapshotTimes =
       options.snapshotTimes.empty()
-          ? fractionsOf(scenario.duration, {0.01, 0.05, 0.1, 0.2, 0.5, 1.0})
+          ? report::timesAtFractions(scenario.duration, {0.01, 0.05, 0.1, 0.2, 0.5, 1.0})
           : options.snapshotTimes;
 
   // Each setting folds its runs in seed order; a run that finishes early waits in `pending`,
@@ -217,18 +207,17 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
   // Files and pictures.
   const std::string& dir = options.outDir;
   report::writeSummaryJson(dir + "/summary.json", scenario.name, options.seeds, out);
-  const std::vector<double> boxTimes =
-      fractionsOf(scenario.duration, {0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 1.0});
+  const std::vector<double> boxTimes = report::boxPlotTimes(scenario.duration);
   std::vector<std::string> labels, series;
   for (std::size_t s = 0; s < out.size(); ++s) {
     const std::string ts = "timeseries" + suffix[s] + ".csv";
     const std::string box = "boxplot" + suffix[s] + ".csv";
     report::writeTimeseriesCsv(dir + "/" + ts, out[s]);
     report::writeBoxCsv(dir + "/" + box, out[s], boxTimes);
-    labels.push_back(out[s].power == "variable" ? "variable" : "K=" + out[s].power);
+    labels.push_back(report::settingTitle(out[s].power));
     series.push_back(ts);
     if (!options.plots) continue;
-    const double target = scenario.target.png.empty() ? scenario.target.value : scenario.target.hi;
+    const double target = report::pictureTarget(scenario);
     reportPlot(report::plotFig2(dir, ts, box, target,
                                 scenario.name + ": " + labels.back() + " power, " +
                                     std::to_string(nSeeds) + (nSeeds == 1 ? " run" : " runs"),

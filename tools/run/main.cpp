@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -44,13 +43,6 @@ using cov::HelpRequested;
 using cov::parseInteger;
 using cov::parseNumber;
 using cov::UsageError;
-
-std::string defaultOutDir(const std::string& scenarioName) {
-  const std::time_t now = std::time(nullptr);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-  return "runs/" + scenarioName + "-" + stamp;
-}
 
 int run(int argc, char** argv) {
   std::string scenarioPath, outDir;
@@ -104,7 +96,7 @@ int run(int argc, char** argv) {
     for (long s = 1; s <= *seeds; ++s) opt.seeds.push_back(static_cast<std::uint64_t>(s));
   else
     opt.seeds.push_back(seed ? static_cast<std::uint64_t>(*seed) : scenario.seed);
-  opt.outDir = outDir.empty() ? defaultOutDir(scenario.name) : outDir;
+  opt.outDir = outDir.empty() ? cov::report::defaultOutputDir(scenario.name) : outDir;
   std::filesystem::create_directories(opt.outDir);
   {
     std::ofstream f(opt.outDir + "/scenario.ini");

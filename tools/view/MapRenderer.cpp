@@ -1,5 +1,7 @@
 #include "MapRenderer.h"
 
+#include <cov/analysis/AgentList.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
@@ -56,9 +58,7 @@ cv::Mat MapRenderer::render(const analysis::TeamView& view, const std::vector<in
   for (const auto& a : team) maxU = std::max(maxU, a.u.norm());
   for (std::size_t i = 0; i < team.size(); ++i) {
     const analysis::AgentView& a = team[i];
-    const bool chosen = agents.empty() || std::find(agents.begin(), agents.end(),
-                                                    static_cast<int>(i)) != agents.end();
-    if (!a.seen || !chosen) continue;
+    if (!a.seen || !analysis::isListed(agents, static_cast<int>(i))) continue;
     const cv::Point c = pixel(a.position);
     if (a.objectivePoint)
       cv::line(img, c, pixel(*a.objectivePoint), cv::Scalar(200, 200, 200), 1, cv::LINE_AA);

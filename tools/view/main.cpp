@@ -1,11 +1,13 @@
 // cov-view: the live view of a running mission (or of lcm-logplayer's replay): the team's
 // coverage map rebuilt from the deltas, the agents, their footprints and objectives, in an
 // OpenCV window, or as PNG frames at a given rate with --headless.
+#include <cov/analysis/AgentList.h>
 #include <cov/analysis/MissionAnalysis.h>
 #include <cov/net/Clock.h>
 #include <cov/net/EventLoop.h>
 #include <cov/net/LcmUrl.h>
 #include <cov/net/NodeOptions.h>
+#include <cov/report/OutputFiles.h>
 #include <cov/scenario/Scenario.h>
 #include <cov/util/CommandLine.h>
 
@@ -73,12 +75,9 @@ Options parse(int argc, char** argv) {
       o.maxFrames = static_cast<long>(cov::parseNumber(a, value()));
     else if (a == "--width")
       o.width = static_cast<int>(cov::parseNumber(a, value()));
-    else if (a == "--agents") {
-      std::stringstream ss(value());
-      std::string item;
-      while (std::getline(ss, item, ','))
-        o.agents.push_back(static_cast<int>(cov::parseNumber(a, item)));
-    } else
+    else if (a == "--agents")
+      o.agents = cov::analysis::parseAgentList(a, value());
+    else
       throw UsageError("unknown argument " + a);
   }
   if (o.scenario.empty()) throw UsageError("--scenario is needed (the domain is in no message)");
@@ -95,7 +94,7 @@ int run(int argc, char** argv) {
   if (window && !std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
     throw std::runtime_error("no display (DISPLAY is not set): use --headless --out DIR");
   const cov::Scenario scenario = cov::Scenario::load(o.scenario);
-  const double target = scenario.target.png.empty() ? scenario.target.value : scenario.target.hi;
+  const double target = cov::report::pictureTarget(scenario);
   if (!o.out.empty()) std::filesystem::create_directories(o.out);
 
   cov::analysis::MissionAnalysis analysis(scenario, o.mission, 5.0);

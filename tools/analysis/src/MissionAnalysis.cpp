@@ -83,36 +83,27 @@ MissionAnalysis::MissionAnalysis(const Scenario& scenario, std::string mission, 
 
 MissionAnalysis::~MissionAnalysis() = default;
 
+// Our channel `channel` through an Endpoint of its own (so that it counts on its own), its
+// messages checked by the nodes' validation before they reach `handler`.
+template <class Msg>
+void MissionAnalysis::follow(const char* channel, void (MissionAnalysis::*handler)(const Msg&)) {
+  Channel& c = *channels_.at(channel);
+  c.endpoint = std::make_unique<net::Endpoint>(memq_, mission_, kAnalyzerName, 16);
+  const net::MessageLimits* l = &limits_;
+  c.endpoint->subscribe<Msg>(channel, handler, this,
+                             [l](const Msg& m) { return net::isValid(m, *l); });
+}
+
 void MissionAnalysis::start(const std::string& mission) {
   mission_ = mission;
   collector_ = std::make_unique<team::RunCollector>(memq_, scenario_, mission, 16);
-  auto endpoint = [&](const char* name) -> net::Endpoint& {
-    Channel& c = *channels_.at(name);
-    c.endpoint = std::make_unique<net::Endpoint>(memq_, mission, kAnalyzerName, 16);
-    return *c.endpoint;
-  };
-  const net::MessageLimits* l = &limits_;
-  endpoint(net::kTickChannel)
-      .subscribe<tick_t>(net::kTickChannel, &MissionAnalysis::onTick, this,
-                         [l](const tick_t& m) { return net::isValid(m, *l); });
-  endpoint(net::kCommandChannel)
-      .subscribe<command_t>(net::kCommandChannel, &MissionAnalysis::onCommand, this,
-                            [l](const command_t& m) { return net::isValid(m, *l); });
-  endpoint(net::kDeltaChannel)
-      .subscribe<coverage_delta_t>(net::kDeltaChannel, &MissionAnalysis::onDelta, this,
-                                   [l](const coverage_delta_t& m) { return net::isValid(m, *l); });
-  endpoint(net::kObjectivesChannel)
-      .subscribe<objectives_t>(net::kObjectivesChannel, &MissionAnalysis::onObjectives, this,
-                               [l](const objectives_t& m) { return net::isValid(m, *l); });
-  endpoint(net::kMapTileChannel)
-      .subscribe<map_tile_t>(net::kMapTileChannel, &MissionAnalysis::onTile, this,
-                             [l](const map_tile_t& m) { return net::isValid(m, *l); });
-  endpoint(net::kMetricsChannel)
-      .subscribe<metrics_t>(net::kMetricsChannel, &MissionAnalysis::onMetrics, this,
-                            [l](const metrics_t& m) { return net::isValid(m, *l); });
-  endpoint(net::kStatusChannel)
-      .subscribe<status_t>(net::kStatusChannel, &MissionAnalysis::onStatus, this,
-                           [l](const status_t& m) { return net::isValid(m, *l); });
+  follow<tick_t>(net::kTickChannel, &MissionAnalysis::onTick);
+  follow<command_t>(net::kCommandChannel, &MissionAnalysis::onCommand);
+  follow<coverage_delta_t>(net::kDeltaChannel, &MissionAnalysis::onDelta);
+  follow<objectives_t>(net::kObjectivesChannel, &MissionAnalysis::onObjectives);
+  follow<map_tile_t>(net::kMapTileChannel, &MissionAnalysis::onTile);
+  follow<metrics_t>(net::kMetricsChannel, &MissionAnalysis::onMetrics);
+  follow<status_t>(net::kStatusChannel, &MissionAnalysis::onStatus);
 }
 
 void MissionAnalysis::onEvent(const std::string& channel, const void* data, int size,

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <locale>
 #include <optional>
+#include <ostream>
 #include <stdexcept>
 #include <system_error>
 
@@ -152,3 +153,11 @@ PlotResult runGnuplot(const std::string& dir, const std::string& name, const std
 }
 
 }  // namespace cov::report::plot
+
+namespace cov::report {
+
+void warnIfNotMade(const PlotResult& r, std::ostream& os) {
+  if (!r.ok) os << "warning: picture " << r.png << " not made: " << r.message << "\n";
+}
+
+}  // namespace cov::report

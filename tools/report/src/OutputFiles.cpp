@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -25,6 +26,31 @@ bool isConstant(const std::string& power) { return power != "variable"; }
 
 std::string settingLabel(const std::string& power) {
   return isConstant(power) ? "K" + power : power;
+}
+
+std::string settingTitle(const std::string& power) {
+  return isConstant(power) ? "K=" + power : power;
+}
+
+std::string defaultOutputDir(const std::string& name) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return "runs/" + name + "-" + stamp;
+}
+
+std::vector<double> timesAtFractions(double duration, std::initializer_list<double> fractions) {
+  std::vector<double> out;
+  for (double x : fractions) out.push_back(std::round(x * duration * 10.0) / 10.0);
+  return out;
+}
+
+std::vector<double> boxPlotTimes(double duration) {
+  return timesAtFractions(duration, {0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 1.0});
+}
+
+double pictureTarget(const Scenario& scenario) {
+  return scenario.target.png.empty() ? scenario.target.value : scenario.target.hi;
 }
 
 void writeSummaryJson(const std::string& path, const std::string& scenario,
@@ -92,8 +118,8 @@ void writeSettingsCsv(const std::string& path, const std::vector<SettingSummary>
   auto f = openOut(path);
   f << "power,integrated_error,path_length,steady_error,mean_power_steady\n";
   for (const auto& s : settings)
-    f << (isConstant(s.power) ? "K=" + s.power : s.power) << ',' << s.integratedError << ','
-      << s.pathLength << ',' << s.steadyError << ',' << s.meanPowerSteady << '\n';
+    f << settingTitle(s.power) << ',' << s.integratedError << ',' << s.pathLength << ','
+      << s.steadyError << ',' << s.meanPowerSteady << '\n';
 }
 
 void writeSnapshot(const std::string& dir, const std::string& stem, const CoverageMap& map,

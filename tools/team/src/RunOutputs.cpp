@@ -27,19 +27,15 @@ void writeRunOutputs(const std::string& dir, const Scenario& scenario, const rep
   const report::SettingSummary s = report::summariseRun(run);
   report::writeSummaryJson(dir + "/summary.json", scenario.name, {run.seed}, {s});
   report::writeTimeseriesCsv(dir + "/timeseries.csv", s);
-  // The box-plot times of cov-run.
-  std::vector<double> boxTimes;
-  for (double x : {0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 1.0})
-    boxTimes.push_back(std::round(x * scenario.duration * 10.0) / 10.0);
-  report::writeBoxCsv(dir + "/boxplot.csv", s, boxTimes);
+  report::writeBoxCsv(dir + "/boxplot.csv", s, report::boxPlotTimes(scenario.duration));
   writeMetricsCsv(dir + "/metrics.csv", run);
   if (plots) {
-    const double target = scenario.target.png.empty() ? scenario.target.value : scenario.target.hi;
-    const std::string label = s.power == "variable" ? "variable" : "K=" + s.power;
-    const report::PlotResult p =
-        report::plotFig2(dir, "timeseries.csv", "boxplot.csv", target,
-                         scenario.name + ": " + label + " power, 1 run (LCM team)", "fig2");
-    if (!p.ok) std::cerr << "warning: picture " << p.png << " not made: " << p.message << "\n";
+    report::warnIfNotMade(
+        report::plotFig2(
+            dir, "timeseries.csv", "boxplot.csv", report::pictureTarget(scenario),
+            scenario.name + ": " + report::settingTitle(s.power) + " power, 1 run (LCM team)",
+            "fig2"),
+        std::cerr);
   }
 }
 

@@ -80,6 +80,8 @@ class MissionAnalysis {
  private:
   struct Channel;
   void start(const std::string& mission);
+  template <class Msg>
+  void follow(const char* channel, void (MissionAnalysis::*handler)(const Msg&));
   void onTick(const tick_t& m) { team_.onTick(m); }
   void onCommand(const command_t& m) { team_.onCommand(m); }
   void onDelta(const coverage_delta_t& m) { team_.onDelta(m); }

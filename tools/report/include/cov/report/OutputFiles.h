@@ -3,8 +3,10 @@
 #include <cov/core/CoverageMap.h>
 #include <cov/objectives/Objective.h>
 #include <cov/report/Summary.h>
+#include <cov/scenario/Scenario.h>
 
 #include <cstdint>
+#include <initializer_list>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -13,6 +15,20 @@ namespace cov::report {
 
 /// A file-system-safe label for a power setting: "variable" or "K500".
 std::string settingLabel(const std::string& power);
+/// A power setting as titles and settings.csv name it: "variable" or "K=500".
+std::string settingTitle(const std::string& power);
+
+/// The default outputs folder of a run named `name`: runs/<name>-<local date>-<time>.
+std::string defaultOutputDir(const std::string& name);
+
+/// Times at the given fractions of a run's `duration`, rounded to 0.1 time units.
+std::vector<double> timesAtFractions(double duration, std::initializer_list<double> fractions);
+/// The box-plot times of a run: 5, 10, 20, 30, 50, 70, 90 and 100 % of its duration.
+std::vector<double> boxPlotTimes(double duration);
+
+/// Λ* of a scenario's pictures (the middle of the colour scale, the dashed line of Fig. 2):
+/// the uniform target, or the top of a target map's range.
+double pictureTarget(const Scenario& scenario);
 
 /// summary.json: {"scenario", "seeds", "settings": [{power, runs, steady_error, ...}]}.
 /// A constant power is written as a number, the variable law as "variable".

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,9 @@ struct PlotResult {
   bool ok{false};
   std::string message;  //!< on failure: why, with gnuplot's stderr; on success: "wrote ..."
 };
+
+/// "warning: picture <png> not made: <message>" on `os` when `r` failed; nothing otherwise.
+void warnIfNotMade(const PlotResult& r, std::ostream& os);
 
 // Every writer below reads files that cov-run wrote into `dir` (names relative to `dir`),
 // writes `<name>.gp` there, runs `gnuplot <name>.gp` with `dir` as the working directory,
