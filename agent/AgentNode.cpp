@@ -34,8 +34,9 @@ AgentNode::AgentNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOpt
   endpoint_.subscribe<coverage_delta_t>(
       net::kDeltaChannel, &AgentNode::onDelta, this,
       [this](const coverage_delta_t& m) { return net::isValid(m, limits_); });
-  endpoint_.subscribe<objectives_t>(net::kObjectivesChannel, &AgentNode::onObjectives, this,
-                                    [this](const objectives_t& m) { return net::isValid(m, limits_); });
+  endpoint_.subscribe<objectives_t>(
+      net::kObjectivesChannel, &AgentNode::onObjectives, this,
+      [this](const objectives_t& m) { return net::isValid(m, limits_); });
   endpoint_.subscribe<map_tile_t>(net::kMapTileChannel, &AgentNode::onTile, this,
                                   [this](const map_tile_t& m) { return net::isValid(m, limits_); });
   endpoint_.subscribe<status_t>(net::kStatusChannel, &AgentNode::onStatus, this,
@@ -64,16 +65,16 @@ void AgentNode::onTick(const tick_t& m) {
 void AgentNode::onDelta(const coverage_delta_t& m) {
   if (m.agent == id_) return;  // our own deposit is added locally
   replica_.addDelta(m);
-  if (life_.ended()) replica_.applyDue();
-  else process();
+  if (life_.ended())
+    replica_.applyDue();
+  else
+    process();
 }
 
 void AgentNode::onObjectives(const objectives_t& m) {
   if (m.tick < objectivesTick_) return;
   objectivesTick_ = m.tick;
-  const auto k = static_cast<std::size_t>(id_);
-  objectiveId_ = m.objective_id[k];
-  objective_ = m.has_point[k] ? std::optional<Vec2>(Vec2(m.point_x[k], m.point_y[k])) : std::nullopt;
+  assignment_ = net::assignmentOf(m, id_);
   process();
 }
 
@@ -83,7 +84,8 @@ void AgentNode::onTile(const map_tile_t& m) {
     std::fprintf(stderr,
                  "cov-agent-%d: synced from keyframe %lld at t = %.17g (first tick seen at t = "
                  "%.17g, %.6g time units later)\n",
-                 id_, static_cast<long long>(m.keyframe), m.t, firstTickTime_, m.t - firstTickTime_);
+                 id_, static_cast<long long>(m.keyframe), m.t, firstTickTime_,
+                 m.t - firstTickTime_);
     process();
   }
 }
@@ -102,13 +104,15 @@ void AgentNode::process() {
     }
     // Lockstep: wait for the previous step's deltas, at most the deadline (then the delta
     // was lost on the bus: go on without it, counted, and rebuild the map below).
-    if (!replica_.advanceTo(m, life_.forcingEnd() ||
-                                   deltaWait_.expired(m.tick, net::nowSeconds(), options_.deadline)))
+    if (!replica_.advanceTo(m, life_.forcingEnd() || deltaWait_.expired(m.tick, net::nowSeconds(),
+                                                                        options_.deadline)))
       return;
     if (replica_.takeLoss()) {
       // A delta (or a tick) was lost: our copy is wrong; rebuild it from the next keyframe.
-      std::fprintf(stderr, "cov-agent-%d: lost deltas before tick %lld: rebuilding the map from "
-                   "the next keyframe\n", id_, static_cast<long long>(m.tick));
+      std::fprintf(stderr,
+                   "cov-agent-%d: lost deltas before tick %lld: rebuilding the map from "
+                   "the next keyframe\n",
+                   id_, static_cast<long long>(m.tick));
       replica_.desync();
       keyframeNotBefore_ = net::nowUtime() + kKeyframeGuard;
       ++resyncs_;
@@ -144,7 +148,8 @@ void AgentNode::process() {
 void AgentNode::decide(const tick_t& m) {
   const pose_t& pose = m.poses[static_cast<std::size_t>(id_)];
   const Vec2 p(pose.x, pose.y);
-  const AgentDecision& d = controller_.decide(replica_.map(), p, objective_, dt_);
+  const std::optional<Vec2>& objective = assignment_.point;
+  const AgentDecision& d = controller_.decide(replica_.map(), p, objective, dt_);
   decidedTick_ = m.tick;
   ++decisions_;
   const CoveragePatch& dep = controller_.deposit();
@@ -164,10 +169,10 @@ void AgentNode::decide(const tick_t& m) {
   c.varsigma = d.motion.varsigma;
   c.w_loc = d.motion.wLoc;
   c.w_glo = d.motion.wGlo;
-  c.objective_id = objectiveId_;
-  c.has_objective = objective_.has_value();
-  c.objective_x = objective_ ? objective_->x() : 0.0;
-  c.objective_y = objective_ ? objective_->y() : 0.0;
+  c.objective_id = assignment_.objectiveId;
+  c.has_objective = objective.has_value();
+  c.objective_x = objective ? objective->x() : 0.0;
+  c.objective_y = objective ? objective->y() : 0.0;
   c.tick_utime = m.utime;
   endpoint_.publish(net::kCommandChannel, c);
 }
@@ -180,7 +185,8 @@ void AgentNode::poll() {
   // Lockstep waits (deltas of a step, objectives of a tick) end after the deadline: what has
   // not come by then was lost on the bus, counted, and the map rebuilt from a keyframe.
   const bool atEnd = replica_.tick() >= static_cast<std::int64_t>(scenario_.steps());
-  if (life_.finish(now, atEnd, [this] { process(); }, [this] { replica_.applyDue(); }))
+  if (life_.finish(
+          now, atEnd, [this] { process(); }, [this] { replica_.applyDue(); }))
     done_ = true;
 }
 
@@ -192,14 +198,15 @@ void AgentNode::publishStatus(std::int8_t state) {
 void AgentNode::finish(bool interrupted) {
   publishStatus(interrupted ? status_t::STOPPED : status_t::DONE);
   if (!options_.dumpMap.empty()) net::writeMapFile(options_.dumpMap, replica_.map());
-  std::fprintf(stderr,
-               "cov-agent-%d: %s at tick %lld, %lld decisions, deposited %.6g, late start %s, "
-               "map rms error %.6g, late deltas discarded %lld applied %lld missing %lld, resyncs %lld\n",
-               id_, interrupted ? "stopped" : "done", static_cast<long long>(replica_.tick()),
-               static_cast<long long>(decisions_), deposited_, lateStart_ ? "yes" : "no",
-               replica_.map().rmsError(), static_cast<long long>(replica_.lateDiscarded()),
-               static_cast<long long>(replica_.lateApplied()),
-               static_cast<long long>(replica_.missingDeltas()), static_cast<long long>(resyncs_));
+  std::fprintf(
+      stderr,
+      "cov-agent-%d: %s at tick %lld, %lld decisions, deposited %.6g, late start %s, "
+      "map rms error %.6g, late deltas discarded %lld applied %lld missing %lld, resyncs %lld\n",
+      id_, interrupted ? "stopped" : "done", static_cast<long long>(replica_.tick()),
+      static_cast<long long>(decisions_), deposited_, lateStart_ ? "yes" : "no",
+      replica_.map().rmsError(), static_cast<long long>(replica_.lateDiscarded()),
+      static_cast<long long>(replica_.lateApplied()),
+      static_cast<long long>(replica_.missingDeltas()), static_cast<long long>(resyncs_));
   std::fprintf(stderr, "cov-agent-%d: counters: %s\n", id_, endpoint_.counters().line().c_str());
 }
 

@@ -60,8 +60,7 @@ class AgentNode {
   std::deque<tick_t> ticks_;
   std::int64_t decidedTick_{-1};
   std::int64_t objectivesTick_{-1};
-  std::optional<Vec2> objective_;
-  int objectiveId_{-1};
+  ObjectiveAssignment assignment_;        // from the coordinator's last objectives
   net::ReplicaLifecycle life_{options_};  // heartbeat and end of the mission
   bool lateStart_{false};
   double firstTickTime_{0.0};

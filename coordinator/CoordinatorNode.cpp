@@ -10,9 +10,6 @@
 
 namespace cov {
 
-namespace {
-}  // namespace
-
 CoordinatorNode::CoordinatorNode(lcm::LCM& lcm, const Scenario& scenario,
                                  const net::NodeOptions& options)
     : scenario_(scenario),
@@ -36,7 +33,6 @@ CoordinatorNode::CoordinatorNode(lcm::LCM& lcm, const Scenario& scenario,
                                 [this](const status_t& m) { return net::isValid(m, limits_); });
   // A restarted coordinator has no keyframe to learn from: it starts from the first tick it
   // sees with an empty map (documented limitation; the agents keep theirs).
-  objectivesMsg_.n_agents = agents_;
 }
 
 void CoordinatorNode::onTick(const tick_t& m) {
@@ -53,8 +49,10 @@ void CoordinatorNode::onTick(const tick_t& m) {
 
 void CoordinatorNode::onDelta(const coverage_delta_t& m) {
   replica_.addDelta(m);
-  if (life_.ended()) replica_.applyDue();
-  else process();
+  if (life_.ended())
+    replica_.applyDue();
+  else
+    process();
 }
 
 void CoordinatorNode::onStatus(const status_t& m) {
@@ -71,8 +69,8 @@ void CoordinatorNode::process() {
     }
     // Lockstep: wait for the previous step's deltas, at most the deadline (then the delta
     // was lost on the bus: go on without it, counted).
-    if (!replica_.advanceTo(m, life_.forcingEnd() ||
-                                   deltaWait_.expired(m.tick, net::nowSeconds(), options_.deadline)))
+    if (!replica_.advanceTo(m, life_.forcingEnd() || deltaWait_.expired(m.tick, net::nowSeconds(),
+                                                                        options_.deadline)))
       return;
     const auto k = static_cast<std::size_t>(m.tick);
     if (m.tick >= m.total_ticks) {
@@ -93,38 +91,8 @@ void CoordinatorNode::publishObjectives(const tick_t& m) {
     positions_[i] = Vec2(m.poses[i].x, m.poses[i].y);
   selector_->update(replica_.map(), positions_, assignments_);
   objectivesTick_ = m.tick;
-  objectives_t& o = objectivesMsg_;
-  o.tick = m.tick;
-  o.t = m.t;
-  const auto n = static_cast<std::size_t>(agents_);
-  o.objective_id.resize(n);
-  o.has_point.resize(n);
-  o.point_x.resize(n);
-  o.point_y.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const ObjectiveAssignment& a = assignments_[i];
-    o.objective_id[i] = a.objectiveId;
-    o.has_point[i] = a.point.has_value();
-    o.point_x[i] = a.point ? a.point->x() : 0.0;
-    o.point_y[i] = a.point ? a.point->y() : 0.0;
-  }
-  const auto& objs = selector_->objectives();
-  o.n_blobs = static_cast<std::int32_t>(objs.size());
-  o.blob_id.clear();
-  o.blob_x.clear();
-  o.blob_y.clear();
-  o.blob_cells.clear();
-  o.blob_error.clear();
-  o.blob_born.clear();
-  for (const Objective& b : objs) {
-    o.blob_id.push_back(b.id);
-    o.blob_x.push_back(b.position.x());
-    o.blob_y.push_back(b.position.y());
-    o.blob_cells.push_back(static_cast<std::int32_t>(b.cells));
-    o.blob_error.push_back(b.error);
-    o.blob_born.push_back(b.born);
-  }
-  endpoint_.publish(net::kObjectivesChannel, o);
+  net::toMessage(assignments_, selector_->objectives(), m.tick, m.t, objectivesMsg_);
+  endpoint_.publish(net::kObjectivesChannel, objectivesMsg_);
 }
 
 void CoordinatorNode::publishKeyframe() {
@@ -140,7 +108,8 @@ void CoordinatorNode::poll() {
   if (life_.heartbeatDue(now))
     publishStatus(life_.isStarted() ? status_t::RUNNING : status_t::READY);
   const bool atEnd = replica_.tick() >= static_cast<std::int64_t>(scenario_.steps());
-  if (life_.finish(now, atEnd, [this] { process(); }, [this] { replica_.applyDue(); }))
+  if (life_.finish(
+          now, atEnd, [this] { process(); }, [this] { replica_.applyDue(); }))
     done_ = true;
 }
 

@@ -67,8 +67,9 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
 
   endpoint_.subscribe<command_t>(net::kCommandChannel, &SimNode::onCommand, this,
                                  [this](const command_t& m) { return net::isValid(m, limits_); });
-  endpoint_.subscribe<objectives_t>(net::kObjectivesChannel, &SimNode::onObjectives, this,
-                                    [this](const objectives_t& m) { return net::isValid(m, limits_); });
+  endpoint_.subscribe<objectives_t>(
+      net::kObjectivesChannel, &SimNode::onObjectives, this,
+      [this](const objectives_t& m) { return net::isValid(m, limits_); });
   endpoint_.subscribe<status_t>(net::kStatusChannel, &SimNode::onStatus, this,
                                 [this](const status_t& m) { return net::isValid(m, limits_); });
   created_ = net::nowSeconds();
@@ -114,7 +115,8 @@ bool SimNode::lockstepReady() const {
 }
 
 void SimNode::start() {
-  for (int i = 0; i < agents_; ++i) present_[static_cast<std::size_t>(i)] = ready_[static_cast<std::size_t>(i)];
+  for (int i = 0; i < agents_; ++i)
+    present_[static_cast<std::size_t>(i)] = ready_[static_cast<std::size_t>(i)];
   phase_ = Phase::kRunning;
   runStart_ = net::nowSeconds();
   nextStepAt_ = runStart_ + dt_ / options_.rtf;
@@ -265,22 +267,9 @@ void SimNode::publishMetrics() {
   metrics_t& m = metricsMsg_;
   m.tick = tick_;
   m.total_ticks = total_;
-  m.t = s.time;
-  m.error = s.error;
-  m.rms_error = s.rmsError;
-  m.mean_error = s.meanError;
-  m.mean_power = s.meanPower;
-  m.objectives = s.objectives;
-  m.has_distribution = static_cast<std::size_t>(tick_) % sampleSteps_ == 0 || tick_ == total_;
-  if (m.has_distribution) {
-    const BoxStats b = coverageDistribution(map_);
-    m.lambda_min = b.min;
-    m.lambda_q1 = b.q1;
-    m.lambda_median = b.median;
-    m.lambda_q3 = b.q3;
-    m.lambda_max = b.max;
-    m.lambda_mean = b.mean;
-  }
+  const bool sampled = static_cast<std::size_t>(tick_) % sampleSteps_ == 0 || tick_ == total_;
+  net::toMessage(s, sampled ? std::optional<BoxStats>(coverageDistribution(map_)) : std::nullopt,
+                 m);
   m.power = powerName_;
   m.seed = static_cast<std::int64_t>(seed_);
   m.path_length = pathLengths_;
@@ -312,9 +301,9 @@ void SimNode::finish(bool interrupted) {
                "stale commands %lld, pose->command latency median %.1f us p99 %.1f us (%zu)\n",
                interrupted ? "stopped" : "done", static_cast<long long>(tick_),
                static_cast<long long>(total_), ticksPerSecond(), metrics_.last().rmsError,
-               static_cast<long long>(absentEvents_), static_cast<long long>(staleCommands_), med * 1e6, p99 * 1e6, latencies_.size());
+               static_cast<long long>(absentEvents_), static_cast<long long>(staleCommands_),
+               med * 1e6, p99 * 1e6, latencies_.size());
   std::fprintf(stderr, "cov-sim: counters: %s\n", endpoint_.counters().line().c_str());
 }
 
 }  // namespace cov
-

@@ -25,6 +25,97 @@ void fromMessage(const coverage_delta_t& msg, CoveragePatch& out) {
   out.increments = msg.increments;
 }
 
+void toMessage(const std::vector<ObjectiveAssignment>& assignments,
+               const std::vector<Objective>& objectives, std::int64_t tick, double t,
+               objectives_t& out) {
+  out.tick = tick;
+  out.t = t;
+  const std::size_t n = assignments.size();
+  out.n_agents = static_cast<std::int32_t>(n);
+  out.objective_id.resize(n);
+  out.has_point.resize(n);
+  out.point_x.resize(n);
+  out.point_y.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const ObjectiveAssignment& a = assignments[i];
+    out.objective_id[i] = a.objectiveId;
+    out.has_point[i] = a.point.has_value();
+    out.point_x[i] = a.point ? a.point->x() : 0.0;
+    out.point_y[i] = a.point ? a.point->y() : 0.0;
+  }
+  const std::size_t b = objectives.size();
+  out.n_blobs = static_cast<std::int32_t>(b);
+  out.blob_id.resize(b);
+  out.blob_x.resize(b);
+  out.blob_y.resize(b);
+  out.blob_cells.resize(b);
+  out.blob_error.resize(b);
+  out.blob_born.resize(b);
+  for (std::size_t j = 0; j < b; ++j) {
+    const Objective& o = objectives[j];
+    out.blob_id[j] = o.id;
+    out.blob_x[j] = o.position.x();
+    out.blob_y[j] = o.position.y();
+    out.blob_cells[j] = static_cast<std::int32_t>(o.cells);
+    out.blob_error[j] = o.error;
+    out.blob_born[j] = o.born;
+  }
+}
+
+ObjectiveAssignment assignmentOf(const objectives_t& msg, int agent) {
+  const auto i = static_cast<std::size_t>(agent);
+  ObjectiveAssignment a;
+  a.objectiveId = msg.objective_id[i];
+  if (msg.has_point[i]) a.point = Vec2(msg.point_x[i], msg.point_y[i]);
+  return a;
+}
+
+void fromMessage(const objectives_t& msg, std::vector<Objective>& out) {
+  out.resize(static_cast<std::size_t>(msg.n_blobs));
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    Objective& o = out[j];
+    o = Objective();
+    o.id = msg.blob_id[j];
+    o.position = Vec2(msg.blob_x[j], msg.blob_y[j]);
+    o.cells = static_cast<std::size_t>(msg.blob_cells[j]);
+    o.error = msg.blob_error[j];
+    o.born = msg.blob_born[j];
+  }
+}
+
+void toMessage(const MetricsSample& sample, const std::optional<BoxStats>& distribution,
+               metrics_t& out) {
+  out.t = sample.time;
+  out.error = sample.error;
+  out.rms_error = sample.rmsError;
+  out.mean_error = sample.meanError;
+  out.mean_power = sample.meanPower;
+  out.objectives = sample.objectives;
+  out.has_distribution = distribution.has_value();
+  const BoxStats b = distribution.value_or(BoxStats{});
+  out.lambda_min = b.min;
+  out.lambda_q1 = b.q1;
+  out.lambda_median = b.median;
+  out.lambda_q3 = b.q3;
+  out.lambda_max = b.max;
+  out.lambda_mean = b.mean;
+}
+
+void fromMessage(const metrics_t& msg, MetricsSample& out) {
+  out.time = msg.t;
+  out.error = msg.error;
+  out.rmsError = msg.rms_error;
+  out.meanError = msg.mean_error;
+  out.meanPower = msg.mean_power;
+  out.objectives = msg.objectives;
+}
+
+std::optional<BoxStats> distributionOf(const metrics_t& msg) {
+  if (!msg.has_distribution) return std::nullopt;
+  return BoxStats{msg.lambda_min, msg.lambda_q1,  msg.lambda_median,
+                  msg.lambda_q3,  msg.lambda_max, msg.lambda_mean};
+}
+
 namespace {
 bool finite(double x) { return std::isfinite(x); }
 bool agentOk(int a, const MessageLimits& l) { return a >= 0 && a < l.agents; }
@@ -140,8 +231,8 @@ bool arraysFit(const metrics_t*, const void* data, int size) {
   r.skip(8);
   r.header();
   r.skip(8 + 8 + 8 + 32 + 4 + 1 + 48);
-  r.str();     // power
-  r.skip(8);   // seed
+  r.str();    // power
+  r.skip(8);  // seed
   r.array(r.i32(), 8 + 1);
   return r.ok();
 }
@@ -167,15 +258,20 @@ bool isValid(const command_t& m, const MessageLimits& l) {
 }
 
 bool isValid(const coverage_delta_t& m, const MessageLimits& l) {
-  return agentOk(m.agent, l) && m.tick >= 0 && finite(m.stamp) && m.width >= 0 &&
-         m.height >= 0 && m.width <= kMaxPatchSide && m.height <= kMaxPatchSide &&
+  return agentOk(m.agent, l) && m.tick >= 0 && finite(m.stamp) && m.width >= 0 && m.height >= 0 &&
+         m.width <= kMaxPatchSide && m.height <= kMaxPatchSide &&
          static_cast<std::int64_t>(m.n) == static_cast<std::int64_t>(m.width) * m.height &&
          allFinite(m.increments);
 }
 
 bool isValid(const objectives_t& m, const MessageLimits& l) {
-  return m.n_agents == l.agents && m.tick >= 0 && m.n_blobs >= 0 && allFinite(m.point_x) &&
-         allFinite(m.point_y) && allFinite(m.blob_x) && allFinite(m.blob_y);
+  if (m.n_agents != l.agents || m.tick < 0 || !finite(m.t) || m.n_blobs < 0) return false;
+  for (std::int32_t id : m.objective_id)
+    if (id < -1) return false;  // -1: a point that stands for no objective
+  for (std::int32_t cells : m.blob_cells)
+    if (cells < 0) return false;
+  return allFinite(m.point_x) && allFinite(m.point_y) && allFinite(m.blob_x) &&
+         allFinite(m.blob_y) && allFinite(m.blob_error) && allFinite(m.blob_born);
 }
 
 bool isValid(const map_tile_t& m, const MessageLimits& l) {
@@ -187,8 +283,13 @@ bool isValid(const map_tile_t& m, const MessageLimits& l) {
 }
 
 bool isValid(const metrics_t& m, const MessageLimits& l) {
+  const bool distributionOk =
+      !m.has_distribution ||
+      (finite(m.lambda_min) && finite(m.lambda_q1) && finite(m.lambda_median) &&
+       finite(m.lambda_q3) && finite(m.lambda_max) && finite(m.lambda_mean));
   return m.tick >= 0 && m.tick <= m.total_ticks && m.n_agents == l.agents && finite(m.t) &&
-         finite(m.rms_error) && allFinite(m.path_length);
+         finite(m.error) && finite(m.rms_error) && finite(m.mean_error) && finite(m.mean_power) &&
+         m.objectives >= 0 && distributionOk && allFinite(m.path_length);
 }
 
 bool isValid(const status_t& m, const MessageLimits& l) {

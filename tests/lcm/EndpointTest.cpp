@@ -111,68 +111,14 @@ TEST(LcmUrl, AppendsTheReceiveBufferToUdpmOnly) {
             "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304");
   EXPECT_EQ(withReceiveBuffer("udpm://239.255.76.67:7667"),
             "udpm://239.255.76.67:7667?recv_buf_size=4194304");
-  EXPECT_EQ(withReceiveBuffer("udpm://1.2.3.4:5?recv_buf_size=100"), "udpm://1.2.3.4:5?recv_buf_size=100");
+  EXPECT_EQ(withReceiveBuffer("udpm://1.2.3.4:5?recv_buf_size=100"),
+            "udpm://1.2.3.4:5?recv_buf_size=100");
   EXPECT_EQ(withReceiveBuffer("memq://"), "memq://");
   EXPECT_EQ(resolveLcmUrl("memq://"), "memq://");
   setenv("LCM_DEFAULT_URL", "udpm://239.255.1.2:7000?ttl=0", 1);
   EXPECT_EQ(resolveLcmUrl(""), "udpm://239.255.1.2:7000?ttl=0&recv_buf_size=4194304");
   unsetenv("LCM_DEFAULT_URL");
   EXPECT_EQ(resolveLcmUrl(""), std::string(kLcmDefaultUrl) + "&recv_buf_size=4194304");
-}
-
-}  // namespace
-}  // namespace cov::net
-
-namespace cov::net {
-namespace {
-
-template <class Msg>
-bool fits(Msg& m) {
-  m.mission = "m";
-  m.sender = "s";
-  std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(buf.data(), 0, static_cast<int>(buf.size()));
-  const bool whole = arraysFit(&m, buf.data(), static_cast<int>(buf.size()));
-  const bool cut = arraysFit(&m, buf.data(), static_cast<int>(buf.size()) - 1);
-  return whole && !cut;
-}
-
-// The pre-decode walk must follow the .lcm definitions: every valid encoding passes it, and
-// one byte short fails it (so a change of a message without the walk's change is caught).
-TEST(Messages, ArraysFitFollowsEveryMessageLayout) {
-  tick_t t;
-  t.n_agents = 2;
-  t.poses.resize(2);
-  for (auto& p : t.poses) p.mission = "mission", p.sender = "cov-sim";
-  t.n_contributors = 1;
-  t.contributors = {1};
-  EXPECT_TRUE(fits(t));
-  coverage_delta_t d;
-  d.n = 3;
-  d.increments = {1, 2, 3};
-  EXPECT_TRUE(fits(d));
-  objectives_t o;
-  o.n_agents = 2;
-  o.objective_id = {1, 2};
-  o.has_point = {true, false};
-  o.point_x = o.point_y = {0, 1};
-  o.n_blobs = 1;
-  o.blob_id = {3};
-  o.blob_x = o.blob_y = o.blob_error = o.blob_born = {1.0};
-  o.blob_cells = {4};
-  EXPECT_TRUE(fits(o));
-  map_tile_t tile;
-  tile.n = 2;
-  tile.values = {1, 2};
-  tile.n_agents = 1;
-  tile.applied_tick = {5};
-  EXPECT_TRUE(fits(tile));
-  metrics_t m;
-  m.power = "variable";
-  m.n_agents = 2;
-  m.path_length = {1, 2};
-  m.present = {true, true};
-  EXPECT_TRUE(fits(m));
 }
 
 }  // namespace

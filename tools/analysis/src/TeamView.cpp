@@ -1,5 +1,6 @@
 #include <cov/analysis/TeamView.h>
 #include <cov/mission/Team.h>
+#include <cov/net/Messages.h>
 
 #include <algorithm>
 #include <cmath>
@@ -154,21 +155,11 @@ void TeamView::step(std::int64_t k, const std::vector<int>& contributors) {
   if (ob != objectivesByTick_.begin()) {
     const objectives_t& o = std::prev(ob)->second;
     objectiveCount_ = o.n_blobs;
-    objectives_.clear();
-    for (int j = 0; j < o.n_blobs; ++j) {
-      const auto J = static_cast<std::size_t>(j);
-      Objective obj;
-      obj.id = o.blob_id[J];
-      obj.position = Vec2(o.blob_x[J], o.blob_y[J]);
-      obj.cells = static_cast<std::size_t>(std::max(0, o.blob_cells[J]));
-      obj.error = o.blob_error[J];
-      obj.born = o.blob_born[J];
-      objectives_.push_back(obj);
-    }
+    net::fromMessage(o, objectives_);
     for (std::size_t i = 0; i < agents_.size() && i < o.objective_id.size(); ++i) {
-      agents_[i].objectiveId = o.objective_id[i];
-      agents_[i].objectivePoint.reset();
-      if (o.has_point[i]) agents_[i].objectivePoint = Vec2(o.point_x[i], o.point_y[i]);
+      const ObjectiveAssignment a = net::assignmentOf(o, static_cast<int>(i));
+      agents_[i].objectiveId = a.objectiveId;
+      agents_[i].objectivePoint = a.point;
     }
     objectivesByTick_.erase(objectivesByTick_.begin(), std::prev(ob));
   }

@@ -50,16 +50,10 @@ report::RunResult RunCollector::prefix(double wallSeconds) const {
     if (tick != expected++) break;
     last = &m;
     MetricsSample s;
-    s.time = m.t;
-    s.error = m.error;
-    s.rmsError = m.rms_error;
-    s.meanError = m.mean_error;
-    s.meanPower = m.mean_power;
-    s.objectives = m.objectives;
+    net::fromMessage(m, s);
     r.samples.push_back(s);
-    if (m.has_distribution)
-      r.distribution.push_back({m.t, BoxStats{m.lambda_min, m.lambda_q1, m.lambda_median,
-                                              m.lambda_q3, m.lambda_max, m.lambda_mean}});
+    if (const std::optional<BoxStats> box = net::distributionOf(m))
+      r.distribution.push_back({m.t, *box});
   }
   if (last) {
     r.seed = static_cast<std::uint64_t>(last->seed);

@@ -4,6 +4,8 @@
 
 #include <cov/core/CoveragePatch.h>
 #include <cov/core/Domain.h>
+#include <cov/metrics/Metrics.h>
+#include <cov/objectives/Objective.h>
 
 #include <cov/command_t.hpp>
 #include <cov/coverage_delta_t.hpp>
@@ -12,8 +14,9 @@
 #include <cov/objectives_t.hpp>
 #include <cov/status_t.hpp>
 #include <cov/tick_t.hpp>
-
 #include <cstdint>
+#include <optional>
+#include <vector>
 
 namespace cov::net {
 
@@ -21,6 +24,27 @@ namespace cov::net {
 void toMessage(const CoveragePatch& patch, int agent, std::int64_t tick, coverage_delta_t& out);
 /// The patch of a delta message (already validated).
 void fromMessage(const coverage_delta_t& msg, CoveragePatch& out);
+
+/// An update of the global strategy (Algorithm 1, docs/MODEL.md §6) as objectives_t: agent i's
+/// assignment at index i, then the live objectives (header fields are the Endpoint's).
+/// Objective::cell is not sent: a receiver has the position.
+void toMessage(const std::vector<ObjectiveAssignment>& assignments,
+               const std::vector<Objective>& objectives, std::int64_t tick, double t,
+               objectives_t& out);
+/// Agent `agent`'s assignment in a validated objectives_t (0 <= agent < n_agents).
+ObjectiveAssignment assignmentOf(const objectives_t& msg, int agent);
+/// The live objectives of a validated objectives_t (Objective::cell left at its default).
+void fromMessage(const objectives_t& msg, std::vector<Objective>& out);
+
+/// A sample of the true metrics as metrics_t's figures, with the Λ distribution when one was
+/// taken (the Λ fields are 0 without it). The tick, the run's fields (power, seed,
+/// path_length, present) and the header are the sender's.
+void toMessage(const MetricsSample& sample, const std::optional<BoxStats>& distribution,
+               metrics_t& out);
+/// The sample of a validated metrics_t.
+void fromMessage(const metrics_t& msg, MetricsSample& out);
+/// The Λ distribution of a validated metrics_t, when it carries one.
+std::optional<BoxStats> distributionOf(const metrics_t& msg);
 
 /// The largest patch side accepted [cells] (a footprint is 2R/h + 1 wide).
 inline constexpr int kMaxPatchSide = 4096;

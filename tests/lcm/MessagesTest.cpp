@@ -1,0 +1,248 @@
+// The message conversions of net/Messages: each model value goes through its message and LCM's
+// encoding and comes back equal, field by field; a malformed message is refused by the
+// receiver's check and counted by an Endpoint, never handed on. memq:// only.
+#include <cov/net/Endpoint.h>
+#include <cov/net/Messages.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace cov::net {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+template <class Msg>
+std::vector<std::uint8_t> encoded(Msg& m) {
+  m.mission = "m";
+  m.sender = "s";
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  return buf;
+}
+
+/// The message as a receiver has it: encoded, then decoded into a fresh one.
+template <class Msg>
+Msg overTheWire(Msg m) {
+  std::vector<std::uint8_t> buf = encoded(m);
+  Msg out;
+  EXPECT_EQ(out.decode(buf.data(), 0, static_cast<int>(buf.size())), static_cast<int>(buf.size()));
+  return out;
+}
+
+/// Publishes `bad` on memq to an Endpoint that checks it with isValid(·, limits): how many
+/// reached the handler, and what the Endpoint counted as invalid.
+template <class Msg>
+struct Receiver {
+  int handled{0};
+  void on(const Msg&) { ++handled; }
+};
+template <class Msg>
+std::pair<int, std::int64_t> deliver(Msg bad, const MessageLimits& limits) {
+  lcm::LCM lcm("memq://");
+  Endpoint tx(lcm, "m", "tx", 10), rx(lcm, "m", "rx", 10);
+  Receiver<Msg> r;
+  rx.subscribe<Msg>("C", &Receiver<Msg>::on, &r,
+                    [&limits](const Msg& m) { return isValid(m, limits); });
+  tx.publish("C", bad);
+  while (lcm.handleTimeout(0) > 0) {
+  }
+  return {r.handled, rx.counters().rejectedInvalid};
+}
+
+const MessageLimits kLimits{3, 20, 10};  // 3 agents on a 20 × 10 grid
+
+TEST(Messages, ADepositRoundTripsThroughItsDelta) {
+  CoveragePatch p;
+  p.stamp = 1.25;
+  p.cx0 = -1;  // a footprint may stick out of the grid
+  p.cy0 = 4;
+  p.width = 2;
+  p.height = 3;
+  p.increments = {0.5, 1.0, 0.0, 2.0, 0.125, 3.0};
+  coverage_delta_t msg;
+  toMessage(p, 2, 12, msg);
+  const coverage_delta_t got = overTheWire(msg);
+  EXPECT_EQ(got.agent, 2);
+  EXPECT_EQ(got.tick, 12);
+  EXPECT_EQ(got.n, 6);
+  EXPECT_TRUE(isValid(got, kLimits));
+  CoveragePatch back;
+  fromMessage(got, back);
+  EXPECT_EQ(back.stamp, p.stamp);
+  EXPECT_EQ(back.cx0, p.cx0);
+  EXPECT_EQ(back.cy0, p.cy0);
+  EXPECT_EQ(back.width, p.width);
+  EXPECT_EQ(back.height, p.height);
+  EXPECT_EQ(back.increments, p.increments);
+
+  coverage_delta_t nan = msg;  // an increment that is not a number
+  nan.increments[3] = kNaN;
+  EXPECT_EQ(deliver(nan, kLimits), std::make_pair(0, std::int64_t{1}));
+}
+
+TEST(Messages, AnObjectivesUpdateRoundTripsAssignmentsAndObjectives) {
+  std::vector<ObjectiveAssignment> assignments(3);
+  assignments[0].point = Vec2(12.5, -3.25);
+  assignments[0].objectiveId = 7;
+  assignments[1].objectiveId = -1;  // no point at all
+  assignments[2].point = Vec2(0.0, 99.0);
+  assignments[2].objectiveId = -1;  // a point that stands for no objective
+  std::vector<Objective> objectives(2);
+  objectives[0].id = 7;
+  objectives[0].position = Vec2(12.5, -3.25);
+  objectives[0].cells = 41;
+  objectives[0].error = 1234.5;
+  objectives[0].born = 3.0;
+  objectives[1].id = 9;
+  objectives[1].position = Vec2(40.0, 60.5);
+  objectives[1].cells = 1;
+  objectives[1].error = 0.25;
+  objectives[1].born = 17.5;
+  objectives_t msg;
+  toMessage(assignments, objectives, 30, 3.0, msg);
+  const objectives_t got = overTheWire(msg);
+  EXPECT_EQ(got.tick, 30);
+  EXPECT_EQ(got.t, 3.0);
+  EXPECT_EQ(got.n_agents, 3);
+  ASSERT_TRUE(isValid(got, kLimits));
+  for (int i = 0; i < 3; ++i) {
+    const ObjectiveAssignment a = assignmentOf(got, i);
+    const ObjectiveAssignment& want = assignments[static_cast<std::size_t>(i)];
+    EXPECT_EQ(a.objectiveId, want.objectiveId) << i;
+    ASSERT_EQ(a.point.has_value(), want.point.has_value()) << i;
+    if (want.point) {
+      EXPECT_EQ(a.point->x(), want.point->x()) << i;
+      EXPECT_EQ(a.point->y(), want.point->y()) << i;
+    }
+  }
+  std::vector<Objective> back(5);  // a receiver's buffer from a larger update
+  fromMessage(got, back);
+  ASSERT_EQ(back.size(), 2u);
+  for (std::size_t j = 0; j < 2; ++j) {
+    EXPECT_EQ(back[j].id, objectives[j].id) << j;
+    EXPECT_EQ(back[j].position.x(), objectives[j].position.x()) << j;
+    EXPECT_EQ(back[j].position.y(), objectives[j].position.y()) << j;
+    EXPECT_EQ(back[j].cells, objectives[j].cells) << j;
+    EXPECT_EQ(back[j].error, objectives[j].error) << j;
+    EXPECT_EQ(back[j].born, objectives[j].born) << j;
+  }
+
+  objectives_t negative = msg;  // a blob of -1 cells
+  negative.blob_cells[1] = -1;
+  EXPECT_FALSE(isValid(negative, kLimits));
+  objectives_t badId = msg;  // ids below -1 stand for nothing
+  badId.objective_id[1] = -2;
+  EXPECT_FALSE(isValid(badId, kLimits));
+  objectives_t nanPoint = msg;
+  nanPoint.point_y[0] = kNaN;
+  EXPECT_FALSE(isValid(nanPoint, kLimits));
+  objectives_t nanError = msg;
+  nanError.blob_error[0] = kNaN;
+  EXPECT_FALSE(isValid(nanError, kLimits));
+  EXPECT_EQ(deliver(negative, kLimits), std::make_pair(0, std::int64_t{1}));
+}
+
+TEST(Messages, AMetricsSampleRoundTripsWithAndWithoutItsDistribution) {
+  MetricsSample s;
+  s.time = 12.5;
+  s.error = 4.5e6;
+  s.rmsError = 21.25;
+  s.meanError = 30.5;
+  s.meanPower = 812.75;
+  s.objectives = 5;
+  const BoxStats box{0.0, 10.5, 25.0, 40.25, 80.0, 26.125};
+  metrics_t msg;
+  msg.tick = 125;
+  msg.total_ticks = 1000;
+  msg.n_agents = 3;
+  msg.path_length = {1.0, 2.0, 3.0};
+  msg.present = {true, true, false};
+  toMessage(s, box, msg);
+  const metrics_t got = overTheWire(msg);
+  ASSERT_TRUE(isValid(got, kLimits));
+  MetricsSample back;
+  fromMessage(got, back);
+  EXPECT_EQ(back.time, s.time);
+  EXPECT_EQ(back.error, s.error);
+  EXPECT_EQ(back.rmsError, s.rmsError);
+  EXPECT_EQ(back.meanError, s.meanError);
+  EXPECT_EQ(back.meanPower, s.meanPower);
+  EXPECT_EQ(back.objectives, s.objectives);
+  const std::optional<BoxStats> b = distributionOf(got);
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(b->min, box.min);
+  EXPECT_EQ(b->q1, box.q1);
+  EXPECT_EQ(b->median, box.median);
+  EXPECT_EQ(b->q3, box.q3);
+  EXPECT_EQ(b->max, box.max);
+  EXPECT_EQ(b->mean, box.mean);
+
+  // Without a distribution the message says so, and carries none of the previous one.
+  toMessage(s, std::nullopt, msg);
+  const metrics_t bare = overTheWire(msg);
+  EXPECT_FALSE(distributionOf(bare).has_value());
+  EXPECT_EQ(bare.lambda_median, 0.0);
+
+  metrics_t nanQuartile = got;  // a distribution with a quartile that is not a number
+  nanQuartile.lambda_q3 = kNaN;
+  EXPECT_FALSE(isValid(nanQuartile, kLimits));
+  metrics_t nanPower = got;
+  nanPower.mean_power = kNaN;
+  EXPECT_FALSE(isValid(nanPower, kLimits));
+  metrics_t fewer = got;  // -1 live objectives
+  fewer.objectives = -1;
+  EXPECT_FALSE(isValid(fewer, kLimits));
+  EXPECT_EQ(deliver(nanQuartile, kLimits), std::make_pair(0, std::int64_t{1}));
+}
+
+template <class Msg>
+bool fits(Msg& m) {
+  std::vector<std::uint8_t> buf = encoded(m);
+  const bool whole = arraysFit(&m, buf.data(), static_cast<int>(buf.size()));
+  const bool cut = arraysFit(&m, buf.data(), static_cast<int>(buf.size()) - 1);
+  return whole && !cut;
+}
+
+// The pre-decode walk must follow the .lcm definitions: every valid encoding passes it, and
+// one byte short fails it (so a change of a message without the walk's change is caught).
+TEST(Messages, ArraysFitFollowsEveryMessageLayout) {
+  tick_t t;
+  t.n_agents = 2;
+  t.poses.resize(2);
+  for (auto& p : t.poses) p.mission = "mission", p.sender = "cov-sim";
+  t.n_contributors = 1;
+  t.contributors = {1};
+  EXPECT_TRUE(fits(t));
+  coverage_delta_t d;
+  d.n = 3;
+  d.increments = {1, 2, 3};
+  EXPECT_TRUE(fits(d));
+  objectives_t o;
+  o.n_agents = 2;
+  o.objective_id = {1, 2};
+  o.has_point = {true, false};
+  o.point_x = o.point_y = {0, 1};
+  o.n_blobs = 1;
+  o.blob_id = {3};
+  o.blob_x = o.blob_y = o.blob_error = o.blob_born = {1.0};
+  o.blob_cells = {4};
+  EXPECT_TRUE(fits(o));
+  map_tile_t tile;
+  tile.n = 2;
+  tile.values = {1, 2};
+  tile.n_agents = 1;
+  tile.applied_tick = {5};
+  EXPECT_TRUE(fits(tile));
+  metrics_t m;
+  m.power = "variable";
+  m.n_agents = 2;
+  m.path_length = {1, 2};
+  m.present = {true, true};
+  EXPECT_TRUE(fits(m));
+}
+
+}  // namespace
+}  // namespace cov::net
