@@ -15,26 +15,32 @@ Mode modeFromName(const std::string& name) {
 
 std::string modeName(Mode mode) { return mode == Mode::kLockstep ? "lockstep" : "realtime"; }
 
-const char* nodeOptionsHelp() {
-  return "  --lcm-url URL       LCM provider (default: $LCM_DEFAULT_URL, else LCM's default);\n"
-         "                      udpm URLs get ?recv_buf_size=4194304 unless they set it\n"
-         "  --mission ID        mission id: messages of another mission are ignored, counted\n"
-         "  --mode M            lockstep (default; deterministic) or realtime\n"
-         "  --seed N            replaces the scenario's [mission] seed\n"
-         "  --set s.k=v         overrides key k of section [s] (repeatable), as cov-run\n"
-         "  --power P           variable or a constant K: replaces every class's power law\n"
-         "  --rtf X             realtime: real-time factor, mission time per wall time (1)\n"
-         "  --deadline S        wall seconds an agent may take on a tick (lockstep) or stay\n"
-         "                      silent (realtime) before it is absent (2)\n"
-         "  --start-timeout S   cov-sim waits this long for the team to be ready (15)\n"
-         "  --keyframe-every T  coordinator keyframes [time units] (10)\n"
-         "  --tile N            keyframe tile side [cells] (64)\n"
-         "  --sample-every T    Λ quantiles in metrics_t [time units] (5)\n"
-         "  --drain S           realtime: wall seconds to wait for late deltas at the end (0.3)\n"
-         "  --queue N           messages per subscription before LCM drops (10000)\n"
-         "  --late-agent I      cov-sim: start without waiting for agent I (repeatable)\n"
-         "  --dump-map FILE     write the final map as text\n"
-         "  --quiet             cov-sim: no start-up line; cov-agent: no late-start note\n";
+const std::string& nodeOptionsHelp() {
+  static const std::string help =
+      "  --lcm-url URL       LCM provider (default: $LCM_DEFAULT_URL, else LCM's default);\n"
+      "                      udpm URLs get ?recv_buf_size=" +
+      std::to_string(kRecvBufSize) +
+      " unless they set it\n"
+      "  --mission ID        mission id: messages of another mission are ignored, counted\n"
+      "  --mode M            lockstep (default; deterministic) or realtime\n"
+      "  --seed N            replaces the scenario's [mission] seed\n"
+      "  --set s.k=v         overrides key k of section [s] (repeatable), as cov-run\n"
+      "  --power P           variable or a constant K: replaces every class's power law\n"
+      "  --rtf X             realtime: real-time factor, mission time per wall time (1)\n"
+      "  --deadline S        wall seconds an agent may take on a tick (lockstep) or stay\n"
+      "                      silent (realtime) before it is absent (2)\n"
+      "  --start-timeout S   cov-sim waits this long for the team to be ready (15)\n"
+      "  --keyframe-every T  coordinator keyframes [time units] (10)\n"
+      "  --tile N            keyframe tile side [cells] (64)\n"
+      "  --sample-every T    Λ quantiles in metrics_t [time units] (5)\n"
+      "  --drain S           realtime: wall seconds to wait for late deltas at the end (0.3)\n"
+      "  --queue N           messages per subscription before LCM drops (" +
+      std::to_string(kDefaultQueueCapacity) +
+      ")\n"
+      "  --late-agent I      cov-sim: start without waiting for agent I (repeatable)\n"
+      "  --dump-map FILE     write the final map as text\n"
+      "  --quiet             cov-sim: no start-up line; cov-agent: no late-start note\n";
+  return help;
 }
 
 namespace {
@@ -60,27 +66,48 @@ NodeOptions parseNodeOptions(int argc, char** argv, bool needsId) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&] { return cov::optionValue(argc, argv, i); };
-    if (a == "--lcm-url") url = value();
-    else if (a == "--mission") o.mission = value();
-    else if (a == "--mode") o.mode = modeFromName(value());
-    else if (a == "--seed") o.seed = static_cast<std::uint64_t>(parseInteger(a, value(), 0));
-    else if (a == "--set") o.overrides.push_back(value());
-    else if (a == "--power") o.power = powerFromName(value());
-    else if (a == "--rtf") o.rtf = parseNumber(a, value(), 1e-6);
-    else if (a == "--deadline") o.deadline = parseNumber(a, value(), 1e-3);
-    else if (a == "--start-timeout") o.startTimeout = parseNumber(a, value(), 0.0);
-    else if (a == "--keyframe-every") o.keyframeEvery = parseNumber(a, value(), 1e-9);
-    else if (a == "--tile") o.tileSize = static_cast<int>(parseInteger(a, value(), 1));
-    else if (a == "--sample-every") o.sampleEvery = parseNumber(a, value(), 1e-9);
-    else if (a == "--drain") o.drain = parseNumber(a, value(), 0.0);
-    else if (a == "--queue") o.queueCapacity = static_cast<int>(parseInteger(a, value(), 1));
-    else if (a == "--id") o.agentId = static_cast<int>(parseInteger(a, value(), 0));
-    else if (a == "--late-agent") o.lateAgents.push_back(static_cast<int>(parseInteger(a, value(), 0)));
-    else if (a == "--dump-map") o.dumpMap = value();
-    else if (a == "--quiet") o.quiet = true;
-    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
-    else if (o.scenarioPath.empty()) o.scenarioPath = a;
-    else throw UsageError("one scenario only (got \"" + o.scenarioPath + "\" and \"" + a + "\")");
+    if (a == "--lcm-url")
+      url = value();
+    else if (a == "--mission")
+      o.mission = value();
+    else if (a == "--mode")
+      o.mode = modeFromName(value());
+    else if (a == "--seed")
+      o.seed = static_cast<std::uint64_t>(parseInteger(a, value(), 0));
+    else if (a == "--set")
+      o.overrides.push_back(value());
+    else if (a == "--power")
+      o.power = powerFromName(value());
+    else if (a == "--rtf")
+      o.rtf = parseNumber(a, value(), 1e-6);
+    else if (a == "--deadline")
+      o.deadline = parseNumber(a, value(), 1e-3);
+    else if (a == "--start-timeout")
+      o.startTimeout = parseNumber(a, value(), 0.0);
+    else if (a == "--keyframe-every")
+      o.keyframeEvery = parseNumber(a, value(), 1e-9);
+    else if (a == "--tile")
+      o.tileSize = static_cast<int>(parseInteger(a, value(), 1));
+    else if (a == "--sample-every")
+      o.sampleEvery = parseNumber(a, value(), 1e-9);
+    else if (a == "--drain")
+      o.drain = parseNumber(a, value(), 0.0);
+    else if (a == "--queue")
+      o.queueCapacity = static_cast<int>(parseInteger(a, value(), 1));
+    else if (a == "--id")
+      o.agentId = static_cast<int>(parseInteger(a, value(), 0));
+    else if (a == "--late-agent")
+      o.lateAgents.push_back(static_cast<int>(parseInteger(a, value(), 0)));
+    else if (a == "--dump-map")
+      o.dumpMap = value();
+    else if (a == "--quiet")
+      o.quiet = true;
+    else if (!a.empty() && a[0] == '-')
+      throw UsageError("unknown option " + a);
+    else if (o.scenarioPath.empty())
+      o.scenarioPath = a;
+    else
+      throw UsageError("one scenario only (got \"" + o.scenarioPath + "\" and \"" + a + "\")");
   }
   if (o.scenarioPath.empty()) throw UsageError("no scenario file given");
   if (needsId && o.agentId < 0) throw UsageError("--id is required");
@@ -91,15 +118,15 @@ NodeOptions parseNodeOptions(int argc, char** argv, bool needsId) {
 }
 
 std::vector<std::string> nodeArguments(const NodeOptions& o) {
-  std::vector<std::string> a{o.scenarioPath, "--lcm-url", o.url, "--mission", o.mission,
-                             "--mode", modeName(o.mode)};
+  std::vector<std::string> a{o.scenarioPath, "--lcm-url", o.url,           "--mission",
+                             o.mission,      "--mode",    modeName(o.mode)};
   if (o.seed) a.insert(a.end(), {"--seed", std::to_string(*o.seed)});
   for (const auto& s : o.overrides) a.insert(a.end(), {"--set", s});
   if (o.power) a.insert(a.end(), {"--power", powerSettingName(*o.power)});
   a.insert(a.end(), {"--rtf", fmt(o.rtf), "--deadline", fmt(o.deadline), "--start-timeout",
                      fmt(o.startTimeout), "--keyframe-every", fmt(o.keyframeEvery), "--tile",
-                     std::to_string(o.tileSize), "--sample-every", fmt(o.sampleEvery),
-                     "--drain", fmt(o.drain), "--queue", std::to_string(o.queueCapacity)});
+                     std::to_string(o.tileSize), "--sample-every", fmt(o.sampleEvery), "--drain",
+                     fmt(o.drain), "--queue", std::to_string(o.queueCapacity)});
   if (o.quiet) a.push_back("--quiet");
   return a;
 }

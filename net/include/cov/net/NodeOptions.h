@@ -1,7 +1,8 @@
 #pragma once
 
-#include <cov/util/CommandLine.h>
 #include <cov/action/PowerLaw.h>
+#include <cov/net/LcmUrl.h>
+#include <cov/util/CommandLine.h>
 
 #include <cstdint>
 #include <optional>
@@ -28,24 +29,24 @@ struct NodeOptions {
   std::string url;                     //!< resolved (resolveLcmUrl): never empty after parsing
   std::string mission{"cov"};          //!< --mission ID
   Mode mode{Mode::kLockstep};
-  std::optional<std::uint64_t> seed;   //!< --seed: replaces the scenario's
-  std::optional<PowerParams> power;    //!< --power variable|K: replaces every class's law
-  double rtf{1.0};                     //!< --rtf: mission time units per wall second (realtime)
-  double deadline{2.0};                //!< --deadline: wall s before an agent is marked absent
-  double startTimeout{15.0};           //!< --start-timeout: cov-sim waits this for the team [s]
-  double keyframeEvery{10.0};          //!< --keyframe-every: between keyframes [time units]
-  int tileSize{64};                    //!< --tile: keyframe tiles are tile×tile cells
-  double sampleEvery{5.0};             //!< --sample-every: Λ quantiles in metrics_t [time units]
-  double drain{0.3};                   //!< --drain: realtime, wall s to wait for late deltas
-  int queueCapacity{10000};            //!< --queue: per subscription
-  int agentId{-1};                     //!< --id (cov-agent)
-  std::vector<int> lateAgents;         //!< --late-agent ID (cov-sim: do not wait for it)
-  std::string dumpMap;                 //!< --dump-map FILE: the final map, as text
-  bool quiet{false};                   //!< --quiet
+  std::optional<std::uint64_t> seed;  //!< --seed: replaces the scenario's
+  std::optional<PowerParams> power;   //!< --power variable|K: replaces every class's law
+  double rtf{1.0};                    //!< --rtf: mission time units per wall second (realtime)
+  double deadline{2.0};               //!< --deadline: wall s before an agent is marked absent
+  double startTimeout{15.0};          //!< --start-timeout: cov-sim waits this for the team [s]
+  double keyframeEvery{10.0};         //!< --keyframe-every: between keyframes [time units]
+  int tileSize{64};                   //!< --tile: keyframe tiles are tile×tile cells
+  double sampleEvery{5.0};            //!< --sample-every: Λ quantiles in metrics_t [time units]
+  double drain{0.3};                  //!< --drain: realtime, wall s to wait for late deltas
+  int queueCapacity{kDefaultQueueCapacity};  //!< --queue: per subscription
+  int agentId{-1};                           //!< --id (cov-agent)
+  std::vector<int> lateAgents;               //!< --late-agent ID (cov-sim: do not wait for it)
+  std::string dumpMap;                       //!< --dump-map FILE: the final map, as text
+  bool quiet{false};                         //!< --quiet
 };
 
 /// The usage text of the common flags.
-const char* nodeOptionsHelp();
+const std::string& nodeOptionsHelp();
 
 /// Parses argv[1..]. `needsId`: --id is required (cov-agent).
 /// @throw UsageError naming the flag and the value.
