@@ -24,6 +24,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 include(cmake/CovTargetSettings.cmake)
 include(cmake/CovSanitizers.cmake)
+include(cmake/CovAddNode.cmake)
 
 include(GNUInstallDirs)
 include(cmake/CovLibcovDependencies.cmake)
