@@ -5,7 +5,6 @@
 #include <cov/net/Clock.h>
 #include <cov/net/ProcessNames.h>
 
-#include <algorithm>
 #include <cstdio>
 
 namespace cov {
@@ -17,58 +16,30 @@ constexpr std::int64_t kKeyframeGuard = 20000;
 }  // namespace
 
 AgentNode::AgentNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions& options)
-    : scenario_(scenario),
-      options_(options),
+    : ReplicaNode(lcm, scenario, options,
+                  {"cov-agent", options.agentId, net::agentName(options.agentId)}),
       id_(options.agentId),
-      agents_(scenario.agentCount()),
       dt_(scenario.dt),
       periodSteps_(objectivePeriodSteps(scenario)),
-      endpoint_(lcm, options.mission, net::agentName(options.agentId), options.queueCapacity),
-      replica_(scenario.buildDomain(), scenario.A, scenario.B, scenario.dt, scenario.agentCount(),
-               options.mode),
       controller_(makeAgentController(scenario, options.agentId, options.power)),
       keyframeNotBefore_(net::nowUtime() + kKeyframeGuard) {
-  limits_ = {agents_, replica_.map().domain().sizeX(), replica_.map().domain().sizeY()};
-  endpoint_.subscribe<tick_t>(net::kTickChannel, &AgentNode::onTick, this,
-                              [this](const tick_t& m) { return net::isValid(m, limits_); });
-  endpoint_.subscribe<coverage_delta_t>(
-      net::kDeltaChannel, &AgentNode::onDelta, this,
-      [this](const coverage_delta_t& m) { return net::isValid(m, limits_); });
-  endpoint_.subscribe<objectives_t>(
-      net::kObjectivesChannel, &AgentNode::onObjectives, this,
-      [this](const objectives_t& m) { return net::isValid(m, limits_); });
-  endpoint_.subscribe<map_tile_t>(net::kMapTileChannel, &AgentNode::onTile, this,
-                                  [this](const map_tile_t& m) { return net::isValid(m, limits_); });
-  endpoint_.subscribe<status_t>(net::kStatusChannel, &AgentNode::onStatus, this,
-                                [this](const status_t& m) { return net::isValid(m, limits_); });
+  endpoint_.subscribe<objectives_t>(net::kObjectivesChannel, &AgentNode::onObjectives, this,
+                                    limits_);
+  endpoint_.subscribe<map_tile_t>(net::kMapTileChannel, &AgentNode::onTile, this, limits_);
   deltaMsg_.agent = id_;
   commandMsg_.agent = id_;
 }
 
-void AgentNode::onTick(const tick_t& m) {
-  if (!life_.isStarted()) {
-    life_.started();
-    firstTickTime_ = m.t;
-    if (m.tick == 0) {
-      replica_.startEmpty();
-    } else {
-      lateStart_ = true;
-      if (!options_.quiet)
-        std::fprintf(stderr, "cov-agent-%d: first tick %lld (t = %g): waiting for a keyframe\n",
-                     id_, static_cast<long long>(m.tick), m.t);
-    }
+void AgentNode::onFirstTick(const tick_t& m) {
+  firstTickTime_ = m.t;
+  if (m.tick == 0) {
+    replica_.startEmpty();
+    return;
   }
-  ticks_.push_back(m);
-  process();
-}
-
-void AgentNode::onDelta(const coverage_delta_t& m) {
-  if (m.agent == id_) return;  // our own deposit is added locally
-  replica_.addDelta(m);
-  if (life_.ended())
-    replica_.applyDue();
-  else
-    process();
+  lateStart_ = true;
+  if (!options_.quiet)
+    std::fprintf(stderr, "cov-agent-%d: first tick %lld (t = %g): waiting for a keyframe\n", id_,
+                 static_cast<long long>(m.tick), m.t);
 }
 
 void AgentNode::onObjectives(const objectives_t& m) {
@@ -90,59 +61,28 @@ void AgentNode::onTile(const map_tile_t& m) {
   }
 }
 
-void AgentNode::onStatus(const status_t& m) {
-  if (m.process == "cov-sim" && (m.state == status_t::DONE || m.state == status_t::STOPPED))
-    life_.end(net::nowSeconds());
+bool AgentNode::onLoss(const tick_t& m) {
+  // A delta (or a tick) was lost: our copy is wrong; rebuild it from the next keyframe.
+  std::fprintf(stderr,
+               "cov-agent-%d: lost deltas before tick %lld: rebuilding the map from the next "
+               "keyframe\n",
+               id_, static_cast<long long>(m.tick));
+  replica_.desync();
+  keyframeNotBefore_ = net::nowUtime() + kKeyframeGuard;
+  ++resyncs_;
+  return true;
 }
 
-void AgentNode::process() {
-  while (!ticks_.empty()) {
-    const tick_t& m = ticks_.front();
-    if (!replica_.synced() || m.tick < replica_.tick()) {
-      ticks_.pop_front();  // before our keyframe, or stale
-      continue;
-    }
-    // Lockstep: wait for the previous step's deltas, at most the deadline (then the delta
-    // was lost on the bus: go on without it, counted, and rebuild the map below).
-    if (!replica_.advanceTo(m, life_.forcingEnd() || deltaWait_.expired(m.tick, net::nowSeconds(),
-                                                                        options_.deadline)))
-      return;
-    if (replica_.takeLoss()) {
-      // A delta (or a tick) was lost: our copy is wrong; rebuild it from the next keyframe.
-      std::fprintf(stderr,
-                   "cov-agent-%d: lost deltas before tick %lld: rebuilding the map from "
-                   "the next keyframe\n",
-                   id_, static_cast<long long>(m.tick));
-      replica_.desync();
-      keyframeNotBefore_ = net::nowUtime() + kKeyframeGuard;
-      ++resyncs_;
-      ticks_.pop_front();
-      continue;
-    }
-    if (m.tick >= m.total_ticks) {
-      ticks_.clear();
-      life_.end(net::nowSeconds());
-      return;
-    }
-    if (ticks_.size() > 1) {  // a newer tick is waiting: this one is past (we were absent)
-      ticks_.pop_front();
-      continue;
-    }
-    if (m.tick <= decidedTick_) {
-      ticks_.pop_front();
-      continue;
-    }
-    if (life_.ended()) {  // catching up after the end: nobody waits for a decision
-      ticks_.pop_front();
-      continue;
-    }
-    const bool objectiveTick = static_cast<std::size_t>(m.tick) % periodSteps_ == 0;
-    if (options_.mode == net::Mode::kLockstep && objectiveTick && objectivesTick_ < m.tick &&
-        !objectivesWait_.expired(m.tick, net::nowSeconds(), options_.deadline))
-      return;
-    decide(m);
-    ticks_.pop_front();
-  }
+bool AgentNode::onStep(const tick_t& m) {
+  if (queuedTicks() > 1) return true;  // a newer tick is waiting: this one is past (we were absent)
+  if (m.tick <= decidedTick_) return true;
+  if (life_.ended()) return true;  // catching up after the end: nobody waits for a decision
+  const bool objectiveTick = static_cast<std::size_t>(m.tick) % periodSteps_ == 0;
+  if (options_.mode == net::Mode::kLockstep && objectiveTick && objectivesTick_ < m.tick &&
+      !objectivesWait_.expired(m.tick, net::nowSeconds(), options_.deadline))
+    return false;
+  decide(m);
+  return true;
 }
 
 void AgentNode::decide(const tick_t& m) {
@@ -177,27 +117,7 @@ void AgentNode::decide(const tick_t& m) {
   endpoint_.publish(net::kCommandChannel, c);
 }
 
-void AgentNode::poll() {
-  const double now = net::nowSeconds();
-  if (!ticks_.empty() && !life_.ended()) process();  // a wait may have run out
-  if (life_.heartbeatDue(now))
-    publishStatus(life_.isStarted() ? status_t::RUNNING : status_t::READY);
-  // Lockstep waits (deltas of a step, objectives of a tick) end after the deadline: what has
-  // not come by then was lost on the bus, counted, and the map rebuilt from a keyframe.
-  const bool atEnd = replica_.tick() >= static_cast<std::int64_t>(scenario_.steps());
-  if (life_.finish(
-          now, atEnd, [this] { process(); }, [this] { replica_.applyDue(); }))
-    done_ = true;
-}
-
-void AgentNode::publishStatus(std::int8_t state) {
-  endpoint_.publishStatus("cov-agent", id_, state, replica_.tick());
-  life_.heartbeatSent(net::nowSeconds());
-}
-
-void AgentNode::finish(bool interrupted) {
-  publishStatus(interrupted ? status_t::STOPPED : status_t::DONE);
-  if (!options_.dumpMap.empty()) net::writeMapFile(options_.dumpMap, replica_.map());
+void AgentNode::printSummary(bool interrupted) const {
   std::fprintf(
       stderr,
       "cov-agent-%d: %s at tick %lld, %lld decisions, deposited %.6g, late start %s, "
@@ -207,7 +127,6 @@ void AgentNode::finish(bool interrupted) {
       replica_.map().rmsError(), static_cast<long long>(replica_.lateDiscarded()),
       static_cast<long long>(replica_.lateApplied()),
       static_cast<long long>(replica_.missingDeltas()), static_cast<long long>(resyncs_));
-  std::fprintf(stderr, "cov-agent-%d: counters: %s\n", id_, endpoint_.counters().line().c_str());
 }
 
 }  // namespace cov

@@ -4,10 +4,9 @@
 #include <cov/net/Counters.h>
 #include <cov/net/Messages.h>
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <exception>
 #include <functional>
+#include <lcm/lcm-cpp.hpp>
 #include <map>
 #include <memory>
 #include <string>
@@ -33,8 +32,7 @@ class Endpoint {
   const Counters& counters() const { return counters_; }
 
   /// The heartbeat every process sends: who it is, its state and tick, and its counters.
-  void publishStatus(const std::string& process, int agent, std::int8_t state,
-                     std::int64_t tick);
+  void publishStatus(const std::string& process, int agent, std::int8_t state, std::int64_t tick);
 
   /// Fills the header fields of `msg` and publishes it.
   template <class Msg>
@@ -59,6 +57,13 @@ class Endpoint {
     sub->subscription = lcm_.subscribe(channel, &Typed<Msg, Obj>::onRaw, sub.get());
     if (sub->subscription) sub->subscription->setQueueCapacity(queueCapacity_);
     subs_.push_back(std::move(sub));
+  }
+  /// The same with the receivers' checks of net/Messages: isValid(msg, limits).
+  template <class Msg, class Obj>
+  void subscribe(const char* channel, void (Obj::*handler)(const Msg&), Obj* obj,
+                 const MessageLimits& limits) {
+    subscribe<Msg, Obj>(channel, handler, obj,
+                        [limits](const Msg& m) { return isValid(m, limits); });
   }
 
  private:
