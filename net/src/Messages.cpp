@@ -25,6 +25,14 @@ void fromMessage(const coverage_delta_t& msg, CoveragePatch& out) {
   out.increments = msg.increments;
 }
 
+namespace {
+/// The arrays of a message that share one count.
+template <class... Arrays>
+void resizeAll(std::size_t n, Arrays&... arrays) {
+  (arrays.resize(n), ...);
+}
+}  // namespace
+
 void toMessage(const std::vector<ObjectiveAssignment>& assignments,
                const std::vector<Objective>& objectives, std::int64_t tick, double t,
                objectives_t& out) {
@@ -32,10 +40,7 @@ void toMessage(const std::vector<ObjectiveAssignment>& assignments,
   out.t = t;
   const std::size_t n = assignments.size();
   out.n_agents = static_cast<std::int32_t>(n);
-  out.objective_id.resize(n);
-  out.has_point.resize(n);
-  out.point_x.resize(n);
-  out.point_y.resize(n);
+  resizeAll(n, out.objective_id, out.has_point, out.point_x, out.point_y);
   for (std::size_t i = 0; i < n; ++i) {
     const ObjectiveAssignment& a = assignments[i];
     out.objective_id[i] = a.objectiveId;
@@ -45,12 +50,7 @@ void toMessage(const std::vector<ObjectiveAssignment>& assignments,
   }
   const std::size_t b = objectives.size();
   out.n_blobs = static_cast<std::int32_t>(b);
-  out.blob_id.resize(b);
-  out.blob_x.resize(b);
-  out.blob_y.resize(b);
-  out.blob_cells.resize(b);
-  out.blob_error.resize(b);
-  out.blob_born.resize(b);
+  resizeAll(b, out.blob_id, out.blob_x, out.blob_y, out.blob_cells, out.blob_error, out.blob_born);
   for (std::size_t j = 0; j < b; ++j) {
     const Objective& o = objectives[j];
     out.blob_id[j] = o.id;
