@@ -1,5 +1,6 @@
 #include <cov/net/Messages.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace cov::net {
@@ -235,6 +236,43 @@ bool arraysFit(const metrics_t*, const void* data, int size) {
   r.skip(8);  // seed
   r.array(r.i32(), 8 + 1);
   return r.ok();
+}
+
+namespace {
+template <class V>
+void fit(V& v, std::int32_t count) {
+  v.resize(static_cast<std::size_t>(std::max<std::int32_t>(0, count)));
+}
+}  // namespace
+
+void fitArrays(tick_t& m) {
+  fit(m.poses, m.n_agents);
+  fit(m.contributors, m.n_contributors);
+}
+
+void fitArrays(coverage_delta_t& m) { fit(m.increments, m.n); }
+
+void fitArrays(objectives_t& m) {
+  fit(m.objective_id, m.n_agents);
+  fit(m.has_point, m.n_agents);
+  fit(m.point_x, m.n_agents);
+  fit(m.point_y, m.n_agents);
+  fit(m.blob_id, m.n_blobs);
+  fit(m.blob_x, m.n_blobs);
+  fit(m.blob_y, m.n_blobs);
+  fit(m.blob_cells, m.n_blobs);
+  fit(m.blob_error, m.n_blobs);
+  fit(m.blob_born, m.n_blobs);
+}
+
+void fitArrays(map_tile_t& m) {
+  fit(m.values, m.n);
+  fit(m.applied_tick, m.n_agents);
+}
+
+void fitArrays(metrics_t& m) {
+  fit(m.path_length, m.n_agents);
+  fit(m.present, m.n_agents);
 }
 
 bool isValid(const tick_t& m, const MessageLimits& l) {

@@ -106,6 +106,35 @@ TEST(Endpoint, RejectsAnotherMissionGarbageAndInvalidFieldsWithoutCrashing) {
   EXPECT_EQ(rx.counters().received, 0);
 }
 
+struct TickSink {
+  std::vector<tick_t> got;
+  void on(const tick_t& m) { got.push_back(m); }
+};
+
+// LCM's decode leaves an array alone when its count is 0: the message the Endpoint reuses must
+// not hand the previous message's array on.
+TEST(Endpoint, AMessageWithAnEmptyArrayKeepsNothingOfThePreviousOne) {
+  lcm::LCM lcm("memq://");
+  Endpoint tx(lcm, "m1", "tx", 100), rx(lcm, "m1", "rx", 100);
+  TickSink sink;
+  rx.subscribe<tick_t>("T", &TickSink::on, &sink);
+  tick_t t{};
+  t.total_ticks = 10;
+  t.n_agents = 1;
+  t.poses.resize(1);
+  t.n_contributors = 2;
+  t.contributors = {0, 1};
+  tx.publish("T", t);
+  t.tick = 1;
+  t.n_contributors = 0;  // every agent absent over step 0
+  t.contributors.clear();
+  tx.publish("T", t);
+  pump(lcm);
+  ASSERT_EQ(sink.got.size(), 2u);
+  EXPECT_EQ(sink.got[0].contributors, (std::vector<int>{0, 1}));
+  EXPECT_TRUE(sink.got[1].contributors.empty());
+}
+
 TEST(LcmUrl, AppendsTheReceiveBufferToUdpmOnly) {
   EXPECT_EQ(withReceiveBuffer("udpm://239.255.76.67:7667?ttl=0"),
             "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304");

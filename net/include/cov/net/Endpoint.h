@@ -96,6 +96,7 @@ class Endpoint {
         msg = Msg();  // drop whatever a failed decode allocated
         return;
       }
+      fitArrays(msg);
       if (msg.mission != endpoint->mission_) {
         ++c.rejectedMission;
         return;

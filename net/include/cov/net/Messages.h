@@ -74,4 +74,17 @@ bool arraysFit(const map_tile_t*, const void* data, int size);
 bool arraysFit(const metrics_t*, const void* data, int size);
 inline bool arraysFit(const void*, const void*, int) { return true; }
 
+/// Cuts every array of a decoded message to its count. LCM's generated decode resizes an
+/// array only when its count is not 0, so a message decoded into the one a receiver reuses
+/// would keep the previous message's array after a count of 0 (a tick without contributors
+/// would name the last tick's). Keeps the capacity: no allocation. Messages without arrays
+/// have nothing to cut.
+void fitArrays(tick_t& m);
+void fitArrays(coverage_delta_t& m);
+void fitArrays(objectives_t& m);
+void fitArrays(map_tile_t& m);
+void fitArrays(metrics_t& m);
+template <class Msg>
+void fitArrays(Msg&) {}
+
 }  // namespace cov::net
