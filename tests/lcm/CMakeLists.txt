@@ -2,7 +2,8 @@
 include(GoogleTest)
 
 # In-process, no network: the LCM boundary on memq:// and the memq mission (test 6).
-add_executable(cov_lcm_tests EndpointTest.cpp MapReplicaTest.cpp MemqMissionTest.cpp MessagesTest.cpp)
+add_executable(cov_lcm_tests EndpointTest.cpp MapReplicaTest.cpp MemqMissionTest.cpp MessagesTest.cpp
+                             NodesTest.cpp ReplicaLifecycleTest.cpp)
 cov_target_settings(cov_lcm_tests)
 target_include_directories(cov_lcm_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(cov_lcm_tests PRIVATE cov::team GTest::gtest_main)

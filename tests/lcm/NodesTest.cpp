@@ -1,0 +1,459 @@
+// The node classes on memq://. Each of SimNode, AgentNode and CoordinatorNode alone, with the
+// test playing the rest of the team: what it publishes for given input. Then a whole team in
+// which one agent sits behind a lossy link: it loses a delta, notices, rebuilds its map from
+// the coordinator's keyframe and ends with the true map (docs/ARCHITECTURE.md "Keyframes").
+#include <AgentNode.h>
+#include <CoordinatorNode.h>
+#include <SimNode.h>
+#include <cov/net/Channels.h>
+#include <cov/net/Clock.h>
+#include <cov/net/Endpoint.h>
+#include <cov/net/Team.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace cov {
+namespace {
+
+using net::Endpoint;
+
+constexpr const char* kMission = "m";
+constexpr int kQueue = 1 << 16;
+
+/// `n` agents of footprint radius R = 2 at `starts` on a grid of unit cells from (0, 0) to
+/// (width, height); dt = 0.1, objectives every 10 steps, Λ* = 50, A = −1/200, B = 1/400.
+Scenario team(std::vector<Vec2> starts, double width, double height, double duration) {
+  Scenario s;
+  s.file = "<test>";
+  s.name = "nodes";
+  s.geometry.xMax = width;
+  s.geometry.yMax = height;
+  s.duration = duration;
+  s.objectives.period = 1.0;
+  AgentClass c;
+  c.name = "robot";
+  c.motion.radius = 2.0;
+  c.count = static_cast<int>(starts.size());
+  c.starts = std::move(starts);
+  s.classes.push_back(c);
+  return s;
+}
+
+/// Two agents at (5, 5) and (15, 5) on 20 × 10, 30 steps.
+Scenario twoAgents() { return team({Vec2(5, 5), Vec2(15, 5)}, 20, 10, 3.0); }
+
+net::NodeOptions lockstep() {
+  net::NodeOptions o;
+  o.url = "memq://";
+  o.mission = kMission;
+  o.mode = net::Mode::kLockstep;
+  o.quiet = true;
+  o.deadline = 60.0;  // no wait of these tests runs out
+  o.queueCapacity = kQueue;
+  return o;
+}
+
+void pump(lcm::LCM& lcm) {
+  while (lcm.handleTimeout(0) > 0) {
+  }
+}
+
+/// Every message of one type seen on a channel; `order`, when given, logs each one's channel.
+template <class Msg>
+struct Inbox {
+  std::vector<Msg> got;
+  std::vector<std::string>* order{nullptr};
+  std::string channel;
+  void on(const Msg& m) {
+    got.push_back(m);
+    if (order) order->push_back(channel);
+  }
+  void listen(Endpoint& e, const char* ch, std::vector<std::string>* log = nullptr) {
+    channel = ch;
+    order = log;
+    e.subscribe<Msg>(ch, &Inbox::on, this);
+  }
+};
+
+tick_t tickOf(std::int64_t k, const std::vector<Vec2>& poses, std::vector<int> contributors,
+              std::int64_t total) {
+  tick_t m{};
+  m.tick = k;
+  m.t = static_cast<double>(k) * 0.1;
+  m.total_ticks = total;
+  m.n_agents = static_cast<std::int32_t>(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    pose_t p{};
+    p.agent = static_cast<std::int32_t>(i);
+    p.tick = k;
+    p.t = m.t;
+    p.x = poses[i].x();
+    p.y = poses[i].y();
+    p.present = true;
+    m.poses.push_back(p);
+  }
+  m.n_contributors = static_cast<std::int32_t>(contributors.size());
+  m.contributors = std::move(contributors);
+  return m;
+}
+
+command_t commandOf(int agent, std::int64_t tick, Vec2 u, double power) {
+  command_t c{};
+  c.agent = agent;
+  c.tick = tick;
+  c.t = static_cast<double>(tick) * 0.1;
+  c.ux = u.x();
+  c.uy = u.y();
+  c.power = power;
+  c.objective_id = -1;
+  return c;
+}
+
+/// A deposit of `value` on the single cell (cx, cy) over step `tick`.
+coverage_delta_t cellDelta(int agent, std::int64_t tick, int cx, int cy, double value) {
+  CoveragePatch p;
+  p.stamp = static_cast<double>(tick + 1) * 0.1;
+  p.cx0 = cx;
+  p.cy0 = cy;
+  p.width = 1;
+  p.height = 1;
+  p.increments = {value};
+  coverage_delta_t d{};
+  net::toMessage(p, agent, tick, d);
+  return d;
+}
+
+objectives_t objectivesOf(std::int64_t tick, const std::vector<ObjectiveAssignment>& a) {
+  objectives_t o{};
+  net::toMessage(a, {}, tick, static_cast<double>(tick) * 0.1, o);
+  return o;
+}
+
+TEST(SimNode, StepsOnlyWithEveryLiveAgentsCommandAndTheObjectivesOfAnObjectiveTick) {
+  lcm::LCM lcm("memq://");
+  SimNode sim(lcm, twoAgents(), lockstep());
+  Endpoint coordinator(lcm, kMission, net::kCoordinatorName, kQueue);
+  Endpoint agent0(lcm, kMission, net::agentName(0), kQueue);
+  Endpoint agent1(lcm, kMission, net::agentName(1), kQueue);
+  Endpoint listener(lcm, kMission, "test", kQueue);
+  Inbox<tick_t> ticks;
+  Inbox<metrics_t> metrics;
+  ticks.listen(listener, net::kTickChannel);
+  metrics.listen(listener, net::kMetricsChannel);
+  const auto settle = [&] {
+    pump(lcm);
+    sim.poll();
+    pump(lcm);
+  };
+
+  coordinator.publishStatus("cov-coordinator", -1, status_t::READY, -1);
+  agent0.publishStatus("cov-agent", 0, status_t::READY, -1);
+  settle();
+  EXPECT_TRUE(ticks.got.empty());  // agent 1 is not ready yet
+  agent1.publishStatus("cov-agent", 1, status_t::READY, -1);
+  settle();
+  ASSERT_EQ(ticks.got.size(), 1u);
+  EXPECT_EQ(ticks.got[0].tick, 0);
+  EXPECT_EQ(ticks.got[0].total_ticks, 30);
+  EXPECT_EQ(ticks.got[0].poses[1].x, 15.0);  // the scenario's starts
+  EXPECT_EQ(ticks.got[0].n_contributors, 0);
+
+  // Both commands of tick 0; tick 0 is an objective tick, so the sim also waits for them.
+  command_t c0 = commandOf(0, 0, Vec2(1, 0), 100.0), c1 = commandOf(1, 0, Vec2(0, -2), 300.0);
+  agent0.publish(net::kCommandChannel, c0);
+  agent1.publish(net::kCommandChannel, c1);
+  settle();
+  EXPECT_EQ(sim.tick(), 0);
+  objectives_t o = objectivesOf(0, std::vector<ObjectiveAssignment>(2));
+  coordinator.publish(net::kObjectivesChannel, o);
+  settle();
+  ASSERT_EQ(sim.tick(), 1);
+  ASSERT_EQ(ticks.got.size(), 2u);
+  const tick_t t1 = ticks.got[1];
+  // ṗ = u over dt = 0.1: (5, 5) + 0.1·(1, 0) and (15, 5) + 0.1·(0, −2).
+  EXPECT_DOUBLE_EQ(t1.poses[0].x, 5.1);
+  EXPECT_DOUBLE_EQ(t1.poses[0].y, 5.0);
+  EXPECT_DOUBLE_EQ(t1.poses[1].x, 15.0);
+  EXPECT_DOUBLE_EQ(t1.poses[1].y, 4.8);
+  EXPECT_EQ(t1.poses[1].vy, -2.0);
+  EXPECT_EQ(t1.contributors, (std::vector<int>{0, 1}));
+  ASSERT_FALSE(metrics.got.empty());
+  EXPECT_EQ(metrics.got.back().tick, 1);
+  EXPECT_DOUBLE_EQ(metrics.got.back().mean_power, 200.0);  // (100 + 300) / 2
+
+  // Tick 1 (no objectives due): agent 1's command alone does not advance it. Its speed of 4
+  // is limited to k = 3.
+  c1 = commandOf(1, 1, Vec2(4, 0), 0.0);
+  agent1.publish(net::kCommandChannel, c1);
+  settle();
+  EXPECT_EQ(sim.tick(), 1);
+  c0 = commandOf(0, 1, Vec2(0, 0), 0.0);
+  agent0.publish(net::kCommandChannel, c0);
+  settle();
+  ASSERT_EQ(sim.tick(), 2);
+  ASSERT_EQ(ticks.got.size(), 3u);
+  EXPECT_DOUBLE_EQ(ticks.got[2].poses[1].x, 15.3);  // 15 + 0.1·3
+  EXPECT_DOUBLE_EQ(ticks.got[2].poses[1].vx, 3.0);
+  EXPECT_DOUBLE_EQ(ticks.got[2].poses[0].x, 5.1);
+  EXPECT_EQ(metrics.got.back().mean_power, 0.0);
+}
+
+TEST(AgentNode, AnswersATickWithItsDeltaThenItsCommandOnceTheObjectivesAndDeltasAreThere) {
+  const Scenario sc = twoAgents();
+  net::NodeOptions o = lockstep();
+  o.agentId = 0;
+  o.power = net::powerFromName("500");
+  lcm::LCM lcm("memq://");
+  AgentNode agent(lcm, sc, o);
+  Endpoint sim(lcm, kMission, net::kSimName, kQueue);
+  Endpoint coordinator(lcm, kMission, net::kCoordinatorName, kQueue);
+  Endpoint agent1(lcm, kMission, net::agentName(1), kQueue);
+  Endpoint listener(lcm, kMission, "test", kQueue);
+  std::vector<std::string> order;
+  Inbox<command_t> commands;
+  Inbox<coverage_delta_t> deltas;
+  commands.listen(listener, net::kCommandChannel, &order);
+  deltas.listen(listener, net::kDeltaChannel, &order);
+  const auto settle = [&] {
+    pump(lcm);
+    agent.poll();
+    pump(lcm);
+  };
+  const std::vector<Vec2> poses{Vec2(5, 5), Vec2(15, 5)};
+
+  tick_t t = tickOf(0, poses, {}, 30);
+  sim.publish(net::kTickChannel, t);
+  settle();
+  EXPECT_TRUE(commands.got.empty());  // an objective tick: it waits for the objectives
+  std::vector<ObjectiveAssignment> a(2);
+  a[0].point = Vec2(12, 5);
+  a[0].objectiveId = 4;
+  objectives_t obj = objectivesOf(0, a);
+  coordinator.publish(net::kObjectivesChannel, obj);
+  settle();
+  ASSERT_EQ(commands.got.size(), 1u);
+  ASSERT_EQ(deltas.got.size(), 1u);
+  EXPECT_EQ(order, (std::vector<std::string>{net::kDeltaChannel, net::kCommandChannel}));
+  const command_t c = commands.got[0];
+  EXPECT_EQ(c.agent, 0);
+  EXPECT_EQ(c.tick, 0);
+  EXPECT_EQ(c.power, 500.0);  // the constant K
+  // An uncovered footprint: ς = 1 (eq. 12), W_loc = 1 and W_glo = 0 (eqs. 13-14), and
+  // u = k(1 − ς)(…) = 0 (eq. 16).
+  EXPECT_EQ(c.varsigma, 1.0);
+  EXPECT_EQ(c.w_loc, 1.0);
+  EXPECT_EQ(c.w_glo, 0.0);
+  EXPECT_EQ(c.ux, 0.0);
+  EXPECT_EQ(c.uy, 0.0);
+  EXPECT_EQ(c.objective_id, 4);
+  EXPECT_TRUE(c.has_objective);
+  EXPECT_EQ(c.objective_x, 12.0);
+  EXPECT_EQ(c.objective_y, 5.0);
+  const coverage_delta_t d = deltas.got[0];
+  EXPECT_EQ(d.agent, 0);
+  EXPECT_EQ(d.tick, 0);
+  EXPECT_DOUBLE_EQ(d.stamp, 0.1);
+  // α = K·σ̃ held over dt, integrated exactly (docs/MODEL.md §4), with σ̃ of unit integral in
+  // dμ = dx/(πR²) (§1): Σ increments · h² = K·πR²·(B/−A)(1 − e^{A·dt}), h = 1, R = 2.
+  double sum = 0.0;
+  for (double v : d.increments) sum += v;
+  const double kPi = std::acos(-1.0);
+  EXPECT_NEAR(sum, 500.0 * kPi * 4.0 * (sc.B / -sc.A) * -std::expm1(sc.A * 0.1), 1e-12);
+
+  // Tick 1 names both agents' deposits of step 0: it waits for agent 1's.
+  t = tickOf(1, poses, {0, 1}, 30);
+  sim.publish(net::kTickChannel, t);
+  settle();
+  EXPECT_EQ(commands.got.size(), 1u);
+  coverage_delta_t other = cellDelta(1, 0, 17, 5, 2.0);
+  agent1.publish(net::kDeltaChannel, other);
+  settle();
+  ASSERT_EQ(commands.got.size(), 2u);
+  EXPECT_EQ(commands.got[1].tick, 1);
+  EXPECT_EQ(agent.map().time(), 0.1);
+  EXPECT_DOUBLE_EQ(agent.map().value(17, 5), 2.0);  // stamped t_1: added without decay
+  const auto own = static_cast<std::size_t>((5 - d.cy0) * d.width + (5 - d.cx0));
+  EXPECT_DOUBLE_EQ(agent.map().value(5, 5), d.increments[own]);  // and its own deposit
+}
+
+TEST(CoordinatorNode, PublishesObjectivesEveryPeriodAndKeyframesOfTheMapItKeeps) {
+  const Scenario sc = twoAgents();
+  net::NodeOptions o = lockstep();
+  o.keyframeEvery = 2.0;  // 20 steps
+  o.tileSize = 8;         // 20 × 10 in 3 × 2 tiles
+  lcm::LCM lcm("memq://");
+  CoordinatorNode coordinator(lcm, sc, o);
+  Endpoint sim(lcm, kMission, net::kSimName, kQueue);
+  Endpoint agent0(lcm, kMission, net::agentName(0), kQueue);
+  Endpoint listener(lcm, kMission, "test", kQueue);
+  Inbox<objectives_t> objectives;
+  Inbox<map_tile_t> tiles;
+  objectives.listen(listener, net::kObjectivesChannel);
+  tiles.listen(listener, net::kMapTileChannel);
+  const std::vector<Vec2> poses{Vec2(5, 5), Vec2(15, 5)};
+  for (std::int64_t k = 0; k <= 30; ++k) {
+    tick_t t = tickOf(k, poses, k == 1 ? std::vector<int>{0} : std::vector<int>{}, 30);
+    sim.publish(net::kTickChannel, t);
+    if (k == 0) {
+      coverage_delta_t d = cellDelta(0, 0, 3, 2, 1.0);  // agent 0's deposit of step 0
+      agent0.publish(net::kDeltaChannel, d);
+    }
+    pump(lcm);
+    coordinator.poll();
+    pump(lcm);
+  }
+  // Every 10 steps, not at the last tick (no step is computed then).
+  ASSERT_EQ(objectives.got.size(), 3u);
+  EXPECT_EQ(objectives.got[0].tick, 0);
+  EXPECT_EQ(objectives.got[1].tick, 10);
+  EXPECT_EQ(objectives.got[2].tick, 20);
+  // At t = 0 the whole grid is uncovered: one blob, of every cell, its centroid the centre.
+  const objectives_t& first = objectives.got[0];
+  ASSERT_EQ(first.n_blobs, 1);
+  EXPECT_EQ(first.blob_cells[0], 200);
+  EXPECT_DOUBLE_EQ(first.blob_x[0], 10.0);
+  EXPECT_DOUBLE_EQ(first.blob_y[0], 5.0);
+  for (int i = 0; i < 2; ++i)
+    EXPECT_EQ(first.objective_id[static_cast<std::size_t>(i)], first.blob_id[0]);
+
+  // Keyframes at ticks 0 and 20, and the final map at 30: 6 tiles each.
+  ASSERT_EQ(tiles.got.size(), 18u);
+  for (std::size_t i = 0; i < tiles.got.size(); ++i) {
+    EXPECT_EQ(tiles.got[i].keyframe, static_cast<std::int64_t>(i / 6)) << i;
+    EXPECT_EQ(tiles.got[i].tick, std::vector<std::int64_t>({0, 20, 30})[i / 6]) << i;
+    EXPECT_EQ(tiles.got[i].tile_index, static_cast<std::int32_t>(i % 6)) << i;
+  }
+  // Cell (3, 2), in tile 0 (8 wide): agent 0's 1.0 of step 0, decayed by e^{A(t − 0.1)}
+  // (eq. (1) without action, docs/MODEL.md §4).
+  const map_tile_t& at20 = tiles.got[6];
+  EXPECT_EQ(at20.applied_tick[0], 0);
+  EXPECT_NEAR(at20.values[2 * 8 + 3], std::exp(sc.A * (2.0 - 0.1)), 1e-12);
+  EXPECT_NEAR(coordinator.map().value(3, 2), std::exp(sc.A * (3.0 - 0.1)), 1e-12);
+}
+
+/// The link between the team's bus and a robot's own: every message crosses at once both
+/// ways, except the deltas `drop` picks on their way to the robot (a lossy radio to one robot).
+class LossyLink {
+ public:
+  LossyLink(lcm::LCM& team, lcm::LCM& robot, std::function<bool(const coverage_delta_t&)> drop)
+      : team_(team), robot_(robot), drop_(std::move(drop)) {
+    team_.subscribe(".*", &LossyLink::fromTeam, this)->setQueueCapacity(kQueue);
+    robot_.subscribe(".*", &LossyLink::fromRobot, this)->setQueueCapacity(kQueue);
+  }
+  /// Dispatches what the robot was sent, which sends the team what the robot answers.
+  void flush() {
+    while (robot_.handleTimeout(0) > 0) {
+    }
+  }
+  int dropped() const { return dropped_; }
+
+ private:
+  static std::string bytesOf(const lcm::ReceiveBuffer* rbuf) {
+    return std::string(static_cast<const char*>(rbuf->data), rbuf->data_size);
+  }
+  // Each side also hears what the link itself published on it: skipped (the bytes, with their
+  // sender and sequence number, are unique).
+  static bool isEcho(std::deque<std::string>& sent, const std::string& bytes) {
+    if (sent.empty() || sent.front() != bytes) return false;
+    sent.pop_front();
+    return true;
+  }
+  void fromTeam(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    std::string bytes = bytesOf(rbuf);
+    if (isEcho(toTeam_, bytes)) return;
+    if (channel == net::kDeltaChannel) {
+      coverage_delta_t d;
+      if (d.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0 && drop_(d)) {
+        ++dropped_;
+        return;
+      }
+    }
+    robot_.publish(channel, rbuf->data, rbuf->data_size);
+    toRobot_.push_back(std::move(bytes));
+    flush();
+  }
+  void fromRobot(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    std::string bytes = bytesOf(rbuf);
+    if (isEcho(toRobot_, bytes)) return;
+    team_.publish(channel, rbuf->data, rbuf->data_size);
+    toTeam_.push_back(std::move(bytes));
+  }
+
+  lcm::LCM& team_;
+  lcm::LCM& robot_;
+  std::function<bool(const coverage_delta_t&)> drop_;
+  std::deque<std::string> toTeam_, toRobot_;
+  int dropped_{0};
+};
+
+TEST(AgentNode, RebuildsItsMapFromAKeyframeAfterALostDeltaAndEndsWithTheTrueMap) {
+  // Three agents on 40 × 20, 200 steps, keyframes every 50.
+  const Scenario sc = team({Vec2(8, 10), Vec2(20, 10), Vec2(32, 10)}, 40, 20, 20.0);
+  net::NodeOptions o = lockstep();
+  o.deadline = 1.0;  // the wait for the lost delta, then cov-sim's for the agent that waits
+  o.keyframeEvery = 5.0;
+  o.tileSize = 16;
+  lcm::LCM teamBus("memq://"), robotBus("memq://");
+  SimNode sim(teamBus, sc, o);
+  // Agent 1's deposit of step 20 never reaches agent 0 (the coordinator has it).
+  LossyLink link(teamBus, robotBus,
+                 [](const coverage_delta_t& d) { return d.agent == 1 && d.tick == 20; });
+  CoordinatorNode coordinator(teamBus, sc, o);
+  o.agentId = 0;
+  AgentNode robot(robotBus, sc, o);
+  std::vector<std::unique_ptr<AgentNode>> others;
+  for (int i = 1; i < 3; ++i) {
+    o.agentId = i;
+    others.push_back(std::make_unique<AgentNode>(teamBus, sc, o));
+  }
+  const auto allDone = [&] {
+    bool done = sim.done() && coordinator.done() && robot.done();
+    for (const auto& a : others) done = done && a->done();
+    return done;
+  };
+  const double start = net::nowSeconds();
+  while (!allDone()) {
+    // About a step per millisecond: keyframes 50 steps apart are then further apart in wall
+    // time than the 20 ms an agent that lost its map waits before it trusts a keyframe.
+    for (int i = 0; i < 10 && teamBus.handleTimeout(0) > 0; ++i) {
+    }
+    link.flush();
+    sim.poll();
+    coordinator.poll();
+    robot.poll();
+    for (auto& a : others) a->poll();
+    link.flush();
+    ASSERT_LT(net::nowSeconds() - start, 60.0) << "stalled at tick " << sim.tick();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+
+  EXPECT_EQ(link.dropped(), 1);
+  EXPECT_EQ(robot.endpoint().counters().dropped, 1);  // the gap in agent 1's delta stream
+  EXPECT_EQ(robot.resyncs(), 1);
+  for (const auto& a : others) EXPECT_EQ(a->resyncs(), 0);
+  // It decided until the loss (ticks 0..20) and again once rebuilt, not while it waited.
+  EXPECT_GT(robot.decisions(), 100);
+  EXPECT_LT(robot.decisions(), 200);
+  const CoverageMap& truth = sim.map();
+  ASSERT_EQ(robot.map().time(), truth.time());
+  double worst = 0.0, coordinatorWorst = 0.0;
+  for (std::size_t i = 0; i < truth.domain().cellCount(); ++i) {
+    worst = std::max(worst, std::abs(robot.map().value(i) - truth.value(i)));
+    coordinatorWorst =
+        std::max(coordinatorWorst, std::abs(coordinator.map().value(i) - truth.value(i)));
+  }
+  EXPECT_LE(worst, 1e-9);
+  EXPECT_LE(coordinatorWorst, 1e-9);
+  EXPECT_GT(truth.value(20, 10), 0.0);  // the team did cover something
+}
+
+}  // namespace
+}  // namespace cov
