@@ -83,6 +83,25 @@ struct Inbox {
   }
 };
 
+/// One memq bus and the team around the node under test: an Endpoint for each role the test
+/// plays (cov-sim, the coordinator, agents 0 and 1) and one that listens.
+struct Stage {
+  lcm::LCM lcm{"memq://"};
+  Endpoint sim{lcm, kMission, net::kSimName, kQueue};
+  Endpoint coordinator{lcm, kMission, net::kCoordinatorName, kQueue};
+  Endpoint agent0{lcm, kMission, net::agentName(0), kQueue};
+  Endpoint agent1{lcm, kMission, net::agentName(1), kQueue};
+  Endpoint listener{lcm, kMission, "test", kQueue};
+
+  /// Delivers what is queued, lets `node` do its time-driven work, delivers what that sent.
+  template <class Node>
+  void settle(Node& node) {
+    pump(lcm);
+    node.poll();
+    pump(lcm);
+  }
+};
+
 tick_t tickOf(std::int64_t k, const std::vector<Vec2>& poses, std::vector<int> contributors,
               std::int64_t total) {
   tick_t m{};
@@ -138,21 +157,14 @@ objectives_t objectivesOf(std::int64_t tick, const std::vector<ObjectiveAssignme
 }
 
 TEST(SimNode, StepsOnlyWithEveryLiveAgentsCommandAndTheObjectivesOfAnObjectiveTick) {
-  lcm::LCM lcm("memq://");
-  SimNode sim(lcm, twoAgents(), lockstep());
-  Endpoint coordinator(lcm, kMission, net::kCoordinatorName, kQueue);
-  Endpoint agent0(lcm, kMission, net::agentName(0), kQueue);
-  Endpoint agent1(lcm, kMission, net::agentName(1), kQueue);
-  Endpoint listener(lcm, kMission, "test", kQueue);
+  Stage stage;
+  SimNode sim(stage.lcm, twoAgents(), lockstep());
+  Endpoint &coordinator = stage.coordinator, &agent0 = stage.agent0, &agent1 = stage.agent1;
   Inbox<tick_t> ticks;
   Inbox<metrics_t> metrics;
-  ticks.listen(listener, net::kTickChannel);
-  metrics.listen(listener, net::kMetricsChannel);
-  const auto settle = [&] {
-    pump(lcm);
-    sim.poll();
-    pump(lcm);
-  };
+  ticks.listen(stage.listener, net::kTickChannel);
+  metrics.listen(stage.listener, net::kMetricsChannel);
+  const auto settle = [&] { stage.settle(sim); };
 
   coordinator.publishStatus("cov-coordinator", -1, status_t::READY, -1);
   agent0.publishStatus("cov-agent", 0, status_t::READY, -1);
@@ -211,22 +223,15 @@ TEST(AgentNode, AnswersATickWithItsDeltaThenItsCommandOnceTheObjectivesAndDeltas
   net::NodeOptions o = lockstep();
   o.agentId = 0;
   o.power = net::powerFromName("500");
-  lcm::LCM lcm("memq://");
-  AgentNode agent(lcm, sc, o);
-  Endpoint sim(lcm, kMission, net::kSimName, kQueue);
-  Endpoint coordinator(lcm, kMission, net::kCoordinatorName, kQueue);
-  Endpoint agent1(lcm, kMission, net::agentName(1), kQueue);
-  Endpoint listener(lcm, kMission, "test", kQueue);
+  Stage stage;
+  AgentNode agent(stage.lcm, sc, o);
+  Endpoint &sim = stage.sim, &coordinator = stage.coordinator, &agent1 = stage.agent1;
   std::vector<std::string> order;
   Inbox<command_t> commands;
   Inbox<coverage_delta_t> deltas;
-  commands.listen(listener, net::kCommandChannel, &order);
-  deltas.listen(listener, net::kDeltaChannel, &order);
-  const auto settle = [&] {
-    pump(lcm);
-    agent.poll();
-    pump(lcm);
-  };
+  commands.listen(stage.listener, net::kCommandChannel, &order);
+  deltas.listen(stage.listener, net::kDeltaChannel, &order);
+  const auto settle = [&] { stage.settle(agent); };
   const std::vector<Vec2> poses{Vec2(5, 5), Vec2(15, 5)};
 
   tick_t t = tickOf(0, poses, {}, 30);
@@ -289,26 +294,21 @@ TEST(CoordinatorNode, PublishesObjectivesEveryPeriodAndKeyframesOfTheMapItKeeps)
   net::NodeOptions o = lockstep();
   o.keyframeEvery = 2.0;  // 20 steps
   o.tileSize = 8;         // 20 × 10 in 3 × 2 tiles
-  lcm::LCM lcm("memq://");
-  CoordinatorNode coordinator(lcm, sc, o);
-  Endpoint sim(lcm, kMission, net::kSimName, kQueue);
-  Endpoint agent0(lcm, kMission, net::agentName(0), kQueue);
-  Endpoint listener(lcm, kMission, "test", kQueue);
+  Stage stage;
+  CoordinatorNode coordinator(stage.lcm, sc, o);
   Inbox<objectives_t> objectives;
   Inbox<map_tile_t> tiles;
-  objectives.listen(listener, net::kObjectivesChannel);
-  tiles.listen(listener, net::kMapTileChannel);
+  objectives.listen(stage.listener, net::kObjectivesChannel);
+  tiles.listen(stage.listener, net::kMapTileChannel);
   const std::vector<Vec2> poses{Vec2(5, 5), Vec2(15, 5)};
   for (std::int64_t k = 0; k <= 30; ++k) {
     tick_t t = tickOf(k, poses, k == 1 ? std::vector<int>{0} : std::vector<int>{}, 30);
-    sim.publish(net::kTickChannel, t);
+    stage.sim.publish(net::kTickChannel, t);
     if (k == 0) {
       coverage_delta_t d = cellDelta(0, 0, 3, 2, 1.0);  // agent 0's deposit of step 0
-      agent0.publish(net::kDeltaChannel, d);
+      stage.agent0.publish(net::kDeltaChannel, d);
     }
-    pump(lcm);
-    coordinator.poll();
-    pump(lcm);
+    stage.settle(coordinator);
   }
   // Every 10 steps, not at the last tick (no step is computed then).
   ASSERT_EQ(objectives.got.size(), 3u);
