@@ -1,2 +1,2 @@
-#cov - coordinator : the global strategy and the map keeper(CoordinatorNode).
+# cov-coordinator: the global strategy and the map keeper (CoordinatorNode).
 cov_add_node(coordinator SOURCES CoordinatorNode.cpp)

@@ -8,7 +8,7 @@
 #include <cov/net/Channels.h>
 #include <cov/net/Clock.h>
 #include <cov/net/Endpoint.h>
-#include <cov/net/Team.h>
+#include <cov/net/ProcessNames.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
