@@ -8,8 +8,8 @@
 #     (a heading that starts with "Eq. (N)");
 #   - a relative Markdown link in a .md file points to a file that exists;
 #   - a path in backticks in a .md file that starts with one of the repository's top-level
-#     folders (`libcov/src/core/CoverageMap.cpp`, `tests/lcm/`) exists (patterns with * or <
-#     are left alone).
+#     folders and names a file (an extension) or a folder (a trailing /) exists
+#     (`libcov/src/core/CoverageMap.cpp`, `tests/lcm/`; patterns with * or < are left alone).
 # Scans the files git knows (tracked, or untracked and not ignored): sources, headers, scripts,
 # CMake files, INI, LCM types, Markdown. Prints every dangling reference as FILE:LINE: ... and
 # exits 1; exits 0 when everything lands.
@@ -134,6 +134,8 @@ for f in "${files[@]}"; do
     path="${path#\`}"
     path="${path%\`}"
     case "$path" in *'*'* | *'<'* | *'{'* | *..* | /*) continue ;; esac
+    # A path names a folder (a trailing /) or a file (an extension), not a module (net/Messages).
+    case "${path##*/}" in "" | ?*.?*) ;; *) continue ;; esac
     case "$top" in *" ${path%%/*} "*) ;; *) continue ;; esac
     if [ ! -e "$path" ]; then
       echo "$f:$lno: path $path: no such file or folder"
