@@ -2,8 +2,8 @@
 # Checks that every reference to the repository's docs lands:
 #   - `docs/NAME.md` names a file that exists;
 #   - `docs/NAME.md §N` and `docs/NAME.md "Section"` (also with a comma or a closing backtick
-#     between them) name a heading of that file: one that starts with §N, or whose text is
-#     exactly Section;
+#     between them, and `"A" and "B"`, `"A", "B"`) name a heading of that file: one that
+#     starts with §N, or whose text is exactly the quoted name;
 #   - `eq. (N)`, `eqs. (N)–(M)`, `eq. N` name equations that docs/MODEL.md has a heading for
 #     (a heading that starts with "Eq. (N)");
 #   - a relative Markdown link in a .md file points to a file that exists;
@@ -52,7 +52,8 @@ for doc in docs/*.md; do
 done > "$work/headings"
 
 # References to docs: FILE:LINE:docs/NAME.md[`][,] [§N | "Section"].
-grep -noE 'docs/[A-Za-z0-9_.-]+\.md`?,? ?(§[0-9]+|"[^"]*")?' "${files[@]}" > "$work/refs" || true
+grep -noE 'docs/[A-Za-z0-9_.-]+\.md`?,? ?(§[0-9]+|"[^"]*"((,| and| or) "[^"]*")*)?' "${files[@]}" \
+  > "$work/refs" || true
 # Equations: FILE:LINE:eq. (N) / eqs. (N)–(M) / eq. (N), (M) / eq. N.
 grep -noE 'eqs?\. ?\(?[0-9]+\)?(( ?(–|-|,) ?| and | to )\(?[0-9]+\)?)*' "${files[@]}" \
   > "$work/eqs" || true
@@ -85,11 +86,17 @@ awk -F '\t' -v headings="$work/headings" '
         if (c !~ /[0-9]/) { found = 1; break }
         list = substr(list, p + 1)
       }
+      if (!found) { printf "%s:%s: %s %s: no such heading in %s\n", file, lno, doc, what, doc; bad++ }
     } else {
-      s = substr(what, 2, length(what) - 2)
-      found = index(heads[doc], "\n" s "\n") > 0
+      # "A", "B" and "C": every quoted name
+      rest = what
+      while (match(rest, /"[^"]*"/)) {
+        s = substr(rest, RSTART + 1, RLENGTH - 2); rest = substr(rest, RSTART + RLENGTH)
+        if (index(heads[doc], "\n" s "\n") == 0) {
+          printf "%s:%s: %s \"%s\": no such heading in %s\n", file, lno, doc, s, doc; bad++
+        }
+      }
     }
-    if (!found) { printf "%s:%s: %s %s: no such heading in %s\n", file, lno, doc, what, doc; bad++ }
     next
   }
   FILENAME ~ /eqs$/ {
