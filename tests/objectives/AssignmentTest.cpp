@@ -113,7 +113,7 @@ TEST(Assignment, NoObjectiveLeavesEveryAgentWithout) {
 }
 
 TEST(AssignmentRule, NamesRoundTrip) {
-  for (const std::string& name : assignmentRuleNames()) {
+  for (const std::string& name : assignmentRules().names()) {
     EXPECT_EQ(assignmentRuleName(assignmentRuleFromName(name)), name);
   }
   EXPECT_EQ(assignmentRuleFromName("error_closest"), AssignmentRule::kErrorClosest);

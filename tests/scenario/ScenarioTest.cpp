@@ -1,3 +1,4 @@
+#include <cov/objectives/Assignment.h>
 #include <cov/scenario/Scenario.h>
 #include <gtest/gtest.h>
 
@@ -236,8 +237,9 @@ TEST(Scenario, CommentsQuotesAndBlanksAreStripped) {
   expectTextError(text,
                   {"bad.ini", "[objectives]", "rule", "nearest_uncovered#not-a-comment-free"});
   const Scenario s =
-      Scenario::parse(kMinimal + "[mission]\ndt = 0.05   # half\nduration = \"200\" ; quoted\n"
-                                 "seed=  42  \n",
+      Scenario::parse(kMinimal +
+                          "[mission]\ndt = 0.05   # half\nduration = \"200\" ; quoted\n"
+                          "seed=  42  \n",
                       "c.ini");
   EXPECT_EQ(s.dt, 0.05);
   EXPECT_EQ(s.duration, 200.0);
@@ -359,6 +361,74 @@ TEST(Scenario, UnknownShapePowerRuleIsAnError) {
                   {"bad.ini", "[robot]", "K", "\"500\"", "power = constant"});
 }
 
+// The parser, the factories and --help read one registry per strategy (cov/util/Registry.h):
+// every registered name parses and makes the strategy of that name, and the error for an
+// unknown one lists every registered name.
+TEST(Scenario, StrategyNamesComeFromTheFactoriesRegistries) {
+  ASSERT_EQ(actionShapes().names(), (std::vector<std::string>{"quadratic", "disk"}));
+  for (const std::string& n : actionShapes().names()) {
+    SCOPED_TRACE(n);
+    const Scenario s = Scenario::parse(kMinimal + "[robot]\nshape = " + n + "\n", "ok.ini");
+    EXPECT_EQ(s.classes[0].shape, n);
+    EXPECT_EQ(makeActionShape(n)->name(), n);
+  }
+  ASSERT_EQ(powerLaws().names(), (std::vector<std::string>{"variable", "constant"}));
+  for (const std::string& n : powerLaws().names()) {
+    SCOPED_TRACE(n);
+    const Scenario s = Scenario::parse(kMinimal + "[robot]\npower = " + n + "\n", "ok.ini");
+    EXPECT_EQ(s.classes[0].power.law, n);
+    EXPECT_NE(makePowerLaw(s.classes[0].power), nullptr);
+  }
+  ASSERT_EQ(objectiveRules().names(), (std::vector<std::string>{"blobs", "nearest_uncovered"}));
+  for (const std::string& n : objectiveRules().names()) {
+    SCOPED_TRACE(n);
+    const Scenario s = Scenario::parse(kMinimal + "[objectives]\nrule = " + n + "\n", "ok.ini");
+    EXPECT_EQ(s.objectives.rule, n);
+    EXPECT_EQ(makeObjectiveSelector(s.objectives)->name(), n);
+  }
+  ASSERT_EQ(assignmentRules().names(),
+            (std::vector<std::string>{"error_closest", "error_over_distance"}));
+  for (const std::string& n : assignmentRules().names()) {
+    SCOPED_TRACE(n);
+    const Scenario s =
+        Scenario::parse(kMinimal + "[objectives]\nassignment = " + n + "\n", "ok.ini");
+    EXPECT_EQ(s.objectives.assignment, n);
+    EXPECT_EQ(assignmentRuleName(assignmentRuleFromName(n)), n);
+  }
+
+  expectTextError(kMinimal + "[robot]\nshape = square\n", {"must be quadratic or disk"});
+  expectTextError(kMinimal + "[robot]\npower = adaptive\n", {"must be variable or constant"});
+  expectTextError(kMinimal + "[objectives]\nrule = random\n",
+                  {"must be blobs or nearest_uncovered"});
+  expectTextError(kMinimal + "[objectives]\nassignment = greedy\n",
+                  {"must be error_closest or error_over_distance"});
+  try {
+    makeActionShape("square");
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown shape \"square\" (known: quadratic, disk)");
+  }
+}
+
+TEST(Scenario, StrategiesHelpListsEveryNameWithItsDescription) {
+  const std::string help = scenarioStrategiesHelp();
+  for (const char* key : {"[<class>] shape\n", "[<class>] power\n", "[objectives] rule\n",
+                          "[objectives] assignment\n"})
+    EXPECT_NE(help.find(key), std::string::npos) << key;
+  // Every name at the start of its line, its description after the common column (the
+  // longest name, "error_over_distance", 19 characters, plus 2 blanks).
+  const auto expectLine = [&](const std::string& name, const std::string& description) {
+    const std::string line =
+        "    " + name + std::string(21 - name.size(), ' ') + description + "\n";
+    EXPECT_NE(help.find(line), std::string::npos) << line;
+  };
+  for (const auto& s : actionShapes().strategies()) expectLine(s.name, s.description);
+  for (const auto& s : powerLaws().strategies()) expectLine(s.name, s.description);
+  for (const auto& s : objectiveRules().strategies()) expectLine(s.name, s.description);
+  for (const auto& s : assignmentRules().strategies()) expectLine(s.name, s.description);
+  expectLine("quadratic", "σ = 3(1 − ρ²)² over the footprint, eq. (19)");
+}
+
 TEST(Scenario, UnloadablePngIsAnError) {
   const fs::path dir = tmpDir("badpng");
   writeText(dir / "notapng.png", "this is not an image");
@@ -375,10 +445,9 @@ TEST(Scenario, UnloadablePngIsAnError) {
 
 TEST(Scenario, OverridesChangeValues) {
   const Scenario s = Scenario::load(
-      preset("paper-sim1.ini"),
-      {"coverage.target=75", "mission.duration=20.5", "ROBOT.Count=3",
-       "objectives.rule=nearest_uncovered",
-       "compare.power=variable 250", "robot.power=constant", "robot.K=600 # comment"});
+      preset("paper-sim1.ini"), {"coverage.target=75", "mission.duration=20.5", "ROBOT.Count=3",
+                                 "objectives.rule=nearest_uncovered", "compare.power=variable 250",
+                                 "robot.power=constant", "robot.K=600 # comment"});
   EXPECT_EQ(s.target.value, 75.0);
   EXPECT_EQ(s.duration, 20.5);
   EXPECT_EQ(s.steps(), 205U);

@@ -2,7 +2,10 @@
 // cov-agent per agent (and lcm-logger); shows progress, writes cov-run's outputs from the
 // true metrics cov-sim publishes, stops every child at the end or on Ctrl-C/SIGTERM and
 // reports their exit codes.
+#include <cov/scenario/Scenario.h>
 #include <cov/util/CommandLine.h>
+
+#include <string>
 
 #include "Launcher.h"
 
@@ -29,7 +32,8 @@ constexpr const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
-  return cov::runMain("cov-launch", kUsage, [&] {
+  const std::string usage = std::string(kUsage) + "\n" + cov::scenarioStrategiesHelp();
+  return cov::runMain("cov-launch", usage, [&] {
     return cov::launch::Launcher(cov::launch::parseLaunchOptions(argc, argv)).run();
   });
 }

@@ -130,5 +130,6 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   cov::useSerialImageProcessing();
-  return cov::runMain("cov-run", kUsage, [&] { return run(argc, argv); });
+  return cov::runMain("cov-run", std::string(kUsage) + "\n" + cov::scenarioStrategiesHelp(),
+                      [&] { return run(argc, argv); });
 }

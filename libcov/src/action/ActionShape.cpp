@@ -1,14 +1,24 @@
 #include <cov/action/ActionShape.h>
 
-#include <stdexcept>
-
 namespace cov {
 
+namespace {
+template <class Shape>
+std::unique_ptr<ActionShape> make() {
+  return std::make_unique<Shape>();
+}
+}  // namespace
+
+const Registry<ShapeMaker>& actionShapes() {
+  static const Registry<ShapeMaker> shapes(
+      "shape",
+      {{QuadraticShape::kName, "σ = 3(1 − ρ²)² over the footprint, eq. (19)", make<QuadraticShape>},
+       {DiskShape::kName, "σ = 1 over the footprint (a lawn mower)", make<DiskShape>}});
+  return shapes;
+}
+
 std::unique_ptr<ActionShape> makeActionShape(const std::string& name) {
-  if (name == "quadratic") return std::make_unique<QuadraticShape>();
-  if (name == "disk") return std::make_unique<DiskShape>();
-  throw std::invalid_argument("makeActionShape(): unknown shape \"" + name +
-                              "\" (known: quadratic, disk)");
+  return actionShapes().at(name).make();
 }
 
 }  // namespace cov

@@ -38,25 +38,35 @@ ConstantPower::ConstantPower(double k) : k_(k) {
 
 std::string ConstantPower::name() const { return shortestText(k_); }
 
+const Registry<PowerLawMaker>& powerLaws() {
+  static const Registry<PowerLawMaker> laws(
+      "power law",
+      {{kVariableLaw, "K = C·I^(2q−1) from the footprint's error, within [K_min, K_max], eq. (6)",
+        [](const PowerParams& p) -> std::unique_ptr<PowerLaw> {
+          return std::make_unique<VariablePower>(p.C, p.q, p.kMin, p.kMax);
+        }},
+       {kConstantLaw, "K fixed (key K), whatever the error (the paper's comparison)",
+        [](const PowerParams& p) -> std::unique_ptr<PowerLaw> {
+          return std::make_unique<ConstantPower>(p.k);
+        }}});
+  return laws;
+}
+
 std::unique_ptr<PowerLaw> makePowerLaw(const PowerParams& params) {
-  if (params.law == "variable")
-    return std::make_unique<VariablePower>(params.C, params.q, params.kMin, params.kMax);
-  if (params.law == "constant") return std::make_unique<ConstantPower>(params.k);
-  throw std::invalid_argument("makePowerLaw(): unknown power law \"" + params.law +
-                              "\" (known: variable, constant)");
+  return powerLaws().at(params.law).make(params);
 }
 
 std::string powerSettingName(const PowerParams& params) { return makePowerLaw(params)->name(); }
 
 std::optional<PowerParams> powerSettingFromName(const std::string& name, const PowerParams& base) {
   PowerParams p = base;
-  if (name == "variable") {
-    p.law = "variable";
+  if (name == kVariableLaw) {
+    p.law = kVariableLaw;
     return p;
   }
   const std::optional<double> k = numberFromText(name);
   if (!k || !(*k >= 0.0)) return std::nullopt;
-  p.law = "constant";
+  p.law = kConstantLaw;
   p.k = *k + 0.0;  // "-0" is the setting "0"
   return p;
 }

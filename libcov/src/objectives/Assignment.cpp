@@ -10,9 +10,6 @@ namespace cov {
 
 namespace {
 
-constexpr const char* kErrorClosestName = "error_closest";
-constexpr const char* kErrorOverDistanceName = "error_over_distance";
-
 // The paper's rule (Section III, docs/MODEL.md §6): objectives by error, highest first, each to
 // the closest agent still free; cycle from the top while agents are left.
 //
@@ -112,27 +109,24 @@ void assignErrorOverDistance(const std::vector<Vec2>& agents,
 
 }  // namespace
 
-const std::vector<std::string>& assignmentRuleNames() {
-  static const std::vector<std::string> names{kErrorClosestName, kErrorOverDistanceName};
-  return names;
+const Registry<AssignmentRule>& assignmentRules() {
+  static const Registry<AssignmentRule> rules(
+      "assignment",
+      {{"error_closest", "by error, highest first, each to the closest free agent (the paper's)",
+        AssignmentRule::kErrorClosest},
+       {"error_over_distance",
+        "repeatedly the (free agent, objective) pair of largest error / distance",
+        AssignmentRule::kErrorOverDistance}});
+  return rules;
 }
 
 AssignmentRule assignmentRuleFromName(const std::string& name) {
-  if (name == kErrorClosestName) return AssignmentRule::kErrorClosest;
-  if (name == kErrorOverDistanceName) return AssignmentRule::kErrorOverDistance;
-  std::string accepted;
-  for (const auto& n : assignmentRuleNames()) accepted += (accepted.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("assignmentRuleFromName(): unknown assignment \"" + name +
-                              "\" (accepted: " + accepted + ")");
+  return assignmentRules().at(name).make;
 }
 
 std::string assignmentRuleName(AssignmentRule rule) {
-  switch (rule) {
-    case AssignmentRule::kErrorClosest:
-      return kErrorClosestName;
-    case AssignmentRule::kErrorOverDistance:
-      return kErrorOverDistanceName;
-  }
+  for (const Strategy<AssignmentRule>& s : assignmentRules().strategies())
+    if (s.make == rule) return s.name;
   throw std::invalid_argument("assignmentRuleName(): unknown rule " +
                               std::to_string(static_cast<int>(rule)));
 }

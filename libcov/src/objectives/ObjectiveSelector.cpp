@@ -5,21 +5,32 @@
 
 #include <opencv2/core.hpp>
 
-#include <stdexcept>
-
 namespace cov {
 
 void useSerialImageProcessing() { cv::setNumThreads(0); }
 
+namespace {
+template <class Selector>
+std::unique_ptr<ObjectiveSelector> make(const ObjectiveParams& params) {
+  return std::make_unique<Selector>(params);
+}
+}  // namespace
+
+const Registry<SelectorMaker>& objectiveRules() {
+  static const Registry<SelectorMaker> rules(
+      "objective rule",
+      {{"blobs", "Algorithm 1: objectives at blobs of uncovered cells, kept between updates",
+        make<BlobObjectiveSelector>},
+       {"nearest_uncovered", "each agent heads for its nearest uncovered cell ([12] of the paper)",
+        make<NearestUncoveredSelector>}});
+  return rules;
+}
 
 std::unique_ptr<ObjectiveSelector> makeObjectiveSelector(const ObjectiveParams& params) {
   // The assignment is checked for every rule: a typo must not pass silently just because the
   // chosen rule does not use it.
   assignmentRuleFromName(params.assignment);
-  if (params.rule == "blobs") return std::make_unique<BlobObjectiveSelector>(params);
-  if (params.rule == "nearest_uncovered") return std::make_unique<NearestUncoveredSelector>(params);
-  throw std::invalid_argument("makeObjectiveSelector(): unknown rule \"" + params.rule +
-                              "\" (accepted: blobs, nearest_uncovered)");
+  return objectiveRules().at(params.rule).make(params);
 }
 
 }  // namespace cov

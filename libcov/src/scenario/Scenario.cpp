@@ -1,3 +1,4 @@
+#include <cov/objectives/Assignment.h>
 #include <cov/scenario/Scenario.h>
 #include <cov/util/Numbers.h>
 
@@ -105,12 +106,12 @@ FieldSpec readField(const ScenarioIni& ini, const std::string& valueKey, const s
   return field;
 }
 
+/// A strategy's name: one of `registry`'s, else the error lists them.
+template <class Maker>
 std::string oneOf(const ScenarioIni& ini, const std::string& sec, const std::string& key,
-                  const std::string& fallback, const std::vector<std::string>& allowed) {
+                  const std::string& fallback, const Registry<Maker>& registry) {
   const std::string v = ini.getString(sec, key, fallback);
-  if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
-    ini.fail(sec, key, "must be " + join(allowed, " or "));
-  }
+  if (!registry.find(v)) ini.fail(sec, key, "must be " + registry.namesText(" or "));
   return v;
 }
 
@@ -152,10 +153,10 @@ AgentClass readClass(const ScenarioIni& ini, const std::string& sec, const Domai
   if (!(m.maxSpeed >= 0.0)) ini.fail(sec, "max_speed", "must be >= 0");
   m.beta = ini.getDouble(sec, "beta", m.beta);
   if (!(m.beta > 0.0)) ini.fail(sec, "beta", "must be > 0");
-  c.shape = oneOf(ini, sec, "shape", c.shape, {"quadratic", "disk"});
+  c.shape = oneOf(ini, sec, "shape", c.shape, actionShapes());
 
   PowerParams& p = c.power;
-  p.law = oneOf(ini, sec, "power", p.law, {"variable", "constant"});
+  p.law = oneOf(ini, sec, "power", p.law, powerLaws());
   p.C = ini.getDouble(sec, "C", p.C);
   if (!(p.C > 0.0)) ini.fail(sec, "C", "must be > 0");
   const long long q = ini.getInt(sec, "q", p.q);
@@ -169,7 +170,7 @@ AgentClass readClass(const ScenarioIni& ini, const std::string& sec, const Domai
     if (ini.has(sec, "K_max")) ini.fail(sec, "K_max", "must be >= K_min = " + shortestText(p.kMin));
     ini.fail(sec, "K_min", "must be <= K_max = " + shortestText(p.kMax));
   }
-  if (ini.has(sec, "K") && p.law != "constant") ini.fail(sec, "K", "only with power = constant");
+  if (ini.has(sec, "K") && p.law != kConstantLaw) ini.fail(sec, "K", "only with power = constant");
   p.k = ini.getDouble(sec, "K", p.k);
   if (!(p.k >= 0.0)) ini.fail(sec, "K", "must be >= 0");
   return c;
@@ -239,6 +240,16 @@ std::vector<std::string> readClassNames(const ScenarioIni& ini) {
 }
 
 }  // namespace
+
+std::string scenarioStrategiesHelp() {
+  const std::size_t w = std::max({actionShapes().nameWidth(), powerLaws().nameWidth(),
+                                  objectiveRules().nameWidth(), assignmentRules().nameWidth()});
+  return "strategies a scenario chooses by name:\n"
+         "  [<class>] shape\n" +
+         actionShapes().help(w) + "  [<class>] power\n" + powerLaws().help(w) +
+         "  [objectives] rule\n" + objectiveRules().help(w) + "  [objectives] assignment\n" +
+         assignmentRules().help(w);
+}
 
 int Scenario::agentCount() const {
   int n = 0;
@@ -349,9 +360,8 @@ Scenario Scenario::parse(const std::string& text, const std::string& origin,
 
   // [objectives]
   ObjectiveParams& o = s.objectives;
-  o.rule = oneOf(ini, "objectives", "rule", o.rule, {"blobs", "nearest_uncovered"});
-  o.assignment = oneOf(ini, "objectives", "assignment", o.assignment,
-                       {"error_closest", "error_over_distance"});
+  o.rule = oneOf(ini, "objectives", "rule", o.rule, objectiveRules());
+  o.assignment = oneOf(ini, "objectives", "assignment", o.assignment, assignmentRules());
   o.period = ini.getDouble("objectives", "period", o.period);
   if (!(o.period > 0.0)) ini.fail("objectives", "period", "must be > 0");
   o.tolerance = ini.getDouble("objectives", "tolerance", o.tolerance);
@@ -441,7 +451,7 @@ std::string Scenario::dump() const {
       << "q = " << c.power.q << "\n"
       << "K_min = " << shortestText(c.power.kMin) << "\n"
       << "K_max = " << shortestText(c.power.kMax) << "\n";
-    if (c.power.law == "constant") o << "K = " << shortestText(c.power.k) << "\n";
+    if (c.power.law == kConstantLaw) o << "K = " << shortestText(c.power.k) << "\n";
   }
 
   if (!compare.empty()) {

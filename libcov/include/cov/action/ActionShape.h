@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cov/util/Registry.h>
+
 #include <algorithm>
 #include <memory>
 #include <string>
@@ -32,7 +34,8 @@ class ActionShape {
 /// eq. (19): σ = 3/(πR⁶)(r² − R²)², in the footprint measure σ = 3(1 − ρ²)² (docs/MODEL.md §1).
 class QuadraticShape final : public ActionShape {
  public:
-  std::string name() const override { return "quadratic"; }
+  static constexpr const char* kName = "quadratic";
+  std::string name() const override { return kName; }
   double value(double rho2) const override {
     const double u = std::max(1.0 - rho2, 0.0);
     return 3.0 * u * u;
@@ -45,13 +48,19 @@ class QuadraticShape final : public ActionShape {
 /// A constant action over the disk (a lawn mower): σ = 1 in the footprint measure.
 class DiskShape final : public ActionShape {
  public:
-  std::string name() const override { return "disk"; }
+  static constexpr const char* kName = "disk";
+  std::string name() const override { return kName; }
   double value(double rho2) const override { return rho2 <= 1.0 ? 1.0 : 0.0; }
   double gradientFactor(double /*rho2*/) const override { return 0.0; }
   double rimValue() const override { return 1.0; }
 };
 
-/// "quadratic" or "disk". @throw std::invalid_argument naming the unknown shape.
+using ShapeMaker = std::unique_ptr<ActionShape> (*)();
+/// The shapes a scenario names ([<class>] shape).
+const Registry<ShapeMaker>& actionShapes();
+
+/// The shape named `name` in actionShapes().
+/// @throw std::invalid_argument naming the unknown shape and the known ones.
 std::unique_ptr<ActionShape> makeActionShape(const std::string& name);
 
 }  // namespace cov

@@ -1,19 +1,25 @@
 #pragma once
 
+#include <cov/util/Registry.h>
+
 #include <memory>
 #include <optional>
 #include <string>
 
 namespace cov {
 
+/// The power laws' names, as PowerParams::law and a scenario's `power` key give them.
+inline constexpr const char* kVariableLaw = "variable";
+inline constexpr const char* kConstantLaw = "constant";
+
 /// Parameters of a power law; which fields matter depends on `law`.
 struct PowerParams {
-  std::string law{"variable"};  //!< "variable" (eq. 6) or "constant"
-  double C{12e4};               //!< gain of eq. (6), > 0
-  int q{1};                     //!< exponent of eq. (6): K ∝ (·)^(2q−1), q ∈ ℕ, q ≥ 1
-  double kMin{0.0};             //!< saturation, lower bound of K
-  double kMax{3000.0};          //!< saturation, upper bound of K
-  double k{500.0};              //!< the constant power ("constant")
+  std::string law{kVariableLaw};  //!< a name in powerLaws()
+  double C{12e4};                 //!< gain of eq. (6), > 0
+  int q{1};                       //!< exponent of eq. (6): K ∝ (·)^(2q−1), q ∈ ℕ, q ≥ 1
+  double kMin{0.0};               //!< saturation, lower bound of K
+  double kMax{3000.0};            //!< saturation, upper bound of K
+  double k{500.0};                //!< the constant power ("constant")
 };
 
 /// The coverage power K_i of an agent from its weighted footprint error
@@ -31,7 +37,7 @@ class VariablePower final : public PowerLaw {
  public:
   /// @throw std::invalid_argument when C ≤ 0, q < 1 or kMin > kMax.
   VariablePower(double C, int q, double kMin, double kMax);
-  std::string name() const override { return "variable"; }
+  std::string name() const override { return kVariableLaw; }
   double power(double weightedError) const override;
 
  private:
@@ -53,6 +59,11 @@ class ConstantPower final : public PowerLaw {
   double k_;
 };
 
+using PowerLawMaker = std::unique_ptr<PowerLaw> (*)(const PowerParams&);
+/// The power laws a scenario names ([<class>] power).
+const Registry<PowerLawMaker>& powerLaws();
+
+/// The law params.law names in powerLaws(), with its parameters.
 /// @throw std::invalid_argument naming the law or the parameter out of range.
 std::unique_ptr<PowerLaw> makePowerLaw(const PowerParams& params);
 

@@ -2,6 +2,7 @@
 
 #include <cov/core/Types.h>
 #include <cov/objectives/Objective.h>
+#include <cov/util/Registry.h>
 
 #include <string>
 #include <vector>
@@ -20,13 +21,13 @@ enum class AssignmentRule {
   kErrorOverDistance,
 };
 
-/// The rule named `name`.
+/// The assignments a scenario names ([objectives] assignment).
+const Registry<AssignmentRule>& assignmentRules();
+/// The rule named `name` in assignmentRules().
 /// @throw std::invalid_argument naming the value and the accepted names when it is unknown.
 AssignmentRule assignmentRuleFromName(const std::string& name);
 /// The name of a rule, as assignmentRuleFromName accepts it.
 std::string assignmentRuleName(AssignmentRule rule);
-/// The accepted names, for messages and help texts.
-const std::vector<std::string>& assignmentRuleNames();
 
 /// Distances below this count as this when the error is divided by them [units]: an agent that
 /// stands on an objective ranks it very high, not infinitely.

@@ -2,6 +2,7 @@
 
 #include <cov/core/CoverageMap.h>
 #include <cov/objectives/Objective.h>
+#include <cov/util/Registry.h>
 
 #include <memory>
 #include <string>
@@ -11,11 +12,11 @@ namespace cov {
 
 /// Parameters of the global strategy (Section III, docs/MODEL.md §6).
 struct ObjectiveParams {
-  std::string rule{"blobs"};               //!< "blobs" (Algorithm 1) or "nearest_uncovered" ([12])
-  std::string assignment{"error_closest"};  //!< "error_closest" or "error_over_distance"
-  double period{1.0};                      //!< between updates [time units]
-  double tolerance{0.2};                   //!< 𝔗: covered when (Λ* − Λ) ≤ 𝔗·Λ*
-  double mergeDistance{10.0};              //!< objectives closer than this merge [units] (R)
+  std::string rule{"blobs"};                //!< a name in objectiveRules()
+  std::string assignment{"error_closest"};  //!< a name in assignmentRules()
+  double period{1.0};                       //!< between updates [time units]
+  double tolerance{0.2};                    //!< 𝔗: covered when (Λ* − Λ) ≤ 𝔗·Λ*
+  double mergeDistance{10.0};               //!< objectives closer than this merge [units] (R)
 };
 
 /// Chooses a global objective p_i^obj for every agent from the map. Strategies are chosen by
@@ -40,6 +41,11 @@ class ObjectiveSelector {
 /// spins on the cores that parallel runs need; programs call this once at start-up.
 void useSerialImageProcessing();
 
+using SelectorMaker = std::unique_ptr<ObjectiveSelector> (*)(const ObjectiveParams&);
+/// The objective rules a scenario names ([objectives] rule).
+const Registry<SelectorMaker>& objectiveRules();
+
+/// The rule params.rule names in objectiveRules(), with its parameters.
 /// @throw std::invalid_argument naming the rule or assignment when it is unknown.
 std::unique_ptr<ObjectiveSelector> makeObjectiveSelector(const ObjectiveParams& params);
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cov/action/ActionShape.h>
 #include <cov/action/PowerLaw.h>
 #include <cov/core/Domain.h>
 #include <cov/core/Types.h>
@@ -30,12 +31,12 @@ struct FieldSpec {
 
 /// One class of agents: every agent of the class shares these parameters.
 struct AgentClass {
-  std::string name;                //!< its section in the file
-  std::string shape{"quadratic"};  //!< σ: "quadratic" (eq. 19) or "disk"
-  MotionParams motion;             //!< k_i, β, R
-  PowerParams power;               //!< eq. (6) or constant
-  int count{0};                    //!< agents in the class
-  std::vector<Vec2> starts;        //!< explicit starts (count of them), else random starts
+  std::string name;                          //!< its section in the file
+  std::string shape{QuadraticShape::kName};  //!< σ: a name in actionShapes()
+  MotionParams motion;                       //!< k_i, β, R
+  PowerParams power;                         //!< eq. (6) or constant
+  int count{0};                              //!< agents in the class
+  std::vector<Vec2> starts;  //!< explicit starts (count of them), else random starts
 
   /// Agents in the class: one per explicit start, else `count`.
   int size() const { return starts.empty() ? count : static_cast<int>(starts.size()); }
@@ -90,5 +91,9 @@ struct Scenario {
   /// The effective values, as an INI text that parse() reads back to the same scenario.
   std::string dump() const;
 };
+
+/// The names the keys [<class>] shape and power and [objectives] rule and assignment accept,
+/// each with its one-line description, for the programs' --help.
+std::string scenarioStrategiesHelp();
 
 }  // namespace cov

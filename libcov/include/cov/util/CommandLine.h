@@ -1,6 +1,6 @@
 // What every program of the project does at its command line: the same checks of option
-// values, and the same policy at `main` (docs/ARCHITECTURE.md, "Errors"): `PROGRAM: error: ...` on stderr,
-// exit 2 for a usage error, 1 for any other error.
+// values, and the same policy at `main` (docs/ARCHITECTURE.md, "Errors"): `PROGRAM: error: ...` on
+// stderr, exit 2 for a usage error, 1 for any other error.
 #pragma once
 
 #include <cerrno>
@@ -56,15 +56,14 @@ inline long parseInteger(const std::string& opt, const std::string& v, long lo) 
 
 /// Runs a program's body under the project's error policy. @return its exit code.
 template <class Body>
-int runMain(const char* program, const char* usage, Body&& body) {
+int runMain(const char* program, const std::string& usage, Body&& body) {
   try {
     return body();
   } catch (const HelpRequested&) {
     std::cout << usage;
     return 0;
   } catch (const UsageError& e) {
-    std::cerr << program << ": error: " << e.what() << "\n(" << program
-              << " --help for usage)\n";
+    std::cerr << program << ": error: " << e.what() << "\n(" << program << " --help for usage)\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << program << ": error: " << e.what() << "\n";

@@ -20,7 +20,9 @@ int runNodeMain(int argc, char** argv, const char* program, bool needsId) {
   for (int i = 1; i < argc; ++i)
     if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
       std::cout << "usage: " << program << " SCENARIO.ini" << (needsId ? " --id I" : "")
-                << " [options]\n\n" << nodeOptionsHelp();
+                << " [options]\n\n"
+                << nodeOptionsHelp() << "\n"
+                << scenarioStrategiesHelp();
       return 0;
     }
   return runMain(program, "", [&] {
