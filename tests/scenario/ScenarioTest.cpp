@@ -1,7 +1,11 @@
 #include <cov/objectives/Assignment.h>
+#include <cov/objectives/NearestUncoveredSelector.h>
 #include <cov/scenario/Scenario.h>
+#include <cov/util/Numbers.h>
 #include <gtest/gtest.h>
+#include <helpers/Domains.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -427,6 +431,48 @@ TEST(Scenario, StrategiesHelpListsEveryNameWithItsDescription) {
   for (const auto& s : objectiveRules().strategies()) expectLine(s.name, s.description);
   for (const auto& s : assignmentRules().strategies()) expectLine(s.name, s.description);
   expectLine("quadratic", "σ = 3(1 − ρ²)² over the footprint, eq. (19)");
+}
+
+// 𝔗 ∈ [0, 1) for the scenario and for every objective rule alike (kToleranceRange): 0 and the
+// largest double below 1 are taken, 1 and the largest double below 0 are not.
+TEST(Scenario, ToleranceRangeIsTheSelectorsRange) {
+  const double belowOne = std::nextafter(1.0, 0.0);
+  const double belowZero = std::nextafter(0.0, -1.0);
+  const auto parseTolerance = [](double t) {
+    return Scenario::parse(kMinimal + "[objectives]\ntolerance = " + shortestText(t) + "\n",
+                           "t.ini");
+  };
+  EXPECT_EQ(parseTolerance(0.0).objectives.tolerance, 0.0);
+  EXPECT_EQ(parseTolerance(belowOne).objectives.tolerance, belowOne);
+  for (const double t : {1.0, belowZero, 1.5}) {
+    SCOPED_TRACE(t);
+    expectError([&] { parseTolerance(t); },
+                {"[objectives]", "tolerance", "\"" + shortestText(t) + "\"", "must be in [0, 1)"});
+  }
+  for (const std::string& rule : objectiveRules().names()) {
+    SCOPED_TRACE(rule);
+    ObjectiveParams p;
+    p.rule = rule;
+    for (const double t : {0.0, belowOne}) {
+      p.tolerance = t;
+      EXPECT_NO_THROW(makeObjectiveSelector(p)) << t;
+    }
+    for (const double t : {1.0, belowZero, std::nan("")}) {
+      p.tolerance = t;
+      EXPECT_THROW(makeObjectiveSelector(p), std::invalid_argument) << t;
+    }
+  }
+
+  // At the bounds the test of Section III still separates cells: with 𝔗 = 0 a cell just
+  // short of Λ* = 50 is uncovered and one at Λ* is covered; just below 1, a cell at Λ = 0 is
+  // still uncovered (at 𝔗 = 1 it would not be, nor would any other).
+  CoverageMap map = test::paperMap(test::squareDomain(2.0, 1.0));
+  map.setValues({std::nextafter(50.0, 0.0), 50.0}, 0.0);
+  EXPECT_TRUE(isUncovered(map, 0, 0.0));
+  EXPECT_FALSE(isUncovered(map, 1, 0.0));
+  map.setValues({0.0, 1e-9}, 0.0);
+  EXPECT_TRUE(isUncovered(map, 0, belowOne));
+  EXPECT_FALSE(isUncovered(map, 1, belowOne));
 }
 
 TEST(Scenario, UnloadablePngIsAnError) {

@@ -740,10 +740,7 @@ BlobObjectiveSelector::BlobObjectiveSelector(const ObjectiveParams& params)
     : params_(params),
       rule_(assignmentRuleFromName(params.assignment)),
       buffers_(std::make_unique<Buffers>()) {
-  if (!(params.tolerance >= 0.0 && params.tolerance <= 1.0)) {
-    throw std::invalid_argument("BlobObjectiveSelector: tolerance=" +
-                                std::to_string(params.tolerance) + " is outside [0, 1]");
-  }
+  checkTolerance(params.tolerance, "BlobObjectiveSelector");
   if (!(params.mergeDistance >= 0.0)) {
     throw std::invalid_argument("BlobObjectiveSelector: mergeDistance=" +
                                 std::to_string(params.mergeDistance) + " is negative");

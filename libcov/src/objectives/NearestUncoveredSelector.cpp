@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 namespace cov {
 
@@ -31,8 +30,8 @@ std::optional<CellIndex> nearestUncoveredCell(const CoverageMap& map, double tol
   }
   const double h = d.resolution();
   const CellIndex c0 = clampedCell(d, p);
-  const int kMax = std::max(std::max(c0.cx, d.sizeX() - 1 - c0.cx),
-                            std::max(c0.cy, d.sizeY() - 1 - c0.cy));
+  const int kMax =
+      std::max(std::max(c0.cx, d.sizeX() - 1 - c0.cx), std::max(c0.cy, d.sizeY() - 1 - c0.cy));
 
   std::optional<CellIndex> best;
   double bestD2 = std::numeric_limits<double>::infinity();
@@ -71,10 +70,7 @@ std::optional<CellIndex> nearestUncoveredCell(const CoverageMap& map, double tol
 
 NearestUncoveredSelector::NearestUncoveredSelector(const ObjectiveParams& params)
     : params_(params) {
-  if (!(params.tolerance >= 0.0 && params.tolerance <= 1.0)) {
-    throw std::invalid_argument("NearestUncoveredSelector: tolerance=" +
-                                std::to_string(params.tolerance) + " is outside [0, 1]");
-  }
+  checkTolerance(params.tolerance, "NearestUncoveredSelector");
 }
 
 void NearestUncoveredSelector::update(const CoverageMap& map, const std::vector<Vec2>& agents,

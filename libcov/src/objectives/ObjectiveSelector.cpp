@@ -2,12 +2,20 @@
 #include <cov/objectives/BlobObjectiveSelector.h>
 #include <cov/objectives/NearestUncoveredSelector.h>
 #include <cov/objectives/ObjectiveSelector.h>
+#include <cov/util/Numbers.h>
 
 #include <opencv2/core.hpp>
+#include <stdexcept>
 
 namespace cov {
 
 void useSerialImageProcessing() { cv::setNumThreads(0); }
+
+void checkTolerance(double t, const std::string& who) {
+  if (!isTolerance(t))
+    throw std::invalid_argument(who + ": tolerance=" + shortestText(t) + " is outside " +
+                                kToleranceRange);
+}
 
 namespace {
 template <class Selector>

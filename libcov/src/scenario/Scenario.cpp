@@ -365,8 +365,8 @@ Scenario Scenario::parse(const std::string& text, const std::string& origin,
   o.period = ini.getDouble("objectives", "period", o.period);
   if (!(o.period > 0.0)) ini.fail("objectives", "period", "must be > 0");
   o.tolerance = ini.getDouble("objectives", "tolerance", o.tolerance);
-  if (!(o.tolerance >= 0.0 && o.tolerance < 1.0)) {
-    ini.fail("objectives", "tolerance", "must be in [0, 1)");
+  if (!isTolerance(o.tolerance)) {
+    ini.fail("objectives", "tolerance", std::string("must be in ") + kToleranceRange);
   }
   double smallestRadius = std::numeric_limits<double>::infinity();
   for (const AgentClass& c : s.classes) smallestRadius = std::min(smallestRadius, c.motion.radius);

@@ -21,8 +21,8 @@ namespace cov {
 /// nothing once they have grown.
 class BlobObjectiveSelector : public ObjectiveSelector {
  public:
-  /// @throw std::invalid_argument on an unknown assignment, a tolerance outside [0, 1] or a
-  ///        negative merge distance.
+  /// @throw std::invalid_argument on an unknown assignment, a tolerance outside
+  ///        kToleranceRange or a negative merge distance.
   explicit BlobObjectiveSelector(const ObjectiveParams& params);
   ~BlobObjectiveSelector() override;
   BlobObjectiveSelector(const BlobObjectiveSelector&) = delete;

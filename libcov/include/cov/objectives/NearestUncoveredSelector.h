@@ -32,7 +32,7 @@ std::optional<CellIndex> nearestUncoveredCell(const CoverageMap& map, double tol
 /// Simpler than Algorithm 1 and, the paper says, less effective.
 class NearestUncoveredSelector : public ObjectiveSelector {
  public:
-  /// @throw std::invalid_argument when params.tolerance is not in [0, 1].
+  /// @throw std::invalid_argument when params.tolerance is outside kToleranceRange.
   explicit NearestUncoveredSelector(const ObjectiveParams& params);
 
   std::string name() const override { return "nearest_uncovered"; }

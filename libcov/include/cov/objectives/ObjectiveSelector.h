@@ -15,9 +15,19 @@ struct ObjectiveParams {
   std::string rule{"blobs"};                //!< a name in objectiveRules()
   std::string assignment{"error_closest"};  //!< a name in assignmentRules()
   double period{1.0};                       //!< between updates [time units]
-  double tolerance{0.2};                    //!< 𝔗: covered when (Λ* − Λ) ≤ 𝔗·Λ*
+  double tolerance{0.2};                    //!< 𝔗, in kToleranceRange
   double mergeDistance{10.0};               //!< objectives closer than this merge [units] (R)
 };
+
+/// The values the tolerance 𝔗 may take, the one range the scenario and the selectors check.
+/// 𝔗 is the admissible error as a fraction of Λ* (Section III: a cell is covered when
+/// Λ* − Λ ≤ 𝔗·Λ*). 𝔗 = 0 asks for Λ ≥ Λ*; a negative 𝔗 would ask for more than Λ*. At 𝔗 = 1
+/// the test reads Λ ≥ 0, which every cell passes (Λ starts at 0 and K ≥ 0 never takes it
+/// below), so nothing is ever uncovered and Algorithm 1 has no objective to make: 1 is out.
+inline constexpr const char* kToleranceRange = "[0, 1)";
+constexpr bool isTolerance(double t) { return t >= 0.0 && t < 1.0; }
+/// @throw std::invalid_argument "WHO: tolerance=T is outside [0, 1)" unless isTolerance(t).
+void checkTolerance(double t, const std::string& who);
 
 /// Chooses a global objective p_i^obj for every agent from the map. Strategies are chosen by
 /// name (makeObjectiveSelector).
