@@ -26,8 +26,6 @@ AgentNode::AgentNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOpt
   endpoint_.subscribe<objectives_t>(net::kObjectivesChannel, &AgentNode::onObjectives, this,
                                     limits_);
   endpoint_.subscribe<map_tile_t>(net::kMapTileChannel, &AgentNode::onTile, this, limits_);
-  deltaMsg_.agent = id_;
-  commandMsg_.agent = id_;
 }
 
 void AgentNode::onFirstTick(const tick_t& m) {
@@ -88,8 +86,7 @@ bool AgentNode::onStep(const tick_t& m) {
 void AgentNode::decide(const tick_t& m) {
   const pose_t& pose = m.poses[static_cast<std::size_t>(id_)];
   const Vec2 p(pose.x, pose.y);
-  const std::optional<Vec2>& objective = assignment_.point;
-  const AgentDecision& d = controller_.decide(replica_.map(), p, objective, dt_);
+  const AgentDecision& d = controller_.decide(replica_.map(), p, assignment_.point, dt_);
   decidedTick_ = m.tick;
   ++decisions_;
   const CoveragePatch& dep = controller_.deposit();
@@ -100,21 +97,9 @@ void AgentNode::decide(const tick_t& m) {
   net::toMessage(dep, id_, m.tick, deltaMsg_);
   endpoint_.publish(net::kDeltaChannel, deltaMsg_);
 
-  command_t& c = commandMsg_;
-  c.tick = m.tick;
-  c.t = m.t;
-  c.ux = d.motion.u.x();
-  c.uy = d.motion.u.y();
-  c.power = d.power;
-  c.varsigma = d.motion.varsigma;
-  c.w_loc = d.motion.wLoc;
-  c.w_glo = d.motion.wGlo;
-  c.objective_id = assignment_.objectiveId;
-  c.has_objective = objective.has_value();
-  c.objective_x = objective ? objective->x() : 0.0;
-  c.objective_y = objective ? objective->y() : 0.0;
-  c.tick_utime = m.utime;
-  endpoint_.publish(net::kCommandChannel, c);
+  net::toMessage(d, assignment_, id_, m.tick, m.t, commandMsg_);
+  commandMsg_.tick_utime = m.utime;
+  endpoint_.publish(net::kCommandChannel, commandMsg_);
 }
 
 void AgentNode::printSummary(bool interrupted) const {

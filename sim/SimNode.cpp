@@ -65,13 +65,9 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
     if (i >= 0 && i < agents_) late_[static_cast<std::size_t>(i)] = true;
   metrics_.start(map_, static_cast<std::size_t>(total_) + 1);
 
-  endpoint_.subscribe<command_t>(net::kCommandChannel, &SimNode::onCommand, this,
-                                 [this](const command_t& m) { return net::isValid(m, limits_); });
-  endpoint_.subscribe<objectives_t>(
-      net::kObjectivesChannel, &SimNode::onObjectives, this,
-      [this](const objectives_t& m) { return net::isValid(m, limits_); });
-  endpoint_.subscribe<status_t>(net::kStatusChannel, &SimNode::onStatus, this,
-                                [this](const status_t& m) { return net::isValid(m, limits_); });
+  endpoint_.subscribe<command_t>(net::kCommandChannel, &SimNode::onCommand, this, limits_);
+  endpoint_.subscribe<objectives_t>(net::kObjectivesChannel, &SimNode::onObjectives, this, limits_);
+  endpoint_.subscribe<status_t>(net::kStatusChannel, &SimNode::onStatus, this, limits_);
   created_ = net::nowSeconds();
   tickMsg_.n_agents = agents_;
   tickMsg_.poses.resize(n);
@@ -99,8 +95,7 @@ void SimNode::onCommand(const command_t& m) {
   if (phase_ == Phase::kRunning && m.tick == tick_) latencies_.push_back(now - tickSent_);
   h.have = true;
   h.tick = m.tick;
-  h.u = Vec2(m.ux, m.uy);
-  h.power = m.power;
+  net::fromMessage(m, h.decision);
   h.wall = now;
   if (options_.mode == net::Mode::kLockstep && phase_ == Phase::kRunning && lockstepReady()) step();
 }
@@ -206,10 +201,10 @@ void SimNode::step() {
       velocity_[k] = Vec2(0, 0);
       continue;
     }
-    static_cast<CommandedPower*>(commanded_[k])->set(h.power);
+    static_cast<CommandedPower*>(commanded_[k])->set(h.decision.power);
     const AgentDecision& d = truth_[k].decide(map_, positions_[k], std::nullopt, dt_);
     powerSum += d.power;  // the commanded K (0 off the domain, as the agent's own)
-    Vec2 u = h.u;
+    Vec2 u = h.decision.motion.u;
     const double speed = u.norm();
     if (speed > motion_[k].maxSpeed * (1.0 + 1e-9)) u *= motion_[k].maxSpeed / speed;
     velocity_[k] = u;

@@ -1,8 +1,8 @@
 #pragma once
 
-#include <cov/mission/AgentController.h>
 #include <cov/core/CoverageMap.h>
 #include <cov/metrics/Metrics.h>
+#include <cov/mission/AgentController.h>
 #include <cov/net/Endpoint.h>
 #include <cov/net/Messages.h>
 #include <cov/net/NodeOptions.h>
@@ -78,14 +78,13 @@ class SimNode {
   struct Held {
     bool have{false};
     std::int64_t tick{-1};
-    Vec2 u{0, 0};
-    double power{0.0};
-    double wall{0.0};  // when it arrived [s, steady]
+    AgentDecision decision;  // the commanded K and u (net::fromMessage)
+    double wall{0.0};        // when it arrived [s, steady]
   };
   std::vector<Held> commands_;
-  std::vector<bool> present_;   // took part in the last step / expected in this one
-  std::vector<bool> ready_;     // agents that reported READY
-  std::vector<bool> late_;      // not waited for at the start
+  std::vector<bool> present_;  // took part in the last step / expected in this one
+  std::vector<bool> ready_;    // agents that reported READY
+  std::vector<bool> late_;     // not waited for at the start
   std::vector<int> contributors_;
   bool coordinatorReady_{false};
   std::int64_t objectivesTick_{-1};
@@ -94,8 +93,8 @@ class SimNode {
   Phase phase_{Phase::kWaiting};
   std::int64_t tick_{0};
   double created_{0.0};
-  double tickSent_{0.0};     // steady time tick_ was published
-  double nextStepAt_{0.0};   // realtime
+  double tickSent_{0.0};    // steady time tick_ was published
+  double nextStepAt_{0.0};  // realtime
   double runStart_{0.0};
   double runEnd_{0.0};
   double lastHeartbeat_{-1e9};

@@ -26,6 +26,39 @@ void fromMessage(const coverage_delta_t& msg, CoveragePatch& out) {
   out.increments = msg.increments;
 }
 
+void toMessage(const AgentDecision& decision, const ObjectiveAssignment& objective, int agent,
+               std::int64_t tick, double t, command_t& out) {
+  out.agent = agent;
+  out.tick = tick;
+  out.t = t;
+  out.ux = decision.motion.u.x();
+  out.uy = decision.motion.u.y();
+  out.power = decision.power;
+  out.varsigma = decision.motion.varsigma;
+  out.w_loc = decision.motion.wLoc;
+  out.w_glo = decision.motion.wGlo;
+  out.objective_id = objective.objectiveId;
+  out.has_objective = objective.point.has_value();
+  out.objective_x = objective.point ? objective.point->x() : 0.0;
+  out.objective_y = objective.point ? objective.point->y() : 0.0;
+}
+
+void fromMessage(const command_t& msg, AgentDecision& out) {
+  out = AgentDecision();
+  out.power = msg.power;
+  out.motion.u = Vec2(msg.ux, msg.uy);
+  out.motion.varsigma = msg.varsigma;
+  out.motion.wLoc = msg.w_loc;
+  out.motion.wGlo = msg.w_glo;
+}
+
+ObjectiveAssignment objectiveOf(const command_t& msg) {
+  ObjectiveAssignment a;
+  a.objectiveId = msg.objective_id;
+  if (msg.has_objective) a.point = Vec2(msg.objective_x, msg.objective_y);
+  return a;
+}
+
 namespace {
 /// The arrays of a message that share one count.
 template <class... Arrays>
@@ -292,7 +325,8 @@ bool isValid(const tick_t& m, const MessageLimits& l) {
 
 bool isValid(const command_t& m, const MessageLimits& l) {
   return agentOk(m.agent, l) && m.tick >= 0 && finite(m.t) && finite(m.ux) && finite(m.uy) &&
-         finite(m.power) && m.power >= 0.0 && finite(m.objective_x) && finite(m.objective_y);
+         finite(m.power) && m.power >= 0.0 && finite(m.varsigma) && finite(m.w_loc) &&
+         finite(m.w_glo) && m.objective_id >= -1 && finite(m.objective_x) && finite(m.objective_y);
 }
 
 bool isValid(const coverage_delta_t& m, const MessageLimits& l) {

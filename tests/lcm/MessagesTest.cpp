@@ -62,7 +62,7 @@ TEST(Messages, ADepositRoundTripsThroughItsDelta) {
   p.width = 2;
   p.height = 3;
   p.increments = {0.5, 1.0, 0.0, 2.0, 0.125, 3.0};
-  coverage_delta_t msg;
+  coverage_delta_t msg{};
   toMessage(p, 2, 12, msg);
   const coverage_delta_t got = overTheWire(msg);
   EXPECT_EQ(got.agent, 2);
@@ -83,6 +83,54 @@ TEST(Messages, ADepositRoundTripsThroughItsDelta) {
   EXPECT_EQ(deliver(nan, kLimits), std::make_pair(0, std::int64_t{1}));
 }
 
+TEST(Messages, AnAgentsDecisionRoundTripsThroughItsCommand) {
+  AgentDecision d;
+  d.power = 812.5;
+  d.motion.u = Vec2(-1.25, 2.5);
+  d.motion.varsigma = 0.75;
+  d.motion.wLoc = 0.9440875112949020;
+  d.motion.wGlo = 1.0 - 0.9440875112949020;
+  ObjectiveAssignment heading;
+  heading.point = Vec2(30.5, -4.0);
+  heading.objectiveId = 6;
+  command_t msg{};
+  toMessage(d, heading, 1, 42, 4.2, msg);
+  msg.tick_utime = 0;
+  const command_t got = overTheWire(msg);
+  EXPECT_EQ(got.agent, 1);
+  EXPECT_EQ(got.tick, 42);
+  EXPECT_EQ(got.t, 4.2);
+  ASSERT_TRUE(isValid(got, kLimits));
+  AgentDecision back;
+  back.footprint.cells = 9;  // a receiver's reused decision: what is not sent is reset
+  fromMessage(got, back);
+  EXPECT_EQ(back.power, d.power);
+  EXPECT_EQ(back.motion.u.x(), d.motion.u.x());
+  EXPECT_EQ(back.motion.u.y(), d.motion.u.y());
+  EXPECT_EQ(back.motion.varsigma, d.motion.varsigma);
+  EXPECT_EQ(back.motion.wLoc, d.motion.wLoc);
+  EXPECT_EQ(back.motion.wGlo, d.motion.wGlo);
+  EXPECT_EQ(back.footprint.cells, 0);
+  const ObjectiveAssignment o = objectiveOf(got);
+  EXPECT_EQ(o.objectiveId, 6);
+  ASSERT_TRUE(o.point.has_value());
+  EXPECT_EQ(o.point->x(), 30.5);
+  EXPECT_EQ(o.point->y(), -4.0);
+  toMessage(d, ObjectiveAssignment{}, 1, 43, 4.3, msg);  // no objective point: u_glo = 0
+  EXPECT_FALSE(objectiveOf(overTheWire(msg)).point.has_value());
+
+  command_t negative = got;  // a power below 0
+  negative.power = -1.0;
+  EXPECT_FALSE(isValid(negative, kLimits));
+  command_t nanWeight = got;
+  nanWeight.w_loc = kNaN;
+  EXPECT_FALSE(isValid(nanWeight, kLimits));
+  command_t stranger = got;  // agent 3 of a team of 3
+  stranger.agent = 3;
+  EXPECT_FALSE(isValid(stranger, kLimits));
+  EXPECT_EQ(deliver(nanWeight, kLimits), std::make_pair(0, std::int64_t{1}));
+}
+
 TEST(Messages, AnObjectivesUpdateRoundTripsAssignmentsAndObjectives) {
   std::vector<ObjectiveAssignment> assignments(3);
   assignments[0].point = Vec2(12.5, -3.25);
@@ -101,7 +149,7 @@ TEST(Messages, AnObjectivesUpdateRoundTripsAssignmentsAndObjectives) {
   objectives[1].cells = 1;
   objectives[1].error = 0.25;
   objectives[1].born = 17.5;
-  objectives_t msg;
+  objectives_t msg{};
   toMessage(assignments, objectives, 30, 3.0, msg);
   const objectives_t got = overTheWire(msg);
   EXPECT_EQ(got.tick, 30);
@@ -154,7 +202,7 @@ TEST(Messages, AMetricsSampleRoundTripsWithAndWithoutItsDistribution) {
   s.meanPower = 812.75;
   s.objectives = 5;
   const BoxStats box{0.0, 10.5, 25.0, 40.25, 80.0, 26.125};
-  metrics_t msg;
+  metrics_t msg{};
   msg.tick = 125;
   msg.total_ticks = 1000;
   msg.n_agents = 3;

@@ -131,10 +131,11 @@ void TeamView::step(std::int64_t k, const std::vector<int>& contributors) {
     if (cmds == commands_.end()) continue;
     auto jt = cmds->second.find(c);
     if (jt == cmds->second.end()) continue;
-    const command_t& cmd = jt->second;
-    powerSum += cmd.power;
-    a.power = cmd.power;
-    a.u = Vec2(cmd.ux, cmd.uy);
+    AgentDecision commanded;
+    net::fromMessage(jt->second, commanded);
+    powerSum += commanded.power;
+    a.power = commanded.power;
+    a.u = commanded.motion.u;
     if (poses == poses_.end()) {  // no cov-sim: the commanded speed, limited as cov-sim does
       const double speed = a.u.norm(), vmax = maxSpeed_[static_cast<std::size_t>(c)];
       a.pathLength += std::min(speed, vmax * (1.0 + 1e-9)) * dt_;

@@ -5,6 +5,7 @@
 #include <cov/core/CoveragePatch.h>
 #include <cov/core/Domain.h>
 #include <cov/metrics/Metrics.h>
+#include <cov/mission/AgentController.h>
 #include <cov/objectives/Objective.h>
 
 #include <cov/command_t.hpp>
@@ -24,6 +25,16 @@ namespace cov::net {
 void toMessage(const CoveragePatch& patch, int agent, std::int64_t tick, coverage_delta_t& out);
 /// The patch of a delta message (already validated).
 void fromMessage(const coverage_delta_t& msg, CoveragePatch& out);
+
+/// Agent `agent`'s decision for step `tick` (from t) as command_t: u, K, the parts of the
+/// motion law (eqs. 12-16) and the objective it heads for (header fields are the Endpoint's).
+void toMessage(const AgentDecision& decision, const ObjectiveAssignment& objective, int agent,
+               std::int64_t tick, double t, command_t& out);
+/// The decision of a validated command_t: K and the motion command; the footprint integrals
+/// are not sent (left at their defaults), nor the motion law's û_loc and u_glo.
+void fromMessage(const command_t& msg, AgentDecision& out);
+/// The objective a validated command_t heads for.
+ObjectiveAssignment objectiveOf(const command_t& msg);
 
 /// An update of the global strategy (Algorithm 1, docs/MODEL.md §6) as objectives_t: agent i's
 /// assignment at index i, then the live objectives (header fields are the Endpoint's).
