@@ -1,4 +1,5 @@
-// Groups of cells in vector registers, for libcov's per-step loops (footprint, deposit).
+// Groups of cells in vector registers, for libcov's per-step loops (footprint, deposit) and
+// the pass of Algorithm 1 over the grid (objectives/BlobGridScan.cpp, baseline lanes only).
 //
 // A loop body is written once, as a template over a vector type V of `width<V>` doubles
 // (GCC/Clang vector extensions: arithmetic, comparisons and `?:` act lane by lane, and no
@@ -83,8 +84,8 @@ COV_LANES_INLINE V select(V weight, V a, V b) {
 }
 
 /// width<V> values from p (no alignment needed), and their store.
-template <class V>
-COV_LANES_INLINE V load(const double* p) {
+template <class V, class T>
+COV_LANES_INLINE V load(const T* p) {
   V v;
   std::memcpy(&v, p, sizeof v);
   return v;
@@ -108,6 +109,50 @@ template <class V>
 COV_LANES_INLINE void storeFirst(double* p, V v, int count) {
   if (count == width<V>) return store(p, v);
   for (int j = 0; j < count; ++j) p[j] = v[j];
+}
+
+/// Integer lanes for comparison masks (all ones where true, 0 where false): M2 is what a V2
+/// comparison gives, I4 what an I4 comparison gives. Masks are narrowed lane by lane, the
+/// first argument's lanes first, to bytes that can be stored as flags (`bytes`) or to bits
+/// (`bits`). Each narrowing takes the masks of one comparison: GCC turns an `&` of two V2
+/// comparisons into a boolean vector that it narrows one lane at a time.
+///
+/// The vector extensions lack two operations these need, a saturating narrowing and the sign
+/// bits of the lanes; x86-64 has each as one instruction (packssdw and packsswb, movmskps),
+/// against a dozen for the generic forms below them, which give the same results on masks.
+using M2 = decltype(V2{} > V2{});
+using I4 = int __attribute__((vector_size(16)));
+using I8 = short __attribute__((vector_size(16)));
+using I16 = signed char __attribute__((vector_size(16)));
+
+/// The masks of two V2 comparisons as one I4, a's lanes first.
+COV_LANES_INLINE I4 narrow(M2 a, M2 b) {
+  return __builtin_shufflevector(reinterpret_cast<I4>(a), reinterpret_cast<I4>(b), 0, 2, 4, 6);
+}
+/// Four I4 masks as 16 bytes, a's lanes first.
+COV_LANES_INLINE I16 bytes(I4 a, I4 b, I4 c, I4 d) {
+#if defined(__GNUC__) && defined(__x86_64__)
+  return reinterpret_cast<I16>(__builtin_ia32_packsswb128(__builtin_ia32_packssdw128(a, b),
+                                                          __builtin_ia32_packssdw128(c, d)));
+#else
+  const auto halve = [](I4 x, I4 y) COV_LANES_INLINE_LAMBDA {
+    return __builtin_shufflevector(reinterpret_cast<I8>(x), reinterpret_cast<I8>(y), 0, 2, 4, 6, 8,
+                                   10, 12, 14);
+  };
+  return __builtin_shufflevector(reinterpret_cast<I16>(halve(a, b)),
+                                 reinterpret_cast<I16>(halve(c, d)), 0, 2, 4, 6, 8, 10, 12, 14, 16,
+                                 18, 20, 22, 24, 26, 28, 30);
+#endif
+}
+/// Bit k set when lane k of the mask is.
+COV_LANES_INLINE unsigned bits(I4 mask) {
+#if defined(__GNUC__) && defined(__x86_64__)
+  using F4 = float __attribute__((vector_size(16)));
+  return static_cast<unsigned>(__builtin_ia32_movmskps(reinterpret_cast<F4>(mask)));
+#else
+  const I4 w = mask & I4{1, 2, 4, 8};
+  return static_cast<unsigned>(w[0] | w[1] | w[2] | w[3]);
+#endif
 }
 
 }  // namespace cov::lanes

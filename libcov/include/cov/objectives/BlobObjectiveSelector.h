@@ -10,20 +10,38 @@
 
 namespace cov {
 
+namespace blob {
+struct Workspace;  // the images and tables, in src/objectives/BlobWorkspace.h
+}
+
+/// How line 16 of Algorithm 1 labels D_blob's connected components (docs/MODEL.md §6). Both
+/// ways give the same components in the same order, so the same objectives and owners; they
+/// differ in speed, and in the order in which a new objective's error is summed (its pixels in
+/// fill order or in raster order: equal to rounding, and summed again in raster order at the
+/// next update).
+enum class BlobLabelling {
+  automatic,  //!< dense when D_blob fills at least ¼ of a bounding box of 4096 cells or more
+  sparse,     //!< always a flood fill over the list of D_blob's pixels
+  dense,      //!< always OpenCV's labelling of D_blob's bounding box
+};
+
 /// Algorithm 1 (Section III): global objectives Ψ from blobs of uncovered cells, kept from one
 /// update to the next with the cells π_j they stand for, then handed to the agents by the
 /// rule named in ObjectiveParams::assignment (docs/MODEL.md §6).
 ///
-/// The image work (labelling, erosion, nearest blob) is done here on the pixels of D_blob only,
-/// not on whole images: after one branch-free pass over the grid for π⁰ and one over the runs
-/// of Π for its errors, the cost follows what is uncovered and unclaimed. Images follow the grid: row = cy, column = cx, one pixel per cell.
-/// The buffers are kept between updates, so an update on a map of the same size allocates
-/// nothing once they have grown.
+/// The image work (labelling, erosion, nearest blob) is done on the pixels of D_blob only, not
+/// on whole images: after one branch-free pass over the grid for π⁰ and one over the runs of Π
+/// for its errors, the cost follows what is uncovered and unclaimed. Each step has a file of its
+/// own (src/objectives/BlobWorkspace.h lists them). Images follow the grid: row = cy, column =
+/// cx, one pixel per cell. The buffers are kept between updates, so an update on a map of the
+/// same size allocates nothing once they have grown.
 class BlobObjectiveSelector : public ObjectiveSelector {
  public:
+  /// @param labelling how line 16 labels D_blob (a choice of speed only, BlobLabelling)
   /// @throw std::invalid_argument on an unknown assignment, a tolerance outside
   ///        kToleranceRange or a negative merge distance.
-  explicit BlobObjectiveSelector(const ObjectiveParams& params);
+  explicit BlobObjectiveSelector(const ObjectiveParams& params,
+                                 BlobLabelling labelling = BlobLabelling::automatic);
   ~BlobObjectiveSelector() override;
   BlobObjectiveSelector(const BlobObjectiveSelector&) = delete;
   BlobObjectiveSelector& operator=(const BlobObjectiveSelector&) = delete;
@@ -48,14 +66,18 @@ class BlobObjectiveSelector : public ObjectiveSelector {
   int lastBlobPasses() const { return lastBlobPasses_; }
 
  private:
-  struct Buffers;  // the images and tables, in the .cpp
+  void assignAgents(const CoverageMap& map, const std::vector<Vec2>& agents,
+                    std::vector<ObjectiveAssignment>& out);
 
   ObjectiveParams params_;
   AssignmentRule rule_;
+  BlobLabelling labelling_;
   int nextId_{0};
   int lastBlobPasses_{0};
   std::vector<Objective> objectives_;  // Ψ, oldest first
-  std::unique_ptr<Buffers> buffers_;
+  std::vector<int> assigned_;          // per agent: objective index
+  std::vector<std::size_t> ranking_;   // assignObjectives()'s buffer
+  std::unique_ptr<blob::Workspace> work_;
 };
 
 }  // namespace cov
