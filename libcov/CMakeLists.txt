@@ -14,4 +14,4 @@ target_include_directories(cov
 target_compile_options(cov PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>)
 target_link_libraries(cov
   PUBLIC Eigen3::Eigen mrpt::containers mrpt::config
-  PRIVATE mrpt::maps opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

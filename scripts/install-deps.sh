@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libopencv-dev libgtest-dev libbenchmark-dev
-  libmrpt-containers-dev libmrpt-config-dev libmrpt-maps-dev libmrpt-poses-dev
+  libmrpt-containers-dev libmrpt-config-dev
   liblcm-dev liblcm-bin libglib2.0-dev
   gnuplot-nox nlohmann-json3-dev
   iproute2

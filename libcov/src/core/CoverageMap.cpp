@@ -1,11 +1,11 @@
 #include <cov/core/CoverageMap.h>
 
-#include "util/Lanes.h"
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+
+#include "util/Lanes.h"
 
 namespace cov {
 
@@ -112,7 +112,7 @@ namespace {
 struct Deposit {
   const Domain& d;
   const CoveragePatch& patch;
-  double k;  // increment → ΔM: the patch's age over the map's scale
+  double k;            // increment → ΔM: the patch's age over the map's scale
   int x0, y0, x1, y1;  // [x0, x1) × [y0, y1), on the grid
   double* m;
 };
@@ -224,8 +224,7 @@ void CoverageMap::applyPatch(const CoveragePatch& patch) {
 
 double CoverageMap::squaredError() const {
   const Domain& d = *domain_;
-  const double e = d.uncoveredError() +
-                   d.cellArea() * scale_ * (scale_ * s2_ - 2.0 * s1_);
+  const double e = d.uncoveredError() + d.cellArea() * scale_ * (scale_ * s2_ - 2.0 * s1_);
   return std::max(0.0, e);  // rounding can leave a tiny negative on a perfect map
 }
 
@@ -272,13 +271,6 @@ void CoverageMap::setValues(const std::vector<double>& values, double time) {
   time_ = time;
   for (std::size_t i = 0; i < values.size(); ++i) cells_[i] = d.inside(i) ? values[i] : 0.0;
   renormalise();
-}
-
-ScalarGrid CoverageMap::toGrid() const {
-  ScalarGrid g = makeGrid(*domain_);
-  auto out = g.begin();
-  for (std::size_t i = 0; i < domain_->cellCount(); ++i, ++out) *out = value(i);
-  return g;
 }
 
 }  // namespace cov

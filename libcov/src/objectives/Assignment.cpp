@@ -10,6 +10,10 @@ namespace cov {
 
 namespace {
 
+// Distances below this count as this when the error is divided by them [units]: an agent that
+// stands on an objective ranks it very high, not infinitely.
+constexpr double kAssignmentMinDistance = 1e-9;
+
 // The paper's rule (Section III, docs/MODEL.md §6): objectives by error, highest first, each to
 // the closest agent still free; cycle from the top while agents are left.
 //

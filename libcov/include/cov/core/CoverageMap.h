@@ -11,10 +11,10 @@ namespace cov {
 
 /// The coverage field Λ(t, x) over a Domain, evolving by eq. (1): ∂Λ/∂t = A·Λ + B·α.
 ///
-/// Stored as Λ = s(t)·M on an MRPT grid M with one global scale s (docs/ARCHITECTURE.md): decaying the
-/// whole field over a step is one multiplication of s, O(1); a write of Λ at a cell writes
-/// M += ΔΛ / s. When s falls below kRenormaliseBelow it is folded back into M (one pass over
-/// the grid, every ln(1/kRenormaliseBelow)/|A| time units: about 1400 at A = −1/200).
+/// Stored as Λ = s(t)·M on an MRPT grid M with one global scale s (docs/ARCHITECTURE.md): decaying
+/// the whole field over a step is one multiplication of s, O(1); a write of Λ at a cell writes M +=
+/// ΔΛ / s. When s falls below kRenormaliseBelow it is folded back into M (one pass over the grid,
+/// every ln(1/kRenormaliseBelow)/|A| time units: about 1400 at A = −1/200).
 ///
 /// The squared error e (eq. 2) is kept up to date on every write, from three running sums,
 /// so reading it is O(1) too:  e = h²·(S0 − 2 s S1 + s² S2), S0 = ΣΦΛ*², S1 = ΣΦΛ*M, S2 = ΣΦM².
@@ -80,8 +80,6 @@ class CoverageMap {
   /// Overwrites Λ with row-major values at the map's time (keyframes). Cells outside D_x are
   /// forced to 0. @throw std::invalid_argument on a size mismatch.
   void setValues(const std::vector<double>& values, double time);
-  /// Λ as an MRPT grid (a copy), e.g. for saving.
-  ScalarGrid toGrid() const;
 
  private:
   void renormalise();
@@ -92,7 +90,7 @@ class CoverageMap {
   double time_{0.0};
   double scale_{1.0};
   double invScale_{1.0};
-  ScalarGrid m_;           // the grid M, same geometry as the Domain's grids
+  ScalarGrid m_;            // the grid M, same geometry as the Domain's grids
   double* cells_{nullptr};  // m_'s row-major storage
   double s1_{0.0};
   double s2_{0.0};

@@ -79,10 +79,6 @@ class Domain {
   /// 1.0 inside D_x, 0.0 outside: the mask as a weight, for loops without branches.
   const double* insideWeightData() const { return insideWeight_.data(); }
 
-  const ScalarGrid& phiGrid() const { return phi_; }
-  const ScalarGrid& targetGrid() const { return target_; }
-  const MaskGrid& maskGrid() const { return mask_; }
-
   /// @throw std::invalid_argument when value is not in (0, 1].
   void setPhi(double value);
   /// @throw std::invalid_argument when value is not > 0.

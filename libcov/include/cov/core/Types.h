@@ -1,10 +1,11 @@
 // The vocabulary of libcov: the types every part of the library speaks.
 #pragma once
 
+#include <mrpt/containers/CDynamicGrid.h>
+
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
-#include <mrpt/containers/CDynamicGrid.h>
 
 namespace cov {
 
@@ -24,8 +25,5 @@ struct CellIndex {
   int cy{0};
   bool operator==(const CellIndex& o) const { return cx == o.cx && cy == o.cy; }
 };
-
-/// Team index of an agent, 0-based.
-using AgentId = int;
 
 }  // namespace cov

@@ -29,10 +29,6 @@ AssignmentRule assignmentRuleFromName(const std::string& name);
 /// The name of a rule, as assignmentRuleFromName accepts it.
 std::string assignmentRuleName(AssignmentRule rule);
 
-/// Distances below this count as this when the error is divided by them [units]: an agent that
-/// stands on an objective ranks it very high, not infinitely.
-constexpr double kAssignmentMinDistance = 1e-9;
-
 /// Gives every agent one objective.
 ///
 /// Both rules work in rounds: within a round an objective goes to one agent at most; when the
