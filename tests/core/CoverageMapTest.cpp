@@ -3,6 +3,8 @@
 #include <helpers/Domains.h>
 
 #include <cmath>
+#include <type_traits>
+#include <utility>
 
 namespace cov {
 namespace {
@@ -171,5 +173,51 @@ TEST(CoverageMap, AdvanceToKeepsStepTimesExactAndRefusesThePast) {
   EXPECT_NEAR(b.value(0), 10.0 * std::exp(test::kPaperA * 1000.0), 1e-12);
   EXPECT_THROW(b.advanceTo(999.0), std::invalid_argument);
 }
+static_assert(std::is_nothrow_move_constructible_v<CoverageMap> &&
+                  std::is_nothrow_move_assignable_v<CoverageMap>,
+              "a CoverageMap moves without copying its cells");
+
+// A map with a deposit, aged: Λ(1, 1) = 100·e^{A·10}, the scale s below 1.
+CoverageMap agedMap(const std::shared_ptr<const Domain>& d) {
+  CoverageMap m = test::paperMap(d);
+  m.applyPatch(patchAt(1, 1, 100.0, 0.0));
+  m.advance(10.0);
+  return m;
+}
+
+TEST(CoverageMap, AMoveTakesTheCellsAndTheMovedFromMapCanBeAssignedAgain) {
+  auto d = test::squareDomain(4, 4);
+  const double v = 100.0 * std::exp(kPaperA * 10.0);       // ≈ 95.12
+  const double e = 15 * 2500.0 + (50.0 - v) * (50.0 - v);  // 15 uncovered cells and (1, 1)
+
+  CoverageMap a = agedMap(d);
+  const double* cells = a.storage();
+  CoverageMap b(std::move(a));
+  EXPECT_EQ(b.storage(), cells);  // the same cells: nothing was copied
+  EXPECT_DOUBLE_EQ(b.time(), 10.0);
+  EXPECT_DOUBLE_EQ(b.value(1, 1), v);
+  EXPECT_DOUBLE_EQ(b.squaredError(), e);
+
+  CoverageMap c = test::paperMap(test::squareDomain(2, 2));
+  c = std::move(b);
+  EXPECT_EQ(c.storage(), cells);
+  EXPECT_EQ(&c.domain(), d.get());
+  EXPECT_DOUBLE_EQ(c.value(1, 1), v);
+  EXPECT_DOUBLE_EQ(c.squaredError(), e);
+  c.applyPatch(patchAt(2, 2, 50.0, 10.0));  // the moved-to map goes on: (2, 2) now covered
+  EXPECT_DOUBLE_EQ(c.value(2, 2), 50.0);
+  EXPECT_DOUBLE_EQ(c.squaredError(), e - 2500.0);
+
+  a = c;  // a moved-from map takes a copy and works again, independent of the original
+  EXPECT_NE(a.storage(), c.storage());
+  a.applyPatch(patchAt(0, 0, 50.0, 10.0));
+  EXPECT_DOUBLE_EQ(a.value(0, 0), 50.0);
+  EXPECT_DOUBLE_EQ(c.value(0, 0), 0.0);
+  EXPECT_DOUBLE_EQ(a.squaredError(), e - 2 * 2500.0);
+  EXPECT_DOUBLE_EQ(c.squaredError(), e - 2500.0);
+  b = agedMap(d);  // and from a temporary
+  EXPECT_DOUBLE_EQ(b.value(1, 1), v);
+}
+
 }  // namespace
 }  // namespace cov

@@ -9,16 +9,6 @@
 
 namespace cov {
 
-namespace {
-ScalarGrid makeGrid(const Domain& d) {
-  const auto& g = d.geometry();
-  const double zero = 0.0;
-  ScalarGrid grid;
-  grid.setSize(g.xMin, g.xMax, g.yMin, g.yMax, g.resolution, &zero);
-  return grid;
-}
-}  // namespace
-
 CoverageMap::CoverageMap(std::shared_ptr<const Domain> domain, double A, double B)
     : domain_(std::move(domain)), a_(A), b_(B) {
   if (!domain_) throw std::invalid_argument("CoverageMap: null domain");
@@ -28,36 +18,7 @@ CoverageMap::CoverageMap(std::shared_ptr<const Domain> domain, double A, double 
     throw std::invalid_argument(os.str());
   }
   if (!std::isfinite(B)) throw std::invalid_argument("CoverageMap: B is not finite");
-  m_ = makeGrid(*domain_);
-  cells_ = &*m_.begin();
-}
-
-CoverageMap::CoverageMap(const CoverageMap& other)
-    : domain_(other.domain_),
-      a_(other.a_),
-      b_(other.b_),
-      time_(other.time_),
-      scale_(other.scale_),
-      invScale_(other.invScale_),
-      m_(other.m_),
-      s1_(other.s1_),
-      s2_(other.s2_) {
-  cells_ = &*m_.begin();
-}
-
-CoverageMap& CoverageMap::operator=(const CoverageMap& other) {
-  if (this == &other) return *this;
-  domain_ = other.domain_;
-  a_ = other.a_;
-  b_ = other.b_;
-  time_ = other.time_;
-  scale_ = other.scale_;
-  invScale_ = other.invScale_;
-  m_ = other.m_;
-  cells_ = &*m_.begin();
-  s1_ = other.s1_;
-  s2_ = other.s2_;
-  return *this;
+  m_.assign(domain_->cellCount(), 0.0);
 }
 
 double CoverageMap::depositGain(double dt) const {
@@ -97,8 +58,8 @@ void CoverageMap::renormalise() {
   s2_ = 0.0;
   const std::size_t n = d.cellCount();
   for (std::size_t i = 0; i < n; ++i) {
-    const double m = cells_[i] * scale_;
-    cells_[i] = m;
+    const double m = m_[i] * scale_;
+    m_[i] = m;
     if (!d.inside(i)) continue;
     s1_ += d.phi(i) * d.target(i) * m;
     s2_ += d.phi(i) * m * m;
@@ -208,7 +169,7 @@ void CoverageMap::applyPatch(const CoveragePatch& patch) {
                   std::max(0, patch.cy0),
                   std::min(d.sizeX(), patch.cx0 + patch.width),
                   std::min(d.sizeY(), patch.cy0 + patch.height),
-                  cells_};
+                  m_.data()};
   if (q.x1 <= q.x0 || q.y1 <= q.y0) return;
   double s1 = 0.0, s2 = 0.0;
   if (d.uniformFields()) {
@@ -269,7 +230,7 @@ void CoverageMap::setValues(const std::vector<double>& values, double time) {
   scale_ = 1.0;
   invScale_ = 1.0;
   time_ = time;
-  for (std::size_t i = 0; i < values.size(); ++i) cells_[i] = d.inside(i) ? values[i] : 0.0;
+  for (std::size_t i = 0; i < values.size(); ++i) m_[i] = d.inside(i) ? values[i] : 0.0;
   renormalise();
 }
 

@@ -11,10 +11,11 @@ namespace cov {
 
 /// The coverage field Λ(t, x) over a Domain, evolving by eq. (1): ∂Λ/∂t = A·Λ + B·α.
 ///
-/// Stored as Λ = s(t)·M on an MRPT grid M with one global scale s (docs/ARCHITECTURE.md): decaying
-/// the whole field over a step is one multiplication of s, O(1); a write of Λ at a cell writes M +=
-/// ΔΛ / s. When s falls below kRenormaliseBelow it is folded back into M (one pass over the grid,
-/// every ln(1/kRenormaliseBelow)/|A| time units: about 1400 at A = −1/200).
+/// Stored as Λ = s(t)·M, M one value per cell of the Domain's grid (its row-major index), with
+/// one global scale s (docs/ARCHITECTURE.md): decaying the whole field over a step is one
+/// multiplication of s, O(1); a write of Λ at a cell writes M += ΔΛ / s. When s falls below
+/// kRenormaliseBelow it is folded back into M (one pass over the grid, every
+/// ln(1/kRenormaliseBelow)/|A| time units: about 1400 at A = −1/200).
 ///
 /// The squared error e (eq. 2) is kept up to date on every write, from three running sums,
 /// so reading it is O(1) too:  e = h²·(S0 − 2 s S1 + s² S2), S0 = ΣΦΛ*², S1 = ΣΦΛ*M, S2 = ΣΦM².
@@ -25,8 +26,8 @@ class CoverageMap {
   /// An uncovered map (Λ = 0) at time 0.
   /// @throw std::invalid_argument when A ≥ 0 (eq. (1) needs A < 0 for stability) or domain is null.
   CoverageMap(std::shared_ptr<const Domain> domain, double A, double B);
-  CoverageMap(const CoverageMap& other);
-  CoverageMap& operator=(const CoverageMap& other);
+  // Copies are deep (a replica, a snapshot); moves take M without copying it. A moved-from map
+  // may only be assigned to or destroyed.
 
   const Domain& domain() const { return *domain_; }
   const std::shared_ptr<const Domain>& domainPtr() const { return domain_; }
@@ -35,11 +36,11 @@ class CoverageMap {
   double time() const { return time_; }  //!< [time units]
 
   /// The stored grid M and the scale s with Λ = s·M, for loops that read many cells.
-  const double* storage() const { return cells_; }
+  const double* storage() const { return m_.data(); }
   double scale() const { return scale_; }
 
   /// Λ at a cell (0 for cells outside D_x).
-  double value(std::size_t index) const { return scale_ * cells_[index]; }
+  double value(std::size_t index) const { return scale_ * m_[index]; }
   double value(int cx, int cy) const { return value(domain_->linearIndex(cx, cy)); }
 
   /// The gain that turns an action α held over dt into its deposit, by the exact solution of
@@ -59,11 +60,11 @@ class CoverageMap {
   /// Adds ΔΛ at one cell at the current time; the cell must be inside D_x.
   void addAt(std::size_t index, double delta) {
     const double dm = delta * invScale_;
-    const double m = cells_[index];
+    const double m = m_[index];
     const double w = domain_->phi(index);
     s1_ += w * domain_->target(index) * dm;
     s2_ += w * (2.0 * m + dm) * dm;
-    cells_[index] = m + dm;
+    m_[index] = m + dm;
   }
 
   /// e = ∫_{D_x} Φ·(Λ* − Λ)² dx (eq. 2), from the running sums: O(1).
@@ -90,8 +91,7 @@ class CoverageMap {
   double time_{0.0};
   double scale_{1.0};
   double invScale_{1.0};
-  ScalarGrid m_;            // the grid M, same geometry as the Domain's grids
-  double* cells_{nullptr};  // m_'s row-major storage
+  std::vector<double> m_;  // M, indexed as the Domain's cells
   double s1_{0.0};
   double s2_{0.0};
 };
