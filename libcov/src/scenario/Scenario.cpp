@@ -37,22 +37,10 @@ const std::array<const char*, 6> kFixedSections{"domain",     "coverage", "missi
 constexpr long long kMaxCount = 100000;
 constexpr long long kMaxQ = 1000;
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-std::string join(const std::vector<std::string>& v, const std::string& sep) {
-  std::string out;
-  for (const auto& s : v) out += (out.empty() ? "" : sep) + s;
-  return out;
-}
-
 bool contains(const std::vector<std::string>& known, const std::string& key) {
-  const std::string l = lower(key);
+  const std::string l = ScenarioIni::lower(key);
   return std::any_of(known.begin(), known.end(),
-                     [&](const std::string& k) { return lower(k) == l; });
+                     [&](const std::string& k) { return ScenarioIni::lower(k) == l; });
 }
 
 /// A PNG path relative to the scenario's folder, made absolute so that dump() round-trips.
@@ -190,9 +178,9 @@ void checkNames(const ScenarioIni& ini, const std::vector<std::string>& classes)
                           ini.getString(sec, keys.front(), "") + "\": key outside any section");
     }
     if (!contains(known, sec)) {
-      ini.failSection(sec, "unknown section (known: " + join(known, ", ") + ")");
+      ini.failSection(sec, "unknown section (known: " + joinNames(known, ", ") + ")");
     }
-    const std::string l = lower(sec);
+    const std::string l = ScenarioIni::lower(sec);
     const std::vector<std::string>& keys = l == "domain"       ? kDomainKeys
                                            : l == "coverage"   ? kCoverageKeys
                                            : l == "mission"    ? kMissionKeys
@@ -202,7 +190,7 @@ void checkNames(const ScenarioIni& ini, const std::vector<std::string>& classes)
                                                                : kClassKeys;
     for (const std::string& key : ini.keys(sec)) {
       if (!contains(keys, key)) {
-        ini.fail(sec, key, "unknown key (known in [" + sec + "]: " + join(keys, " ") + ")");
+        ini.fail(sec, key, "unknown key (known in [" + sec + "]: " + joinNames(keys, " ") + ")");
       }
     }
   }
@@ -222,11 +210,12 @@ std::vector<std::string> readClassNames(const ScenarioIni& ini) {
         })) {
       ini.fail("team", "classes", "class \"" + n + "\": use letters, digits, '_' and '-'");
     }
-    if (std::find(kFixedSections.begin(), kFixedSections.end(), lower(n)) != kFixedSections.end()) {
+    if (std::find(kFixedSections.begin(), kFixedSections.end(), ScenarioIni::lower(n)) !=
+        kFixedSections.end()) {
       ini.fail("team", "classes", "class \"" + n + "\" has the name of a fixed section");
     }
     for (std::size_t j = 0; j < i; ++j) {
-      if (lower(names[j]) == lower(n)) {
+      if (ScenarioIni::lower(names[j]) == ScenarioIni::lower(n)) {
         ini.fail("team", "classes", "class \"" + n + "\" is listed twice");
       }
     }
@@ -276,20 +265,20 @@ std::shared_ptr<Domain> Scenario::buildDomain() const {
   if (!maskPng.empty()) {
     wrap("[domain] mask = \"" + maskPng + "\"", [&] { d->loadMaskPng(maskPng); });
   }
-  if (target.png.empty()) {
-    wrap("[coverage] target = \"" + shortestText(target.value) + "\"",
-         [&] { d->setTarget(target.value); });
-  } else {
-    wrap("[coverage] target_map = \"" + target.png + "\"",
-         [&] { d->loadTargetPng(target.png, target.lo, target.hi); });
-  }
-  if (priority.png.empty()) {
-    wrap("[coverage] priority = \"" + shortestText(priority.value) + "\"",
-         [&] { d->setPhi(priority.value); });
-  } else {
-    wrap("[coverage] priority_map = \"" + priority.png + "\"",
-         [&] { d->loadPhiPng(priority.png, priority.lo, priority.hi); });
-  }
+  // Λ* or Φ: the constant, or the PNG stretched to [lo, hi].
+  const auto field = [&](const FieldSpec& f, const std::string& key,
+                         void (Domain::*setConstant)(double),
+                         void (Domain::*loadPng)(const std::string&, double, double)) {
+    if (f.png.empty()) {
+      wrap("[coverage] " + key + " = \"" + shortestText(f.value) + "\"",
+           [&] { (d.get()->*setConstant)(f.value); });
+    } else {
+      wrap("[coverage] " + key + "_map = \"" + f.png + "\"",
+           [&] { (d.get()->*loadPng)(f.png, f.lo, f.hi); });
+    }
+  };
+  field(target, "target", &Domain::setTarget, &Domain::loadTargetPng);
+  field(priority, "priority", &Domain::setPhi, &Domain::loadPhiPng);
   return d;
 }
 

@@ -69,11 +69,12 @@ class ScenarioIni {
   /// The first override that names a section the file lacks ("" when none did).
   std::string overrideCreating(const std::string& section) const;
 
+  /// `s` in lower case: how sections and keys are matched (MRPT's rule, see above).
+  static std::string lower(const std::string& s);
   /// Removes comments, blanks and one pair of enclosing quotes. @throw on an open quote.
   static std::optional<std::string> clean(const std::string& raw);
 
  private:
-  static std::string lower(const std::string& s);
   void scanLines(const std::string& text) const;
   std::string rawValue(const std::string& section, const std::string& key) const;
 

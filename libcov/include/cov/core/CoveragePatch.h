@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -22,11 +23,8 @@ struct CoveragePatch {
 
   /// Resizes to w×h zeros; allocates only when the capacity is exceeded.
   void reset(int x0, int y0, int w, int h) {
-    cx0 = x0;
-    cy0 = y0;
-    width = w;
-    height = h;
-    increments.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0.0);
+    resize(x0, y0, w, h);
+    std::fill(increments.begin(), increments.end(), 0.0);
   }
   double& at(int col, int row) {
     return increments[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +

@@ -11,6 +11,13 @@
 
 namespace cov {
 
+/// Names joined by `separator`: {"a", "b"}, " or " → "a or b".
+inline std::string joinNames(const std::vector<std::string>& names, const std::string& separator) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : separator) + n;
+  return out;
+}
+
 /// One strategy: the name a scenario gives it, one line saying what it is, and what makes it
 /// (a factory function, or the value that stands for it).
 template <class Maker>
@@ -51,9 +58,7 @@ class Registry {
   }
   /// The names joined by `separator`: "quadratic or disk".
   std::string namesText(const std::string& separator) const {
-    std::string out;
-    for (const Strategy<Maker>& s : strategies_) out += (out.empty() ? "" : separator) + s.name;
-    return out;
+    return joinNames(names(), separator);
   }
   /// The length of the longest name.
   std::size_t nameWidth() const {
