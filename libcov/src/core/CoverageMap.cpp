@@ -18,7 +18,9 @@ CoverageMap::CoverageMap(std::shared_ptr<const Domain> domain, double A, double 
     throw std::invalid_argument(os.str());
   }
   if (!std::isfinite(B)) throw std::invalid_argument("CoverageMap: B is not finite");
-  m_.assign(domain_->cellCount(), 0.0);
+  const auto& g = domain_->geometry();
+  const double zero = 0.0;
+  m_.setSize(g.xMin, g.xMax, g.yMin, g.yMax, g.resolution, &zero);
 }
 
 double CoverageMap::depositGain(double dt) const {
@@ -56,10 +58,11 @@ void CoverageMap::renormalise() {
   const Domain& d = *domain_;
   s1_ = 0.0;
   s2_ = 0.0;
+  double* cells = m_.cells();
   const std::size_t n = d.cellCount();
   for (std::size_t i = 0; i < n; ++i) {
-    const double m = m_[i] * scale_;
-    m_[i] = m;
+    const double m = cells[i] * scale_;
+    cells[i] = m;
     if (!d.inside(i)) continue;
     s1_ += d.phi(i) * d.target(i) * m;
     s2_ += d.phi(i) * m * m;
@@ -169,7 +172,7 @@ void CoverageMap::applyPatch(const CoveragePatch& patch) {
                   std::max(0, patch.cy0),
                   std::min(d.sizeX(), patch.cx0 + patch.width),
                   std::min(d.sizeY(), patch.cy0 + patch.height),
-                  m_.data()};
+                  m_.cells()};
   if (q.x1 <= q.x0 || q.y1 <= q.y0) return;
   double s1 = 0.0, s2 = 0.0;
   if (d.uniformFields()) {
@@ -230,7 +233,8 @@ void CoverageMap::setValues(const std::vector<double>& values, double time) {
   scale_ = 1.0;
   invScale_ = 1.0;
   time_ = time;
-  for (std::size_t i = 0; i < values.size(); ++i) m_[i] = d.inside(i) ? values[i] : 0.0;
+  double* cells = m_.cells();
+  for (std::size_t i = 0; i < values.size(); ++i) cells[i] = d.inside(i) ? values[i] : 0.0;
   renormalise();
 }
 

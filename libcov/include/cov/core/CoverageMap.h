@@ -11,7 +11,7 @@ namespace cov {
 
 /// The coverage field Λ(t, x) over a Domain, evolving by eq. (1): ∂Λ/∂t = A·Λ + B·α.
 ///
-/// Stored as Λ = s(t)·M, M one value per cell of the Domain's grid (its row-major index), with
+/// Stored as Λ = s(t)·M, M an MRPT grid with the Domain's geometry (its row-major index), with
 /// one global scale s (docs/ARCHITECTURE.md): decaying the whole field over a step is one
 /// multiplication of s, O(1); a write of Λ at a cell writes M += ΔΛ / s. When s falls below
 /// kRenormaliseBelow it is folded back into M (one pass over the grid, every
@@ -36,11 +36,11 @@ class CoverageMap {
   double time() const { return time_; }  //!< [time units]
 
   /// The stored grid M and the scale s with Λ = s·M, for loops that read many cells.
-  const double* storage() const { return m_.data(); }
+  const double* storage() const { return m_.cells(); }
   double scale() const { return scale_; }
 
   /// Λ at a cell (0 for cells outside D_x).
-  double value(std::size_t index) const { return scale_ * m_[index]; }
+  double value(std::size_t index) const { return scale_ * m_.cells()[index]; }
   double value(int cx, int cy) const { return value(domain_->linearIndex(cx, cy)); }
 
   /// The gain that turns an action α held over dt into its deposit, by the exact solution of
@@ -60,11 +60,12 @@ class CoverageMap {
   /// Adds ΔΛ at one cell at the current time; the cell must be inside D_x.
   void addAt(std::size_t index, double delta) {
     const double dm = delta * invScale_;
-    const double m = m_[index];
+    double& cell = m_.cells()[index];
+    const double m = cell;
     const double w = domain_->phi(index);
     s1_ += w * domain_->target(index) * dm;
     s2_ += w * (2.0 * m + dm) * dm;
-    m_[index] = m + dm;
+    cell = m + dm;
   }
 
   /// e = ∫_{D_x} Φ·(Λ* − Λ)² dx (eq. 2), from the running sums: O(1).
@@ -91,7 +92,7 @@ class CoverageMap {
   double time_{0.0};
   double scale_{1.0};
   double invScale_{1.0};
-  std::vector<double> m_;  // M, indexed as the Domain's cells
+  ScalarGrid m_;  // M
   double s1_{0.0};
   double s2_{0.0};
 };
