@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages the project builds, tests and plots with. Idempotent: skips
+# Installs the Debian 12 packages the project builds, tests and plots with, and the extra
+# packages named as arguments (scripts/check-format.sh: clang-format). Idempotent: skips
 # apt-get entirely when every package is already there.
+#   scripts/install-deps.sh [PACKAGE...]
 set -euo pipefail
 
 packages=(
@@ -10,6 +12,7 @@ packages=(
   liblcm-dev liblcm-bin libglib2.0-dev
   gnuplot-nox nlohmann-json3-dev
   iproute2
+  "$@"
 )
 
 missing=()
