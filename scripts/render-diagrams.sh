@@ -7,7 +7,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 if ! command -v dot > /dev/null; then
-  echo "render-diagrams: 'dot' not found: install Graphviz (sudo apt-get install graphviz)" >&2
+  echo "render-diagrams: 'dot' not found: install Graphviz (scripts/install-deps.sh graphviz," \
+    "or sudo apt-get install graphviz)" >&2
   exit 1
 fi
 check=false
