@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# Sets up a fresh Debian 12 machine, builds with warnings as errors and runs every test; then
-# builds again under AddressSanitizer and UBSan and runs the unit and LCM tests there.
+# Sets up a fresh Debian 12 machine, checks the format and the docs' references, builds with
+# warnings as errors and runs every test; then builds again under AddressSanitizer and UBSan
+# and runs the unit and LCM tests there.
 #   scripts/test.sh            (build dirs: build/, build-asan/)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 scripts/install-deps.sh
+scripts/check-format.sh   # every tracked C++ file as .clang-format says
+scripts/check-doc-refs.sh # every docs/*.md § and "Section" a file cites is a heading there
 jobs=$(nproc)
 launcher=()
 if command -v ccache > /dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi

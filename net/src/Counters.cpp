@@ -8,8 +8,7 @@ std::string Counters::line() const {
   std::ostringstream os;
   os << "received " << received << " dropped " << dropped << " rejected " << rejected()
      << " (decode " << rejectedDecode << " invalid " << rejectedInvalid << " mission "
-     << rejectedMission << ") reordered " << reordered << " publish_failures "
-     << publishFailures;
+     << rejectedMission << ") reordered " << reordered << " publish_failures " << publishFailures;
   return os.str();
 }
 

@@ -1,6 +1,5 @@
-#include <cov/net/Endpoint.h>
-
 #include <cov/net/Channels.h>
+#include <cov/net/Endpoint.h>
 
 namespace cov::net {
 

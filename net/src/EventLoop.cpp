@@ -1,9 +1,9 @@
 #include <cov/net/EventLoop.h>
+#include <sys/select.h>
 
 #include <cerrno>
 #include <cmath>
 #include <csignal>
-#include <sys/select.h>
 
 namespace cov::net {
 

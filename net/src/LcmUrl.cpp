@@ -5,8 +5,7 @@
 namespace cov::net {
 
 std::string withReceiveBuffer(const std::string& url) {
-  if (url.rfind("udpm://", 0) != 0 || url.find("recv_buf_size") != std::string::npos)
-    return url;
+  if (url.rfind("udpm://", 0) != 0 || url.find("recv_buf_size") != std::string::npos) return url;
   return url + (url.find('?') == std::string::npos ? "?" : "&") +
          "recv_buf_size=" + std::to_string(kRecvBufSize);
 }

@@ -110,7 +110,8 @@ bool MapReplica::addTile(const map_tile_t& msg, std::int64_t notBeforeUtime) {
     kfHave_.assign(static_cast<std::size_t>(msg.tile_count), false);
     kfApplied_ = msg.applied_tick;
   }
-  if (msg.tick != kfTick_ || static_cast<std::size_t>(msg.tile_count) != kfHave_.size()) return false;
+  if (msg.tick != kfTick_ || static_cast<std::size_t>(msg.tile_count) != kfHave_.size())
+    return false;
   if (msg.utime < notBeforeUtime) kfUsable_ = false;
   auto idx = static_cast<std::size_t>(msg.tile_index);
   if (kfHave_[idx]) return false;
@@ -132,8 +133,10 @@ bool MapReplica::addTile(const map_tile_t& msg, std::int64_t notBeforeUtime) {
   for (auto it = pending_.begin(); it != pending_.end();) {
     auto& byAgent = it->second;
     for (auto jt = byAgent.begin(); jt != byAgent.end();) {
-      if (it->first <= applied_[static_cast<std::size_t>(jt->first)]) jt = byAgent.erase(jt);
-      else ++jt;
+      if (it->first <= applied_[static_cast<std::size_t>(jt->first)])
+        jt = byAgent.erase(jt);
+      else
+        ++jt;
     }
     it = byAgent.empty() ? pending_.erase(it) : std::next(it);
   }

@@ -95,7 +95,8 @@ TEST(MapReplica, RealtimeAgesALateDeltaAndALateReplicaSyncsFromAKeyframe) {
   late.advanceTo(tickOf(11, 1.1, {}));
   a.addDelta(deltaOf(0, 10, 1.1, 7, 5.0));
   a.advanceTo(tickOf(11, 1.1, {}));
-  for (int cx = 0; cx < 20; ++cx) EXPECT_NEAR(late.map().value(cx, 2), a.map().value(cx, 2), 1e-12) << cx;
+  for (int cx = 0; cx < 20; ++cx)
+    EXPECT_NEAR(late.map().value(cx, 2), a.map().value(cx, 2), 1e-12) << cx;
 }
 
 }  // namespace

@@ -16,9 +16,12 @@ int main(int argc, char** argv) {
     std::optional<std::uint64_t> seed;
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
-      if (a == "--seed" && i + 1 < argc) seed = std::strtoull(argv[++i], nullptr, 10);
-      else if (a == "--set" && i + 1 < argc) overrides.emplace_back(argv[++i]);
-      else path = a;
+      if (a == "--seed" && i + 1 < argc)
+        seed = std::strtoull(argv[++i], nullptr, 10);
+      else if (a == "--set" && i + 1 < argc)
+        overrides.emplace_back(argv[++i]);
+      else
+        path = a;
     }
     const cov::Scenario sc = cov::Scenario::load(path, overrides);
     cov::Mission m(sc, cov::Mission::Options{seed, std::nullopt});

@@ -4,12 +4,11 @@
 //       bytes) after every N-th
 //   cov_log_edit corrupt FILE CHANNEL N
 //       in place: flips the first byte (the fingerprint) of the N-th event (1-based) of CHANNEL
-#include <lcm/lcm-cpp.hpp>
-
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <lcm/lcm-cpp.hpp>
 #include <set>
 #include <sstream>
 #include <string>

@@ -55,7 +55,7 @@ TEST(AgentController, VariablePowerSaturatesOnAnUncoveredMapAndStopsWhenCovered)
                     MotionParams{3.0, 0.2, 10.0});
   EXPECT_DOUBLE_EQ(a.decide(m, {20, 20}, Vec2(35, 35), 0.1).power, 3000.0);  // 300·50 > 3000
   EXPECT_DOUBLE_EQ(a.last().motion.u.norm(), 0.0);  // ς = 1: stays to cover (eq. 16)
-  std::vector<double> full(d->cellCount(), 60.0);      // over-covered everywhere
+  std::vector<double> full(d->cellCount(), 60.0);   // over-covered everywhere
   m.setValues(full, m.time());
   EXPECT_DOUBLE_EQ(a.decide(m, {20, 20}, Vec2(35, 35), 0.1).power, 0.0);
   EXPECT_NEAR(a.last().motion.u.norm(), 3.0 * std::tanh(2.0 * std::sqrt(450.0) / 10.0), 1e-12);

@@ -47,7 +47,8 @@ TEST(Mission, SameSeedSameNumbersAndAnotherSeedOthers) {
   ASSERT_EQ(a.metrics().samples().size(), b.metrics().samples().size());
   for (std::size_t i = 0; i < a.metrics().samples().size(); ++i)
     ASSERT_EQ(a.metrics().samples()[i].rmsError, b.metrics().samples()[i].rmsError) << i;
-  for (std::size_t i = 0; i < a.positions().size(); ++i) EXPECT_EQ(a.positions()[i], b.positions()[i]);
+  for (std::size_t i = 0; i < a.positions().size(); ++i)
+    EXPECT_EQ(a.positions()[i], b.positions()[i]);
   EXPECT_NE(a.positions()[0], c.positions()[0]);
 }
 

@@ -3,10 +3,10 @@
 #include <cov/util/VectorPath.h>
 #include <gtest/gtest.h>
 #include <helpers/Domains.h>
-#include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
 #include <numeric>
+#include <opencv2/imgcodecs.hpp>
 #include <string>
 
 namespace cov {
@@ -85,8 +85,8 @@ TEST(Footprint, UncoveredNeighbourhoodGivesTheFullErrorAndNoGradient) {
   CoveragePatch sigma;
   const auto f = Footprint::evaluate(m, q, kR, {50.0, 50.0}, sigma);
   EXPECT_NEAR(f.weightedError, test::kPaperB * 50.0, 1e-12);  // I = B·Λ* = 0.125
-  EXPECT_NEAR(f.varsigma, 1.0, 1e-12);                         // eq. (12) at Λ = 0
-  EXPECT_NEAR(f.gradient.norm(), 0.0, 1e-12);                  // symmetric about p
+  EXPECT_NEAR(f.varsigma, 1.0, 1e-12);                        // eq. (12) at Λ = 0
+  EXPECT_NEAR(f.gradient.norm(), 0.0, 1e-12);                 // symmetric about p
 }
 
 TEST(Footprint, GradientPointsToAnUncoveredHalfPlaneWithTheAnalyticValue) {

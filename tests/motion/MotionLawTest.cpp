@@ -40,7 +40,7 @@ TEST(MotionLaw, BlendsBothLawsByTheLocalError) {
   EXPECT_NEAR(c.wGlo, 1.0 - wl, 1e-12);
   EXPECT_NEAR(c.uLocHat.x(), 1.0, 1e-12);  // eq. (9): the unit gradient
   EXPECT_NEAR(c.uGlo.y(), -std::tanh(2.0), 1e-12);
-  EXPECT_NEAR(c.u.x(), 3.0 * 0.5 * wl, 1e-12);                       // 1.305826
+  EXPECT_NEAR(c.u.x(), 3.0 * 0.5 * wl, 1e-12);                            // 1.305826
   EXPECT_NEAR(c.u.y(), -3.0 * 0.5 * (1.0 - wl) * std::tanh(2.0), 1e-12);  // −0.187189
 }
 
@@ -59,8 +59,8 @@ TEST(MotionLaw, SpeedNeverExceedsTheMotionGain) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-100.0, 100.0), s(-2.0, 1.5);
   for (int k = 0; k < 10000; ++k) {
-    const auto c = law.command(integrals(s(rng), {u(rng), u(rng)}), {u(rng), u(rng)},
-                               Vec2(u(rng), u(rng)));
+    const auto c =
+        law.command(integrals(s(rng), {u(rng), u(rng)}), {u(rng), u(rng)}, Vec2(u(rng), u(rng)));
     ASSERT_LE(c.u.norm(), 3.0 + 1e-12);
   }
 }

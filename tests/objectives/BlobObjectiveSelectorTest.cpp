@@ -308,7 +308,7 @@ TEST(BlobObjectiveSelector, ErodedPointsGoToTheNearestBlob) {
   EXPECT_EQ(o[1].cells, 29u);
   EXPECT_EQ(totalCells(o), uncoveredCells);
   EXPECT_DOUBLE_EQ(o[0].error + o[1].error, uncoveredCells * 2500.0);
-  EXPECT_EQ(s.ownerOf(2, 6), 0);   // a rim corner
+  EXPECT_EQ(s.ownerOf(2, 6), 0);  // a rim corner
   EXPECT_EQ(s.ownerOf(10, 2), 0);
   EXPECT_EQ(s.ownerOf(11, 2), 1);
   EXPECT_EQ(s.ownerOf(19, 2), 1);

@@ -1,5 +1,6 @@
 // cov-run as a user meets it: its options and errors, its files and its determinism.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -8,7 +9,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
 namespace {
@@ -26,7 +26,8 @@ Outcome run(const std::string& args) {
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return o;
   std::array<char, 4096> buf{};
-  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;) o.out.append(buf.data(), n);
+  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;)
+    o.out.append(buf.data(), n);
   const int status = pclose(p);
   o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return o;
@@ -103,9 +104,9 @@ TEST(CovRun, ScenarioErrorsNameFileSectionKeyAndValue) {
 
 TEST(CovRun, TwoSeedRunWritesWhatItClaims) {
   const std::string dir = freshDir("two-seeds");
-  const Outcome o = run(scenario("paper-sim1.ini") +
-                        " --seeds 2 --jobs 2 --set mission.duration=200 --no-plots --quiet --out " +
-                        dir);
+  const Outcome o =
+      run(scenario("paper-sim1.ini") +
+          " --seeds 2 --jobs 2 --set mission.duration=200 --no-plots --quiet --out " + dir);
   ASSERT_EQ(o.code, 0) << o.out;
   EXPECT_NE(o.out.find("Outputs in " + dir), std::string::npos);
 
@@ -116,16 +117,17 @@ TEST(CovRun, TwoSeedRunWritesWhatItClaims) {
   const auto& s = j["settings"][0];
   EXPECT_EQ(s["power"], "variable");
   EXPECT_EQ(s["runs"], 2);
-  for (const char* key : {"steady_error", "steady_error_std", "min_error", "min_error_time",
-                          "time_to_steady", "integrated_error", "mean_power",
-                          "mean_power_steady", "path_length", "wall_seconds"})
+  for (const char* key :
+       {"steady_error", "steady_error_std", "min_error", "min_error_time", "time_to_steady",
+        "integrated_error", "mean_power", "mean_power_steady", "path_length", "wall_seconds"})
     ASSERT_TRUE(s.contains(key)) << key;
   const double steady = s["steady_error"];
   EXPECT_GT(steady, 0.0);
-  EXPECT_LT(steady, 30.0);                        // fallen from ê(0) = Λ* = 50
+  EXPECT_LT(steady, 30.0);  // fallen from ê(0) = Λ* = 50
   EXPECT_LE(s["min_error"].get<double>(), steady + s["steady_error_std"].get<double>() + 1e-9);
   EXPECT_LE(s["time_to_steady"].get<double>(), 200.0);
-  EXPECT_GT(s["mean_power"].get<double>(), s["mean_power_steady"].get<double>());  // saturated start
+  EXPECT_GT(s["mean_power"].get<double>(),
+            s["mean_power_steady"].get<double>());  // saturated start
   EXPECT_LE(s["mean_power"].get<double>(), 3000.0);
   EXPECT_GT(s["path_length"].get<double>(), 0.0);
   EXPECT_LE(s["path_length"].get<double>(), 3.0 * 200.0);  // |u| ≤ k
@@ -142,7 +144,8 @@ TEST(CovRun, TwoSeedRunWritesWhatItClaims) {
   EXPECT_NEAR(std::stod(rows.back()[2]), s["integrated_error"].get<double>(), 1e-6);
   // Quantiles are ordered in every row.
   for (std::size_t r = 1; r < rows.size(); ++r)
-    for (std::size_t c = 5; c < 9; ++c) ASSERT_LE(std::stod(rows[r][c]), std::stod(rows[r][c + 1]) + 1e-9);
+    for (std::size_t c = 5; c < 9; ++c)
+      ASSERT_LE(std::stod(rows[r][c]), std::stod(rows[r][c + 1]) + 1e-9);
   EXPECT_TRUE(fs::exists(dir + "/boxplot.csv"));
   EXPECT_FALSE(fs::exists(dir + "/trajectory.csv"));  // only for a single seed
 }
@@ -151,8 +154,9 @@ TEST(CovRun, SameSeedGivesTheSameNumbersTwice) {
   std::vector<nlohmann::json> results;
   for (const char* name : {"det-a", "det-b"}) {
     const std::string dir = freshDir(name);
-    const Outcome o = run(scenario("paper-sim1.ini") +
-                          " --seeds 2 --jobs 2 --set mission.duration=60 --no-plots --quiet --out " + dir);
+    const Outcome o =
+        run(scenario("paper-sim1.ini") +
+            " --seeds 2 --jobs 2 --set mission.duration=60 --no-plots --quiet --out " + dir);
     ASSERT_EQ(o.code, 0) << o.out;
     auto j = readJson(dir + "/summary.json");
     j["settings"][0].erase("wall_seconds");
@@ -180,11 +184,12 @@ TEST(CovRun, MemqTransportGivesTheLibraryNumbers) {
 
 TEST(CovRun, SingleRunWritesItsTrajectoryAndPictures) {
   const std::string dir = freshDir("single");
-  const Outcome o = run(scenario("paper-sim1.ini") +
-                        " --seed 4 --set mission.duration=40 --snapshots 0,20,40 --quiet --out " + dir);
+  const Outcome o =
+      run(scenario("paper-sim1.ini") +
+          " --seed 4 --set mission.duration=40 --snapshots 0,20,40 --quiet --out " + dir);
   ASSERT_EQ(o.code, 0) << o.out;
-  for (const char* png : {"fig2.png", "fig3.png", "maps/map-t0000.png", "maps/map-t0020.png",
-                          "maps/map-t0040.png"})
+  for (const char* png :
+       {"fig2.png", "fig3.png", "maps/map-t0000.png", "maps/map-t0020.png", "maps/map-t0040.png"})
     EXPECT_TRUE(isPng(dir + "/" + png)) << png;
   const auto traj = readCsv(dir + "/trajectory.csv");
   ASSERT_EQ(traj.size(), 1u + 400u * 6u);  // a row per step and agent
@@ -197,8 +202,8 @@ TEST(CovRun, SingleRunWritesItsTrajectoryAndPictures) {
 
 TEST(CovRun, ComparisonRunsEverySettingOnTheSameSeeds) {
   const std::string dir = freshDir("compare");
-  const Outcome o = run(scenario("paper-sim3.ini") +
-                        " --seeds 2 --set mission.duration=30 --quiet --out " + dir);
+  const Outcome o =
+      run(scenario("paper-sim3.ini") + " --seeds 2 --set mission.duration=30 --quiet --out " + dir);
   ASSERT_EQ(o.code, 0) << o.out;
   const auto j = readJson(dir + "/summary.json");
   ASSERT_EQ(j["settings"].size(), 6u);

@@ -66,8 +66,8 @@ void Domain::loadGreyPng(const std::string& path, double lo, double hi, ScalarGr
   if (img.empty()) throw std::runtime_error("Domain: cannot read image '" + path + "'");
   // Nearest pixel to each cell centre; image row 0 is the top of the domain (high y).
   for (int cy = 0; cy < sizeY_; ++cy) {
-    const int row = std::min(img.rows - 1, static_cast<int>((sizeY_ - 1 - cy + 0.5) *
-                                                            img.rows / sizeY_));
+    const int row =
+        std::min(img.rows - 1, static_cast<int>((sizeY_ - 1 - cy + 0.5) * img.rows / sizeY_));
     for (int cx = 0; cx < sizeX_; ++cx) {
       const int col = std::min(img.cols - 1, static_cast<int>((cx + 0.5) * img.cols / sizeX_));
       const double grey = img.at<std::uint8_t>(row, col) / 255.0;

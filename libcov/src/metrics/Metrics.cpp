@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <stdexcept>
 
@@ -19,8 +19,8 @@ double quantile(std::vector<double>& values, double p) {
   const double a = values[lo];
   if (frac == 0.0 || lo + 1 >= values.size()) return a;
   // The next order statistic is the minimum of the upper part.
-  const double b = *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(lo) + 1,
-                                     values.end());
+  const double b =
+      *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(lo) + 1, values.end());
   return a + frac * (b - a);
 }
 

@@ -1,8 +1,8 @@
 #include <cov/mission/AgentController.h>
 
-#include "util/Lanes.h"
-
 #include <stdexcept>
+
+#include "util/Lanes.h"
 
 namespace cov {
 
@@ -21,9 +21,8 @@ const AgentDecision& AgentController::decide(const CoverageMap& map, const Vec2&
   d.motion = motion_.command(d.footprint, position, objective);
 
   // α = K·σ̃ held over the step, integrated exactly (docs/MODEL.md §4); σ̃ = σ/normaliser.
-  const double scale = d.footprint.cells > 0
-                           ? d.power * map.depositGain(dt) / d.footprint.normaliser
-                           : 0.0;
+  const double scale =
+      d.footprint.cells > 0 ? d.power * map.depositGain(dt) / d.footprint.normaliser : 0.0;
   lanes::scale(deposit_.increments.data(), deposit_.increments.size(), scale);
   deposit_.stamp = map.time() + dt;
   return d;

@@ -1,10 +1,10 @@
 #include <cov/motion/Footprint.h>
 
-#include "util/Lanes.h"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "util/Lanes.h"
 
 namespace cov {
 
@@ -104,9 +104,8 @@ struct Acc {
 // One group of cells: adds to the sums and returns σ. The fields' lanes are read only when
 // they are not uniform.
 template <bool Uniform, bool CountCells, class V, class Shape>
-COV_LANES_INLINE V group(Acc<V>& s, const Shape& shape, V dx, double dy, double dy2,
-                         double invR2, double scale, V in, V mi, V phiI, V targetI,
-                         V invTargetI) {
+COV_LANES_INLINE V group(Acc<V>& s, const Shape& shape, V dx, double dy, double dy2, double invR2,
+                         double scale, V in, V mi, V phiI, V targetI, V invTargetI) {
   const V rho2 = dx * dx * invR2 + dy2;
   const V sv = sigmaOf(shape, rho2) * in;
   const V gf = gradientOf(shape, rho2) * in;
@@ -197,8 +196,7 @@ COV_LANES_INLINE void accumulateRows(const Pass& q, const Shape& shape, Sums& ou
       const std::size_t i = first + static_cast<std::size_t>(k);
       const V mi = lanes::loadFirst<V>(q.m + i, count);
       if constexpr (Uniform) {
-        return group<true, !FullMask>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi, V{}, V{},
-                                      V{});
+        return group<true, !FullMask>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi, V{}, V{}, V{});
       } else {
         return group<false, !FullMask>(s, shape, dx, dy, dy2, invR2, q.scale, in, mi,
                                        lanes::loadFirst<V>(phi + i, count),

@@ -9,9 +9,12 @@ namespace cov {
 
 MotionLaw::MotionLaw(const MotionParams& params) : params_(params) {
   std::ostringstream os;
-  if (!(params.maxSpeed >= 0.0)) os << "max_speed=" << params.maxSpeed << " must be >= 0";
-  else if (!(params.beta > 0.0)) os << "beta=" << params.beta << " must be > 0";
-  else if (!(params.radius > 0.0)) os << "radius=" << params.radius << " must be > 0";
+  if (!(params.maxSpeed >= 0.0))
+    os << "max_speed=" << params.maxSpeed << " must be >= 0";
+  else if (!(params.beta > 0.0))
+    os << "beta=" << params.beta << " must be > 0";
+  else if (!(params.radius > 0.0))
+    os << "radius=" << params.radius << " must be > 0";
   if (!os.str().empty()) throw std::invalid_argument("MotionLaw: " + os.str());
 }
 

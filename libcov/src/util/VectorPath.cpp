@@ -1,10 +1,10 @@
 #include <cov/util/VectorPath.h>
 
-#include "util/Lanes.h"
-
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+
+#include "util/Lanes.h"
 
 namespace cov {
 

@@ -10,8 +10,8 @@ namespace cov {
 ///
 /// `stamp` is the time at which the increments are part of Λ: the end of the step over which
 /// they were deposited. A map at a later time applies them scaled by e^{A·(t − stamp)}
-/// (docs/ARCHITECTURE.md, "Why the map can be shared by deltas"), so patches commute and a late patch
-/// lands exactly where an on-time one would have.
+/// (docs/ARCHITECTURE.md, "Why the map can be shared by deltas"), so patches commute and a late
+/// patch lands exactly where an on-time one would have.
 struct CoveragePatch {
   double stamp{0.0};  //!< [time units]
   int cx0{0};         //!< first column of the rectangle (may be off the grid)

@@ -13,8 +13,8 @@ struct FootprintIntegrals {
   double weightedError{0.0};  //!< I = ∫ B Φ σ (Λ* − Λ) dμ, the base of eq. (6)
   double varsigma{0.0};       //!< ς = ∫ Φ σ (Λ* − Λ)/Λ* dμ, eq. (12)
   Vec2 gradient{0, 0};        //!< ∇_p I (eq. 8 without its scalar factor; docs/MODEL.md §3)
-  double normaliser{0.0};     //!< ∫_{Ω∩D_x} σ dμ before renormalising (1 inside, < 1 at edges)
-  int cells{0};               //!< cells of Ω ∩ D_x
+  double normaliser{0.0};  //!< ∫_{Ω∩D_x} σ dμ before renormalising (1 inside, < 1 at edges)
+  int cells{0};            //!< cells of Ω ∩ D_x
 };
 
 /// Evaluates an agent's footprint on a map: one pass over the cells whose centre lies within

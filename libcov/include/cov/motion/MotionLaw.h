@@ -16,11 +16,11 @@ struct MotionParams {
 
 /// The motion command and its parts, as Fig. 3 plots them.
 struct MotionCommand {
-  Vec2 u{0, 0};        //!< u_i of eq. (16) [units/time]
-  Vec2 uLocHat{0, 0};  //!< û_loc, eq. (9): unit or zero
-  Vec2 uGlo{0, 0};     //!< u_glo, eq. (11) with docs/MODEL.md §3's sign: |u_glo| ≤ 1
-  double wLoc{0.0};    //!< W_loc, eq. (13)
-  double wGlo{1.0};    //!< W_glo, eq. (14)
+  Vec2 u{0, 0};          //!< u_i of eq. (16) [units/time]
+  Vec2 uLocHat{0, 0};    //!< û_loc, eq. (9): unit or zero
+  Vec2 uGlo{0, 0};       //!< u_glo, eq. (11) with docs/MODEL.md §3's sign: |u_glo| ≤ 1
+  double wLoc{0.0};      //!< W_loc, eq. (13)
+  double wGlo{1.0};      //!< W_glo, eq. (14)
   double varsigma{0.0};  //!< ς, eq. (12)
 };
 

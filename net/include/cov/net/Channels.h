@@ -4,12 +4,12 @@
 
 namespace cov::net {
 
-inline constexpr const char* kTickChannel = "COV_TICK";            //!< tick_t, cov-sim
-inline constexpr const char* kCommandChannel = "COV_COMMAND";      //!< command_t, agents
-inline constexpr const char* kDeltaChannel = "COV_DELTA";          //!< coverage_delta_t, agents
+inline constexpr const char* kTickChannel = "COV_TICK";              //!< tick_t, cov-sim
+inline constexpr const char* kCommandChannel = "COV_COMMAND";        //!< command_t, agents
+inline constexpr const char* kDeltaChannel = "COV_DELTA";            //!< coverage_delta_t, agents
 inline constexpr const char* kObjectivesChannel = "COV_OBJECTIVES";  //!< objectives_t, coordinator
-inline constexpr const char* kMapTileChannel = "COV_MAP_TILE";     //!< map_tile_t, coordinator
-inline constexpr const char* kMetricsChannel = "COV_METRICS";      //!< metrics_t, cov-sim
-inline constexpr const char* kStatusChannel = "COV_STATUS";        //!< status_t, everyone
+inline constexpr const char* kMapTileChannel = "COV_MAP_TILE";       //!< map_tile_t, coordinator
+inline constexpr const char* kMetricsChannel = "COV_METRICS";        //!< metrics_t, cov-sim
+inline constexpr const char* kStatusChannel = "COV_STATUS";          //!< status_t, everyone
 
 }  // namespace cov::net

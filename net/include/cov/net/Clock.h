@@ -14,8 +14,7 @@ inline std::int64_t nowUtime() {
 
 /// A monotonic clock for deadlines and rates [s].
 inline double nowSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace cov::net

@@ -17,7 +17,8 @@ struct Counters {
   std::int64_t publishFailures{0};  //!< lcm publish returned an error
 
   std::int64_t rejected() const { return rejectedDecode + rejectedInvalid + rejectedMission; }
-  /// "received 10 dropped 0 rejected 2 (decode 1 invalid 0 mission 1) reordered 0 publish_failures 0"
+  /// "received 10 dropped 0 rejected 2 (decode 1 invalid 0 mission 1) reordered 0 publish_failures
+  /// 0"
   std::string line() const;
 };
 
@@ -26,8 +27,7 @@ struct Counters {
 class SequenceTracker {
  public:
   /// Records seq on the stream; adds a gap to `c.dropped`, an old number to `c.reordered`.
-  void record(const std::string& channel, const std::string& sender, std::int64_t seq,
-              Counters& c);
+  void record(const std::string& channel, const std::string& sender, std::int64_t seq, Counters& c);
 
  private:
   std::map<std::string, std::int64_t> last_;
