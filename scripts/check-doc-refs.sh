@@ -10,8 +10,9 @@
 #   - a path in backticks in a .md file that starts with one of the repository's top-level
 #     folders and names a file (an extension) or a folder (a trailing /) exists
 #     (`libcov/src/core/CoverageMap.cpp`, `tests/lcm/`; patterns with * or < are left alone).
-# Scans the files git knows (tracked, or untracked and not ignored): sources, headers, scripts,
-# CMake files, INI, LCM types, Markdown. Prints every dangling reference as FILE:LINE: ... and
+# Scans the files git knows (tracked, or untracked and not ignored), or every file but build*/
+# outside a git work tree (an exported tarball): sources, headers, scripts, CMake files, INI,
+# LCM types, Markdown. Prints every dangling reference as FILE:LINE: ... and
 # exits 1; exits 0 when everything lands.
 #   scripts/check-doc-refs.sh [REPO_DIR]     (default: the repository holding this script)
 set -euo pipefail
@@ -19,17 +20,33 @@ export LC_ALL=C
 
 root="${1:-$(dirname "$0")/..}"
 cd "$root"
-if ! git rev-parse --is-inside-work-tree > /dev/null 2>&1; then
-  echo "check-doc-refs: $PWD is not a git work tree" >&2
-  exit 2
-fi
+patterns=('*.cpp' '*.h' '*.hpp' '*.sh' '*.cmake' '*CMakeLists.txt' '*.ini' '*.lcm' '*.in' '*.md'
+  '*.dot')
+in_git=false
+git rev-parse --is-inside-work-tree > /dev/null 2>&1 && in_git=true
+list_files() {
+  if $in_git; then
+    git ls-files -z --cached --others --exclude-standard -- "${patterns[@]}"
+  else
+    local names=() p
+    for p in "${patterns[@]}"; do names+=(-o -name "$p"); done
+    find . \( -name '.git' -o -name 'build*' \) -prune -o -type f \( "${names[@]:1}" \) -print0 |
+      sed -z 's|^\./||'
+  fi
+}
+top_folders() {
+  if $in_git; then
+    git ls-files | awk -F/ 'NF > 1 { print $1 }' | sort -u
+  else
+    find . -mindepth 1 -maxdepth 1 -type d ! -name '.git' ! -name 'build*' | sed 's|^\./||'
+  fi
+}
 
 files=()
 while IFS= read -r -d '' f; do
   # This script names the forms it checks, not documents.
   [ -f "$f" ] && [ "$f" != scripts/check-doc-refs.sh ] && files+=("$f")
-done < <(git ls-files -z --cached --others --exclude-standard -- \
-  '*.cpp' '*.h' '*.hpp' '*.sh' '*.cmake' '*CMakeLists.txt' '*.ini' '*.lcm' '*.in' '*.md' '*.dot')
+done < <(list_files)
 if [ ${#files[@]} -eq 0 ]; then
   echo "check-doc-refs: no files to scan" >&2
   exit 2
@@ -134,7 +151,7 @@ for f in "${files[@]}"; do
 done
 
 # Paths in backticks in .md files, when they start with a top-level folder of the repository.
-top=" $(git ls-files | awk -F/ 'NF > 1 { print $1 }' | sort -u | tr '\n' ' ') "
+top=" $(top_folders | tr '\n' ' ') "
 for f in "${files[@]}"; do
   case "$f" in *.md) ;; *) continue ;; esac
   while IFS=: read -r lno path; do
