@@ -1,4 +1,4 @@
-// Test 6: the node classes over memq:// give the in-process Mission's numbers.
+// The node classes over memq:// give the in-process Mission's numbers.
 #include <cov/mission/Mission.h>
 #include <cov/team/MemqMission.h>
 #include <gtest/gtest.h>

@@ -11,14 +11,8 @@ ip netns exec "$COV_NS" "$BIN/cov-launch" "$SCEN" --seed 8 --set mission.duratio
   --mode lockstep --lcm-url "$COV_URL" --mission t8 --out "$WORK/launch" --dump-maps --no-plots \
   --progress --timeout 60 2> "$WORK/launch.log" > /dev/null &
 pid=$!
-for _ in $(seq 1 300); do
-  grep -q "cov-launch: t = " "$WORK/launch.log" && break
-  sleep 0.05
-done
-victim=""
-for p in $(ip netns pids "$COV_NS"); do
-  if tr '\0' ' ' < "/proc/$p/cmdline" 2>/dev/null | grep -q "cov-agent .* --id 3 "; then victim=$p; fi
-done
+wait_for_line "$WORK/launch.log" "cov-launch: t = " 15 || true
+victim=$(agent_pid 3)
 [ -n "$victim" ] || { echo "agent 3 not found"; exit 1; }
 kill -STOP "$victim"
 sleep 3

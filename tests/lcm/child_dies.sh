@@ -8,14 +8,8 @@ rm -rf "$WORK" && mkdir -p "$WORK"
 ip netns exec "$COV_NS" "$BIN/cov-launch" "$SCEN" --mode realtime --rtf 1 --lcm-url "$COV_URL" \
   --mission t7 --out "$WORK/launch" --no-plots --progress 2> "$WORK/launch.log" > /dev/null &
 pid=$!
-for _ in $(seq 1 150); do
-  grep -q "cov-launch: t = " "$WORK/launch.log" && break
-  sleep 0.1
-done
-victim=""
-for p in $(ip netns pids "$COV_NS"); do
-  if tr '\0' ' ' < "/proc/$p/cmdline" 2>/dev/null | grep -q "cov-agent .* --id 2 "; then victim=$p; fi
-done
+wait_for_line "$WORK/launch.log" "cov-launch: t = " 15 || true
+victim=$(agent_pid 2)
 [ -n "$victim" ] || { echo "agent 2 not found"; tail "$WORK/launch.log"; exit 1; }
 kill -KILL "$victim"
 rc=0

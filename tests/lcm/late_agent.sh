@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Test 3: a late agent (realtime). Agent 5 starts 1.5 s after the others; it rebuilds its map
+# A late agent (realtime). Agent 5 starts 1.5 s after the others; it rebuilds its map
 # from the coordinator's keyframes within one keyframe period (5 time units, plus the 20 ms
 # guard of a keyframe that may miss a delta sent just before the agent listened: 0.4 time
 # units at rtf 20, plus one step) of its first tick, then covers (decides, deposits); its final map equals the coordinator's.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Test 1: lockstep, the paper's Sim 1 team, 100 time units, over udpm in a private namespace.
+# Lockstep, the paper's Sim 1 team, 100 time units, over udpm in a private namespace.
 # The ê(t) series of cov-launch equals the in-process Mission's (the series cov-run reports)
 # to 1e-9, cov-run's own files agree to their printed precision, and every process's final
 # map equals cov-sim's true map; no process counted a drop.

@@ -22,6 +22,28 @@ ip netns exec "$COV_NS" ip link set lo multicast on
 ip netns exec "$COV_NS" ip route add 224.0.0.0/4 dev lo
 in_ns() { ip netns exec "$COV_NS" "$@"; }
 
+# wait_for_line FILE PATTERN SECONDS: waits until FILE has a line matching PATTERN; 1 if it
+# has none after SECONDS (checked every 0.05 s).
+wait_for_line() {
+  local file="$1" pattern="$2" tries
+  tries=$(awk -v s="$3" 'BEGIN { printf "%d", s / 0.05 }')
+  for _ in $(seq 1 "$tries"); do
+    grep -q "$pattern" "$file" 2> /dev/null && return 0
+    sleep 0.05
+  done
+  grep -q "$pattern" "$file" 2> /dev/null
+}
+
+# agent_pid ID: the pid of the namespace's `cov-agent --id ID`, or nothing.
+agent_pid() {
+  local p
+  for p in $(ip netns pids "$COV_NS"); do
+    if tr '\0' ' ' < "/proc/$p/cmdline" 2> /dev/null | grep -q "cov-agent .* --id $1 "; then
+      echo "$p"
+    fi
+  done
+}
+
 # compare_columns A.csv B.csv TOL COL...: every row, the named columns equal within TOL.
 compare_columns() {
   local a="$1" b="$2" tol="$3"

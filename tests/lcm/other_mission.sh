@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Test 4: two missions on the same URL at once (lockstep, ids "alpha" and "beta", other
+# Two missions on the same URL at once (lockstep, ids "alpha" and "beta", other
 # seeds). Each ignores the other's messages and counts them as rejected (mission), and each
 # still equals its in-process series to 1e-9.
 #   other_mission.sh BIN_DIR SCENARIO WORK_DIR

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Test 2: realtime at a high real-time factor (rtf 25: 4 ms per step of 0.1). The mission
+# Realtime at a high real-time factor (rtf 25: 4 ms per step of 0.1). The mission
 # completes, ê falls, and no process counts a lost (or rejected) message.
 #   realtime_completes.sh BIN_DIR SCENARIO WORK_DIR
 BIN="$1" SCEN="$2" WORK="$3"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Test 5: SIGINT to cov-launch in the middle of a (long, realtime) mission stops every child
+# SIGINT to cov-launch in the middle of a (long, realtime) mission stops every child
 # within 2 s; cov-launch reports each child's exit code and exits 130.
 #   sigint_stops_children.sh BIN_DIR SCENARIO WORK_DIR
 BIN="$1" SCEN="$2" WORK="$3"
@@ -8,11 +8,8 @@ rm -rf "$WORK" && mkdir -p "$WORK"
 ip netns exec "$COV_NS" "$BIN/cov-launch" "$SCEN" --mode realtime --rtf 1 --lcm-url "$COV_URL" \
   --mission t5 --out "$WORK/launch" --no-plots --progress 2> "$WORK/launch.log" > /dev/null &
 pid=$!
-for _ in $(seq 1 150); do  # up to 15 s for the team to start
-  grep -q "cov-launch: t = " "$WORK/launch.log" && break
-  sleep 0.1
-done
-grep -q "cov-launch: t = " "$WORK/launch.log" || { echo "the mission never started"; tail "$WORK/launch.log"; exit 1; }
+wait_for_line "$WORK/launch.log" "cov-launch: t = " 15 ||
+  { echo "the mission never started"; tail "$WORK/launch.log"; exit 1; }
 children=$(ip netns pids "$COV_NS" | grep -vx "$pid" | wc -l)
 echo "children running: $children"
 [ "$children" -eq 8 ] || { echo "expected 8 children"; exit 1; }
