@@ -250,11 +250,12 @@ void SimNode::publishTick() {
   m.contributors = contributors_;
   m.n_contributors = static_cast<std::int32_t>(contributors_.size());
   tickSent_ = net::nowSeconds();
-  endpoint_.publish(net::kTickChannel, m);
-  for (auto& p : m.poses) {
+  endpoint_.stamp(net::kTickChannel, m);
+  for (auto& p : m.poses) {  // each pose carries its tick's header (pose_t.lcm)
     p.utime = m.utime;
     p.seq = m.seq;
   }
+  endpoint_.send(net::kTickChannel, m);
 }
 
 void SimNode::publishMetrics() {

@@ -196,6 +196,11 @@ TEST(SimNode, StepsOnlyWithEveryLiveAgentsCommandAndTheObjectivesOfAnObjectiveTi
   EXPECT_DOUBLE_EQ(t1.poses[1].x, 15.0);
   EXPECT_DOUBLE_EQ(t1.poses[1].y, 4.8);
   EXPECT_EQ(t1.poses[1].vy, -2.0);
+  for (const pose_t& p : t1.poses) {  // every pose carries its own tick's header
+    EXPECT_EQ(p.seq, t1.seq);
+    EXPECT_EQ(p.utime, t1.utime);
+    EXPECT_EQ(p.sender, t1.sender);
+  }
   EXPECT_EQ(t1.contributors, (std::vector<int>{0, 1}));
   ASSERT_FALSE(metrics.got.empty());
   EXPECT_EQ(metrics.got.back().tick, 1);

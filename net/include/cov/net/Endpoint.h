@@ -34,14 +34,24 @@ class Endpoint {
   /// The heartbeat every process sends: who it is, its state and tick, and its counters.
   void publishStatus(const std::string& process, int agent, std::int8_t state, std::int64_t tick);
 
-  /// Fills the header fields of `msg` and publishes it.
+  /// Fills the header fields of `msg`: now, the mission, the sender, the channel's next seq.
   template <class Msg>
-  void publish(const char* channel, Msg& msg) {
+  void stamp(const char* channel, Msg& msg) {
     msg.utime = nowUtime();
     msg.mission = mission_;
     msg.sender = sender_;
     msg.seq = nextSeq_[channel]++;
+  }
+  /// Publishes `msg` as it is (stamped by stamp()); a failure is counted.
+  template <class Msg>
+  void send(const char* channel, const Msg& msg) {
     if (lcm_.publish(channel, &msg) != 0) ++counters_.publishFailures;
+  }
+  /// stamp(), then send(): what every message but one with stamped parts needs.
+  template <class Msg>
+  void publish(const char* channel, Msg& msg) {
+    stamp(channel, msg);
+    send(channel, msg);
   }
 
   /// Calls (obj->*handler)(msg) for every message on `channel` that decodes, belongs to this
