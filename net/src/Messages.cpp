@@ -347,9 +347,13 @@ bool isValid(const objectives_t& m, const MessageLimits& l) {
 }
 
 bool isValid(const map_tile_t& m, const MessageLimits& l) {
-  return m.tile_count > 0 && m.tile_index >= 0 && m.tile_index < m.tile_count && m.tick >= 0 &&
-         finite(m.t) && m.cx0 >= 0 && m.cy0 >= 0 && m.width > 0 && m.height > 0 &&
-         m.cx0 + m.width <= l.sizeX && m.cy0 + m.height <= l.sizeY &&
+  // The tile inside the grid, compared without sums that could overflow (cx0 ≥ 0 first), and
+  // no more tiles than cells: a receiver allocates a flag per tile.
+  const std::int64_t cells = static_cast<std::int64_t>(l.sizeX) * l.sizeY;
+  return m.tile_count > 0 && m.tile_count <= cells && m.tile_index >= 0 &&
+         m.tile_index < m.tile_count && m.tick >= 0 && finite(m.t) && m.cx0 >= 0 && m.cy0 >= 0 &&
+         m.cx0 < l.sizeX && m.cy0 < l.sizeY && m.width > 0 && m.height > 0 &&
+         m.width <= l.sizeX - m.cx0 && m.height <= l.sizeY - m.cy0 &&
          static_cast<std::int64_t>(m.n) == static_cast<std::int64_t>(m.width) * m.height &&
          m.n_agents == l.agents && allFinite(m.values);
 }

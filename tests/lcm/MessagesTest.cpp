@@ -256,6 +256,55 @@ bool fits(Msg& m) {
 
 // The pre-decode walk must follow the .lcm definitions: every valid encoding passes it, and
 // one byte short fails it (so a change of a message without the walk's change is caught).
+/// A tile of a keyframe of a 20 × 10 grid, 3 agents: the top right 5 × 2 cells.
+map_tile_t cornerTile() {
+  map_tile_t m;
+  m.keyframe = 1;
+  m.tick = 10;
+  m.t = 1.0;
+  m.tile_index = 0;
+  m.tile_count = 4;
+  m.cx0 = 15;
+  m.cy0 = 8;
+  m.width = 5;
+  m.height = 2;
+  m.n = 10;
+  m.values.assign(10, 1.0);
+  m.n_agents = 3;
+  m.applied_tick = {9, 9, 9};
+  return m;
+}
+
+TEST(Messages, AMapTileMustLieInsideTheGridWhateverItsNumbers) {
+  EXPECT_TRUE(isValid(cornerTile(), kLimits));
+  EXPECT_EQ(deliver(cornerTile(), kLimits), (std::pair<int, std::int64_t>{1, 0}));
+  const int kMax = std::numeric_limits<std::int32_t>::max();
+  map_tile_t m = cornerTile();
+  m.cx0 = 16;  // one column past the edge
+  EXPECT_FALSE(isValid(m, kLimits));
+  m = cornerTile();
+  m.cy0 = 9;  // one row past the edge
+  EXPECT_FALSE(isValid(m, kLimits));
+  m = cornerTile();
+  m.cx0 = kMax - 2;  // cx0 + width wraps to a negative int: must not pass as "inside"
+  EXPECT_FALSE(isValid(m, kLimits));
+  m = cornerTile();
+  m.cy0 = kMax;
+  m.height = kMax;
+  EXPECT_FALSE(isValid(m, kLimits));
+  m = cornerTile();
+  m.width = m.n = kMax;  // a width·height of 2·kMax cells, n matching only in 32 bits
+  EXPECT_FALSE(isValid(m, kLimits));
+  m = cornerTile();
+  m.tile_count = 201;  // more tiles than the 200 cells
+  EXPECT_FALSE(isValid(m, kLimits));
+  m.tile_count = 200;
+  EXPECT_TRUE(isValid(m, kLimits));
+  m = cornerTile();
+  m.cx0 = kMax - 2;
+  EXPECT_EQ(deliver(m, kLimits), (std::pair<int, std::int64_t>{0, 1}));  // dropped and counted
+}
+
 TEST(Messages, ArraysFitFollowsEveryMessageLayout) {
   tick_t t;
   t.n_agents = 2;
