@@ -1,6 +1,7 @@
 // cov::process::spawn: the child's set-up (working directory, stdin, output file, process
 // group) and the failures it reports through the pipe, checked with /bin/sh and /bin/sleep.
 #include <cov/process/Spawn.h>
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -49,6 +50,37 @@ TEST(Spawn, RunsInTheWorkingDirectoryWithStdinAndOutputRedirected) {
   ASSERT_TRUE(s.started());
   EXPECT_EQ(exitStatusOf(s.pid), 3);
   EXPECT_EQ(readFile(dir + "/out.log"), dir + "\nto-stderr\n");
+}
+
+TEST(Spawn, TheProgramInheritsNoDescriptorButStdinStdoutAndStderr) {
+  // A descriptor opened without O_CLOEXEC, as LCM opens its sockets and pipes.
+  const int leaky = ::open("/dev/null", O_RDONLY);
+  ASSERT_GT(leaky, 2);
+  const std::string fd = std::to_string(leaky);
+  // The shell lists its own descriptors: /proc/$$/fd holds 0, 1, 2 and nothing of ours.
+  const Spawned s = spawn("/bin/sh", {"-c", "test -e /proc/$$/fd/" + fd + " && exit 4; exit 0"});
+  ASSERT_TRUE(s.started());
+  EXPECT_EQ(exitStatusOf(s.pid), 0) << "descriptor " << fd << " reached the program";
+  ::close(leaky);
+}
+
+TEST(Spawn, RedirectsStdinWhenTheParentHasItClosed) {
+  // With fd 0 closed, open() in the child returns 0 itself: the redirect must keep it.
+  const std::string dir = freshDir("closed-stdin");
+  { std::ofstream(dir + "/in.txt") << "line\n"; }
+  const int saved = ::dup(STDIN_FILENO);
+  ASSERT_GE(saved, 0);
+  ::close(STDIN_FILENO);
+  SpawnOptions o;
+  o.workDir = dir;
+  o.stdinFile = dir + "/in.txt";
+  o.outputFile = "out.log";
+  const Spawned s = spawn("/bin/sh", {"-c", "cat"}, o);
+  ::dup2(saved, STDIN_FILENO);
+  ::close(saved);
+  ASSERT_TRUE(s.started());
+  EXPECT_EQ(exitStatusOf(s.pid), 0);
+  EXPECT_EQ(readFile(dir + "/out.log"), "line\n");
 }
 
 TEST(Spawn, ReportsAProgramThatCannotBeExecutedWithItsErrno) {

@@ -64,9 +64,13 @@ bool writeVideo(const std::string& mapsDir, const std::string& video) {
   const std::string ffmpeg = process::findProgram("ffmpeg");
   if (ffmpeg.empty()) return false;
   try {
+    process::SpawnOptions o;
+    o.stdinFile = "/dev/null";  // ffmpeg reads its keyboard commands from stdin
     const process::Spawned child = process::spawn(
-        ffmpeg, {"-loglevel", "error", "-y", "-framerate", "10", "-i", mapsDir + "/frame-%04d.png",
-                 "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", video});
+        ffmpeg,
+        {"-loglevel", "error", "-y", "-framerate", "10", "-i", mapsDir + "/frame-%04d.png",
+         "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", video},
+        o);
     const std::optional<int> status = process::waitFor(child.pid);
     return child.started() && status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0;
   } catch (const std::system_error&) {

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -30,7 +31,8 @@ ChildProcess::ChildProcess(std::string name, const std::string& exe,
     throw std::runtime_error("fork for " + name_ + ": " + e.code().message());
   }
   pid_ = s.pid;
-  // The child has ended with status 127, which poll() reports as the child's exit.
+  // The child has ended with status 126 (a set-up step) or 127 (exec), which poll() reports as
+  // the child's exit.
   if (!s.started())
     std::fprintf(stderr, "cov-launch: cannot start %s (%s): %s\n", name_.c_str(), exe.c_str(),
                  std::strerror(s.error));
@@ -43,6 +45,9 @@ bool ChildProcess::poll() {
   if (r == pid_) {
     exited_ = true;
     status_ = st;
+  } else if (r < 0 && errno == ECHILD) {  // reaped elsewhere: gone, its status unknown
+    exited_ = true;
+    statusKnown_ = false;
   }
   return exited_;
 }
@@ -52,11 +57,12 @@ void ChildProcess::signal(int sig) const {
 }
 
 bool ChildProcess::succeeded() const {
-  return exited_ && WIFEXITED(status_) && WEXITSTATUS(status_) == 0;
+  return exited_ && statusKnown_ && WIFEXITED(status_) && WEXITSTATUS(status_) == 0;
 }
 
 std::string ChildProcess::describe() const {
   if (!exited_) return "running";
+  if (!statusKnown_) return "ended (status unknown)";
   if (WIFEXITED(status_)) return "exit " + std::to_string(WEXITSTATUS(status_));
   if (WIFSIGNALED(status_)) {
     const int s = WTERMSIG(status_);

@@ -33,6 +33,7 @@ class ChildProcess {
   pid_t pid_{-1};
   bool exited_{false};
   int status_{0};
+  bool statusKnown_{true};  //!< false when waitpid found the child already reaped (ECHILD)
 };
 
 /// Stops the running children: SIGINT, then SIGKILL to those still running after `grace` s.

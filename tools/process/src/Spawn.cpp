@@ -31,18 +31,37 @@ struct ChildFailure {
   ::_exit(step == SpawnStep::kExec ? 127 : 126);
 }
 
-// Opens `path` onto each of `targets` and closes the spare descriptor.
+// Opens `path` onto each of `targets` and closes the spare descriptor, unless open() returned
+// one of the targets itself (the parent ran with it closed).
 bool redirect(const char* path, int flags, const int* targets, int count) {
   const int fd = ::open(path, flags, 0644);
   if (fd < 0) return false;
-  for (int i = 0; i < count; ++i)
-    if (::dup2(fd, targets[i]) < 0) return false;
-  ::close(fd);
+  bool spare = true;
+  for (int i = 0; i < count; ++i) {
+    if (fd == targets[i]) {
+      spare = false;
+    } else if (::dup2(fd, targets[i]) < 0) {
+      return false;
+    }
+  }
+  if (spare) ::close(fd);
   return true;
 }
 
-[[noreturn]] void runChild(int pipeFd, const SpawnOptions& o, char* const* argv,
-                           char* const* envp) {
+// Marks every descriptor above stderr close-on-exec, so that the program gets stdin, stdout and
+// stderr alone: libraries (LCM's sockets and pipes) open theirs without O_CLOEXEC. The report
+// pipe is close-on-exec already and stays usable until exec. close_range where the kernel has
+// CLOSE_RANGE_CLOEXEC (Linux 5.11), else fcntl on each descriptor below `openMax`.
+void closeOnExecAboveStderr(long openMax) {
+  if (::close_range(3, ~0U, CLOSE_RANGE_CLOEXEC) == 0) return;
+  for (long fd = 3; fd < openMax; ++fd) {
+    const int flags = ::fcntl(static_cast<int>(fd), F_GETFD);
+    if (flags >= 0) ::fcntl(static_cast<int>(fd), F_SETFD, flags | FD_CLOEXEC);
+  }
+}
+
+[[noreturn]] void runChild(int pipeFd, const SpawnOptions& o, char* const* argv, char* const* envp,
+                           long openMax) {
   if (o.ownProcessGroup) ::setpgid(0, 0);
   if (o.defaultStopSignals) {
     struct sigaction sa {};
@@ -58,6 +77,7 @@ bool redirect(const char* path, int flags, const int* targets, int count) {
   if (!o.outputFile.empty() &&
       !redirect(o.outputFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, out, 2))
     failInChild(pipeFd, SpawnStep::kOutput);
+  closeOnExecAboveStderr(openMax);
   ::execve(argv[0], argv, envp);
   failInChild(pipeFd, SpawnStep::kExec);
 }
@@ -104,6 +124,7 @@ Spawned spawn(const std::string& program, const std::vector<std::string>& args,
   for (std::string& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
   char* const* envp = environ;
+  const long openMax = ::sysconf(_SC_OPEN_MAX);
 
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0)
@@ -117,7 +138,7 @@ Spawned spawn(const std::string& program, const std::vector<std::string>& args,
   }
   if (pid == 0) {
     ::close(fds[0]);
-    runChild(fds[1], options, argv.data(), envp);
+    runChild(fds[1], options, argv.data(), envp, openMax);
   }
   ::close(fds[1]);
   // Also from the parent: whichever of the two calls runs first, the group exists before

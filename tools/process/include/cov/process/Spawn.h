@@ -40,8 +40,10 @@ struct Spawned {
 
 /// Starts `program` (a path: see findProgram) with `args` as argv[1..] and this process's
 /// environment. argv, envp and every path are prepared before fork(); after it the child makes
-/// only async-signal-safe calls (setpgid, sigaction, chdir, open, dup2, close, execve, write,
-/// _exit), so this is safe in a multi-threaded program. The child reports a failed step and its
+/// only async-signal-safe calls (setpgid, sigaction, chdir, open, dup2, close, close_range or
+/// fcntl, execve, write, _exit), so this is safe in a multi-threaded program. The program
+/// inherits stdin, stdout and stderr alone: every other descriptor is closed on exec, also
+/// those a library opened without O_CLOEXEC. The child reports a failed step and its
 /// errno through a close-on-exec pipe, which the parent reads until exec closes it: on return
 /// the outcome is known. @throw std::system_error when pipe() or fork() fails
 Spawned spawn(const std::string& program, const std::vector<std::string>& args,
