@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <helpers/Scenarios.h>
 
+#include <cmath>
 #include <vector>
 
 namespace cov {
@@ -52,18 +53,23 @@ TEST(Team, AnAgentsControllerIsItsClasssOrTheOverride) {
   EXPECT_THROW(makeAgentController(sc, -1, std::nullopt), std::invalid_argument);
 }
 
-TEST(Team, MissionBuildsTheSameTeam) {
+TEST(Team, MissionBuildsTheTeamOfTheClasses) {
+  // Six paper robots (quadratic, R = 10, variable law), then the two mowers (disk, R = 5,
+  // K = 250) at their explicit starts.
   const Scenario sc = twoClassTeam();
   const Mission m(sc);
-  EXPECT_EQ(m.agentClass(), teamClasses(sc));
+  EXPECT_EQ(m.agentClass(), (std::vector<int>{0, 0, 0, 0, 0, 0, 1, 1}));
   ASSERT_EQ(m.agents().size(), 8u);
-  for (int id = 0; id < 8; ++id) {
-    const AgentController c = makeAgentController(sc, id, std::nullopt);
-    EXPECT_EQ(m.agents()[id].shape().name(), c.shape().name()) << id;
-    EXPECT_EQ(m.agents()[id].radius(), c.radius()) << id;
-    EXPECT_EQ(m.agents()[id].powerLaw().name(), c.powerLaw().name()) << id;
+  for (std::size_t id = 0; id < 8; ++id) {
+    const bool mower = id >= 6;
+    EXPECT_EQ(m.agents()[id].shape().name(), mower ? "disk" : "quadratic") << id;
+    EXPECT_EQ(m.agents()[id].radius(), mower ? 5.0 : 10.0) << id;
+    EXPECT_EQ(m.agents()[id].powerLaw().name(), mower ? "250" : "variable") << id;
   }
-  EXPECT_EQ(m.powerName(), teamPowerName(sc, std::nullopt));
+  EXPECT_EQ(m.positions()[6], Vec2(10, 10));
+  EXPECT_EQ(m.positions()[7], Vec2(90, 90));
+  EXPECT_EQ(m.positions(), teamStarts(sc, m.map().domain(), sc.seed));
+  EXPECT_EQ(m.powerName(), "variable");
 }
 
 TEST(Team, PowerNameIsTheFirstAgentsOrTheOverride) {
@@ -85,6 +91,8 @@ TEST(Team, StepsOfAnIntervalRoundAndAreAtLeastOne) {
   EXPECT_EQ(stepsOf(0.24, 0.1), 2u);
   EXPECT_EQ(stepsOf(0.01, 0.1), 1u);  // shorter than a step: every step
   EXPECT_EQ(stepsOf(0.0, 0.1), 1u);
+  EXPECT_EQ(stepsOf(-1.0, 0.1), 1u);  // no wrap-around to 2⁶⁴ − 10
+  EXPECT_EQ(stepsOf(std::nan(""), 0.1), 1u);
   Scenario sc = test::paperScenario();
   sc.objectives.period = 2.5;
   sc.dt = 0.5;

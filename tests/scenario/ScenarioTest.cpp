@@ -554,6 +554,17 @@ TEST(Scenario, DumpRoundTrips) {
   EXPECT_EQ(back.dump(), s.dump());
 }
 
+TEST(Scenario, DumpOfAClassBuiltWithStartsAndNoCountParsesBack) {
+  // A class made in code: two starts, count left at 0. Its size is the starts' number.
+  Scenario s = Scenario::load(preset("paper-sim1.ini"));
+  s.classes[0].count = 0;
+  s.classes[0].starts = {Vec2(1.5, 2.5), Vec2(30, 40)};
+  const Scenario back = Scenario::parse(s.dump(), s.file);
+  ASSERT_EQ(back.classes.size(), 1u);
+  EXPECT_EQ(back.classes[0].size(), 2);
+  EXPECT_EQ(back.classes[0].starts, s.classes[0].starts);
+}
+
 TEST(Scenario, PngPathsAreRelativeToTheScenarioFolder) {
   const fs::path dir = tmpDir("relative");
   fs::create_directories(dir / "maps");

@@ -68,7 +68,9 @@ std::string teamPowerName(const Scenario& scenario, const std::optional<PowerPar
 }
 
 std::size_t stepsOf(double interval, double dt) {
-  return std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(interval / dt)));
+  // Clamped before the cast: a negative or NaN ratio must not wrap to a huge count.
+  const double steps = std::round(interval / dt);
+  return steps >= 1.0 ? static_cast<std::size_t>(steps) : 1;
 }
 
 std::size_t objectivePeriodSteps(const Scenario& scenario) {

@@ -422,7 +422,7 @@ std::string Scenario::dump() const {
   o << "\n";
   for (const AgentClass& c : classes) {
     o << "\n[" << c.name << "]\n"
-      << "count = " << c.count << "\n";
+      << "count = " << c.size() << "\n";  // equal to the starts' number when there are starts
     if (!c.starts.empty()) {
       o << "starts = \"";
       for (std::size_t i = 0; i < c.starts.size(); ++i) {
