@@ -17,7 +17,7 @@ constexpr std::int64_t kKeyframeGuard = 20000;
 
 AgentNode::AgentNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions& options)
     : ReplicaNode(lcm, scenario, options,
-                  {"cov-agent", options.agentId, net::agentName(options.agentId)}),
+                  {net::kAgentProcess, options.agentId, net::agentName(options.agentId)}),
       id_(options.agentId),
       dt_(scenario.dt),
       periodSteps_(objectivePeriodSteps(scenario)),

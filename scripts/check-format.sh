@@ -8,6 +8,10 @@ cd "$(dirname "$0")/.."
 
 scripts/install-deps.sh clang-format
 mapfile -t files < <(git ls-files '*.cpp' '*.h' '*.hpp')
+if [ ${#files[@]} -eq 0 ]; then
+  echo "check-format: no tracked C++ file (run it in a git work tree of the project)" >&2
+  exit 2
+fi
 unformatted=()
 for f in "${files[@]}"; do
   clang-format --dry-run --Werror "$f" 2> /dev/null || unformatted+=("$f")

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine, checks the format and the docs' references, builds with
 # warnings as errors and runs every test; then builds again under AddressSanitizer and UBSan
-# and runs the unit and LCM tests there.
+# and runs every test but the log and install tests there.
 #   scripts/test.sh            (build dirs: build/, build-asan/)
 set -euo pipefail
 cd "$(dirname "$0")/.."

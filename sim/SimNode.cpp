@@ -76,8 +76,8 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
 
 void SimNode::onStatus(const status_t& m) {
   if (m.state != status_t::READY && m.state != status_t::RUNNING) return;
-  if (m.process == "cov-coordinator") coordinatorReady_ = true;
-  if (m.process == "cov-agent" && m.agent >= 0 && m.agent < agents_)
+  if (m.process == net::kCoordinatorName) coordinatorReady_ = true;
+  if (m.process == net::kAgentProcess && m.agent >= 0 && m.agent < agents_)
     ready_[static_cast<std::size_t>(m.agent)] = true;
 }
 
@@ -274,7 +274,7 @@ void SimNode::publishMetrics() {
 }
 
 void SimNode::publishStatus(std::int8_t state) {
-  endpoint_.publishStatus("cov-sim", -1, state, tick_);
+  endpoint_.publishStatus(net::kSimName, -1, state, tick_);
   lastHeartbeat_ = net::nowSeconds();
 }
 

@@ -1,6 +1,7 @@
 include(GoogleTest)
 
-# Every folder of tests/ is built without being listed here, so a new one cannot be forgotten:
+# Every folder of tests/ is built without being listed here, so a new one cannot be forgotten
+# (inside an area with a build of its own, that build lists its files):
 # - an area with a build of its own (a CMakeLists.txt, or a <Name>Tests.cmake that is
 #   included) is added as it is;
 # - every other *Test.cpp under tests/ is a unit test (one file per class), in cov_unit_tests;

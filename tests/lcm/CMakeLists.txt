@@ -1,7 +1,8 @@
 # Messaging tests. tests/README.md says what each checks.
 include(GoogleTest)
 
-# In-process, no network: the LCM boundary on memq:// and the memq mission (test 6).
+# In-process, no network: the LCM boundary on memq://, the node classes and the memq
+# mission. A test file of this folder is listed here by hand.
 add_executable(cov_lcm_tests EndpointTest.cpp MapReplicaTest.cpp MemqMissionTest.cpp MessagesTest.cpp
                              NodesTest.cpp ReplicaLifecycleTest.cpp)
 cov_target_settings(cov_lcm_tests)

@@ -29,8 +29,7 @@ std::size_t runEnd(const int* owner, std::size_t i) {
 // its box and, when it is listed, its list.
 //
 // The box is often several times the blob (eroded points that joined it from afar), so it is
-// searched 4 cells at a time (ownersIn()); the pixels come in raster order, as D_blob's list
-// needs them.
+// searched 4 cells at a time (ownersIn()); the pixels join D_blob's list in raster order.
 void release(int s, const Box& box, Workspace& w) {
   for (int y = box.y0; y <= box.y1; ++y) {
     const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(w.cols);
@@ -91,7 +90,7 @@ void dropObjectives(std::vector<Objective>& objectives, double mergeDistance, Wo
 
 // Per slot, the error of its cells, over the runs of one owner in raster order (Π is a few
 // dozen blobs: a row holds a few runs, and the branch is taken per run, not per cell). Each
-// slot's error is summed in raster order, as it has always been.
+// slot's error is summed in raster order, which fixes its rounding.
 void sumRegionErrors(const CoverageMap& map, Workspace& w) {
   const Domain& d = map.domain();
   const double* target = d.targetData();

@@ -76,7 +76,8 @@ struct Component {
 //
 // D_blob is a padded image (a zero frame of one pixel: the zero border of the erosion, and
 // neighbour tests without bounds checks), all zero between updates. A sparse D_blob is also
-// kept as the list of its pixels (`pixels`, raster order); see BlobLabelling.h.
+// kept as the list of its pixels (`pixels`, in any order: the sparse labelling sorts by key,
+// and only the rounding of the error sums depends on it); see BlobLabelling.h.
 struct Workspace {
   std::shared_ptr<const Domain> domain;  // the images' geometry
   int rows{0}, cols{0}, stride{0};       // stride = cols + 2 (padded images)

@@ -1,5 +1,6 @@
 // Groups of cells in vector registers, for libcov's per-step loops (footprint, deposit) and
-// the pass of Algorithm 1 over the grid (objectives/BlobGridScan.cpp, baseline lanes only).
+// Algorithm 1's passes over the grid (objectives/BlobGridScan.cpp, and the 4-cell searches of
+// BlobDrops.cpp and BlobLabelling.cpp; baseline lanes only).
 //
 // A loop body is written once, as a template over a vector type V of `width<V>` doubles
 // (GCC/Clang vector extensions: arithmetic, comparisons and `?:` act lane by lane, and no

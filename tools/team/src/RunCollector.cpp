@@ -11,11 +11,9 @@ RunCollector::RunCollector(lcm::LCM& lcm, const Scenario& scenario, const std::s
     : endpoint_(lcm, mission, net::kLaunchName, queueCapacity),
       total_(static_cast<std::int64_t>(scenario.steps())) {
   const auto domain = scenario.buildDomain();
-  limits_ = {scenario.agentCount(), domain->sizeX(), domain->sizeY()};
-  endpoint_.subscribe<metrics_t>(net::kMetricsChannel, &RunCollector::onMetrics, this,
-                                 [this](const metrics_t& m) { return net::isValid(m, limits_); });
-  endpoint_.subscribe<status_t>(net::kStatusChannel, &RunCollector::onStatus, this,
-                                [this](const status_t& m) { return net::isValid(m, limits_); });
+  const net::MessageLimits limits{scenario.agentCount(), domain->sizeX(), domain->sizeY()};
+  endpoint_.subscribe<metrics_t>(net::kMetricsChannel, &RunCollector::onMetrics, this, limits);
+  endpoint_.subscribe<status_t>(net::kStatusChannel, &RunCollector::onStatus, this, limits);
 }
 
 void RunCollector::onMetrics(const metrics_t& m) {

@@ -42,7 +42,6 @@ class RunCollector {
   void onStatus(const status_t& m);
 
   net::Endpoint endpoint_;
-  net::MessageLimits limits_;
   std::int64_t total_;
   std::map<std::int64_t, metrics_t> byTick_;
   std::int64_t lastTick_{-1};
