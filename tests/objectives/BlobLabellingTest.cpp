@@ -321,27 +321,6 @@ void expectSameAssignments(const std::vector<ObjectiveAssignment>& expected,
   }
 }
 
-// Whether the automatic choice labels this D_blob (from an empty Ψ) with OpenCV: it fills at
-// least ¼ of a bounding box of 4096 cells or more (BlobLabelling::automatic).
-bool automaticIsDense(const CoverageMap& map, double tolerance) {
-  const Domain& d = map.domain();
-  std::size_t count = 0;
-  int x0 = d.sizeX(), y0 = d.sizeY(), x1 = -1, y1 = -1;
-  for (int cy = 0; cy < d.sizeY(); ++cy) {
-    for (int cx = 0; cx < d.sizeX(); ++cx) {
-      if (!isUncovered(map, d.linearIndex(cx, cy), tolerance)) continue;
-      ++count;
-      x0 = std::min(x0, cx);
-      y0 = std::min(y0, cy);
-      x1 = std::max(x1, cx);
-      y1 = std::max(y1, cy);
-    }
-  }
-  if (x1 < 0) return false;
-  const auto area = static_cast<std::size_t>(x1 - x0 + 1) * static_cast<std::size_t>(y1 - y0 + 1);
-  return area >= 4096 && 4 * count >= area;
-}
-
 std::vector<Case> cases() {
   // Boxes below (40×30, 63×65 = 4095), at (64×64) and above (100×100, 130×90) 4096 cells.
   const int sizes[][2] = {{40, 30}, {63, 65}, {64, 64}, {100, 100}, {130, 90}};
@@ -368,7 +347,6 @@ TEST(BlobLabelling, SparseDenseAndAPlainReadingOfAlgorithm1Agree) {
     auto d = test::squareDomain(c.cols, c.rows, kTarget);
     std::vector<double> v = randomValues(*d, c.pattern, c.fill, rng);
     const CoverageMap first = test::mapWith(d, v, 1.0);
-    denseCases += automaticIsDense(first, params.tolerance) ? 1 : 0;
 
     BlobObjectiveSelector automatic{params};
     BlobObjectiveSelector sparse{params, BlobLabelling::sparse};
@@ -387,6 +365,9 @@ TEST(BlobLabelling, SparseDenseAndAPlainReadingOfAlgorithm1Agree) {
       expectSameOwners(ex.owner, ownersOf(*s, *d), *d, what);
       EXPECT_EQ(ex.passes, s->lastBlobPasses()) << what;
     }
+    EXPECT_EQ(sparse.lastDensePasses(), 0);
+    EXPECT_EQ(dense.lastDensePasses(), dense.lastBlobPasses());
+    denseCases += automatic.lastDensePasses() > 0 ? 1 : 0;
     expectSameAssignments(outAuto, outSparse, "sparse");
     expectSameAssignments(outAuto, outDense, "dense");
 
@@ -409,7 +390,8 @@ TEST(BlobLabelling, SparseDenseAndAPlainReadingOfAlgorithm1Agree) {
     expectSameAssignments(outAuto, outDense, "dense, second update");
     if (HasFailure()) return;  // one case's report is enough
   }
-  // The cases reach both sides of the automatic choice, and they erode.
+  // The cases reach both sides of the automatic choice (OpenCV labelled some of its passes in
+  // these cases, none in the others), and they erode.
   EXPECT_GE(denseCases, 10);
   EXPECT_LE(denseCases, 60);
   EXPECT_GE(objectivesSeen, 500);

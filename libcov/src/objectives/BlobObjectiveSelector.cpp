@@ -54,7 +54,9 @@ void BlobObjectiveSelector::update(const CoverageMap& map, const std::vector<Vec
   blob::sumRegionErrors(map, w);
   // Lines 15–24: new objectives from the blobs whose centroid is inside them, erosion of the
   // rest (docs/MODEL.md §6: 8-connectivity, zero border).
-  lastBlobPasses_ = blob::searchBlobs(map, labelling_, nextId_, objectives_, w);
+  const blob::BlobPasses passes = blob::searchBlobs(map, labelling_, nextId_, objectives_, w);
+  lastBlobPasses_ = passes.total;
+  lastDensePasses_ = passes.dense;
   // Line 25: the eroded points to the nearest blob (docs/MODEL.md §6).
   blob::joinNearestBlobs(map, objectives_, w);
   // The error of eq. (2) over π_j, for the assignment.

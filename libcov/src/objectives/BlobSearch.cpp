@@ -68,16 +68,17 @@ bool acceptComponent(const CoverageMap& map, const Component& c, const Box& roi,
 
 }  // namespace
 
-int searchBlobs(const CoverageMap& map, BlobLabelling labelling, int& nextId,
-                std::vector<Objective>& objectives, Workspace& w) {
-  int passes = 0;
+BlobPasses searchBlobs(const CoverageMap& map, BlobLabelling labelling, int& nextId,
+                       std::vector<Objective>& objectives, Workspace& w) {
+  BlobPasses passes;
   w.eroded.clear();
   Box roi = w.blobBox;
   bool dense = !w.listed;
   bool more = w.blobCount > 0;  // line 15
   while (more) {
     label(w, roi, dense);
-    ++passes;
+    ++passes.total;
+    passes.dense += dense ? 1 : 0;
     w.rejected.clear();
     Box rejectedBox = Box::empty();
     for (const std::size_t k : w.order) {  // line 17

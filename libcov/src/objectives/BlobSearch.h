@@ -18,8 +18,13 @@ namespace cov::blob {
 /// D_blob is listed for the first pass, which labels with OpenCV when it is not. Each later
 /// pass labels what is left as OpenCV would on the bounding box of the previous pass's
 /// rejected components, so that the components come in the same order.
-/// @return the number of passes (1 + the erosions)
-int searchBlobs(const CoverageMap& map, BlobLabelling labelling, int& nextId,
-                std::vector<Objective>& objectives, Workspace& w);
+/// How many blob passes a search ran (1 + the erosions), and how many of them OpenCV labelled.
+struct BlobPasses {
+  int total{0};
+  int dense{0};
+};
+/// @return the passes it ran
+BlobPasses searchBlobs(const CoverageMap& map, BlobLabelling labelling, int& nextId,
+                       std::vector<Objective>& objectives, Workspace& w);
 
 }  // namespace cov::blob

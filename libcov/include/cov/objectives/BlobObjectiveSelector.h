@@ -64,6 +64,8 @@ class BlobObjectiveSelector : public ObjectiveSelector {
 
   /// How many blob detections the last update ran (line 16: 1 + the erosions of line 23).
   int lastBlobPasses() const { return lastBlobPasses_; }
+  /// How many of them labelled with OpenCV (the dense path of BlobLabelling).
+  int lastDensePasses() const { return lastDensePasses_; }
 
  private:
   void assignAgents(const CoverageMap& map, const std::vector<Vec2>& agents,
@@ -74,6 +76,7 @@ class BlobObjectiveSelector : public ObjectiveSelector {
   BlobLabelling labelling_;
   int nextId_{0};
   int lastBlobPasses_{0};
+  int lastDensePasses_{0};
   std::vector<Objective> objectives_;  // Ψ, oldest first
   std::vector<int> assigned_;          // per agent: objective index
   std::vector<std::size_t> ranking_;   // assignObjectives()'s buffer
