@@ -2,7 +2,7 @@
 # (GNUInstallDirs), so that an installed tree still works when it is moved:
 #   bin/                       the programs
 #   include/cov/               libcov's headers, and the messages' generated C++ (lcmtypes/)
-#   lib/libcov.a               libcov, exported as cov::cov:
+#   lib/libcov.a               libcov, exported as cov::cov (and the messages as cov::lcmtypes):
 #   lib/cmake/cov/             covConfig.cmake, its version file and the exported target
 #   share/cov/scenarios/       the paper's scenarios
 #   share/cov/lcmtypes/cov/    the messages' .lcm sources (lcmtypes/)
@@ -15,7 +15,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/cov/scenarios)
 
 set(COV_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/cov)
-install(TARGETS cov EXPORT covTargets
+install(TARGETS cov cov_lcmtypes EXPORT covTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -28,8 +28,10 @@ install(FILES ${COV_LCM_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cov)
 # The headers as SYSTEM includes: the generated code is not held to the project's warnings.
 add_library(cov_lcmtypes INTERFACE)
 add_library(cov::lcmtypes ALIAS cov_lcmtypes)
+set_target_properties(cov_lcmtypes PROPERTIES EXPORT_NAME lcmtypes)  # installed as cov::lcmtypes
 add_dependencies(cov_lcmtypes cov_lcmtypes_cpp)
-target_include_directories(cov_lcmtypes SYSTEM INTERFACE ${COV_LCM_CPP_DIR})
+target_include_directories(cov_lcmtypes SYSTEM INTERFACE $<BUILD_INTERFACE:${COV_LCM_CPP_DIR}>
+                                                          $<INSTALL_INTERFACE:include>)
 target_link_libraries(cov_lcmtypes INTERFACE PkgConfig::LCM)
 
 # Python modules (for log readers; needs the `lcm` module from PyPI to decode live traffic):

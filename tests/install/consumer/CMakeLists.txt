@@ -4,4 +4,4 @@ project(cov_consumer LANGUAGES CXX)
 
 find_package(cov 0.1 REQUIRED)
 add_executable(cov_consumer main.cpp)
-target_link_libraries(cov_consumer PRIVATE cov::cov)
+target_link_libraries(cov_consumer PRIVATE cov::cov cov::lcmtypes)

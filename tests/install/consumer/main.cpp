@@ -1,12 +1,15 @@
 // Uses the installed libcov: loads the paper's Sim 1 scenario from the installed share/cov,
-// checks the map it builds, and steps its mission for one time unit.
+// checks the map it builds, steps its mission for one time unit, and sends a message of the
+// team through its encoding (the installed lcmtypes).
 //   cov_consumer SCENARIO.ini      exit 0 when every value is the expected one
 #include <cov/core/CoverageMap.h>
 #include <cov/mission/Mission.h>
 #include <cov/scenario/Scenario.h>
 
 #include <cmath>
+#include <cov/tick_t.hpp>
 #include <cstdio>
+#include <vector>
 
 namespace {
 
@@ -41,5 +44,19 @@ int main(int argc, char** argv) {
   std::printf("%s the team has covered some of the domain (rms error %.6g < 50)\n",
               covered ? "ok  " : "FAIL", mission.map().rmsError());
   if (!covered) ++failures;
+
+  // A tick with one pose, encoded and decoded: the generated code and LCM's core types.
+  cov::tick_t tick;
+  tick.tick = 7;
+  tick.n_agents = 1;
+  tick.poses.resize(1);
+  tick.poses[0].x = 12.5;
+  tick.n_contributors = 0;
+  std::vector<unsigned char> buffer(static_cast<std::size_t>(tick.getEncodedSize()));
+  tick.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
+  cov::tick_t back;
+  back.decode(buffer.data(), 0, static_cast<int>(buffer.size()));
+  expectNear("decoded tick", static_cast<double>(back.tick), 7.0, 0.0);
+  expectNear("decoded pose x", back.poses.at(0).x, 12.5, 0.0);
   return failures == 0 ? 0 : 1;
 }
