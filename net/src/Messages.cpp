@@ -271,6 +271,15 @@ bool arraysFit(const metrics_t*, const void* data, int size) {
   return r.ok();
 }
 
+bool arraysFit(const repair_t*, const void* data, int size) {
+  Reader r(data, size);
+  r.skip(8);
+  r.header();
+  r.skip(1 + 4);  // kind, agent
+  r.array(r.i32(), 8);
+  return r.ok();
+}
+
 namespace {
 template <class V>
 void fit(V& v, std::int32_t count) {
@@ -307,6 +316,8 @@ void fitArrays(metrics_t& m) {
   fit(m.path_length, m.n_agents);
   fit(m.present, m.n_agents);
 }
+
+void fitArrays(repair_t& m) { fit(m.ticks, m.n); }
 
 bool isValid(const tick_t& m, const MessageLimits& l) {
   if (m.n_agents != l.agents || m.tick < 0 || m.tick > m.total_ticks || !finite(m.t)) return false;
@@ -371,6 +382,17 @@ bool isValid(const metrics_t& m, const MessageLimits& l) {
 bool isValid(const status_t& m, const MessageLimits& l) {
   return m.agent >= -1 && m.agent < l.agents && m.state >= status_t::STARTING &&
          m.state <= status_t::STOPPED;
+}
+
+bool isValid(const repair_t& m, const MessageLimits& l) {
+  if (m.kind < repair_t::TICK || m.kind > repair_t::KEYFRAME) return false;
+  if (m.kind == repair_t::DELTA ? !agentOk(m.agent, l) : m.agent < -1 || m.agent >= l.agents)
+    return false;
+  if (m.kind != repair_t::DELTA && m.kind != repair_t::KEYFRAME && m.agent != -1) return false;
+  if (m.n < 0 || m.n > kMaxRepairTicks || (m.kind == repair_t::KEYFRAME && m.n != 0)) return false;
+  for (std::int64_t t : m.ticks)
+    if (t < 0) return false;
+  return true;
 }
 
 }  // namespace cov::net

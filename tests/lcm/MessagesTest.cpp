@@ -339,6 +339,56 @@ TEST(Messages, ArraysFitFollowsEveryMessageLayout) {
   m.path_length = {1, 2};
   m.present = {true, true};
   EXPECT_TRUE(fits(m));
+  repair_t r;
+  r.kind = repair_t::DELTA;
+  r.n = 2;
+  r.ticks = {4, 7};
+  EXPECT_TRUE(fits(r));
+}
+
+/// Agent 2's deltas of steps 4 and 7, asked for again.
+repair_t deltaRepair() {
+  repair_t m;
+  m.kind = repair_t::DELTA;
+  m.agent = 2;
+  m.n = 2;
+  m.ticks = {4, 7};
+  return m;
+}
+
+TEST(Messages, ARepairRequestNamesAnAgentOnlyWhereItsKindHasOne) {
+  EXPECT_TRUE(isValid(deltaRepair(), kLimits));
+  EXPECT_EQ(deliver(deltaRepair(), kLimits), (std::pair<int, std::int64_t>{1, 0}));
+  repair_t m = deltaRepair();
+  m.agent = 3;  // the team is agents 0..2
+  EXPECT_FALSE(isValid(m, kLimits));
+  m.agent = -1;  // a delta is always some agent's
+  EXPECT_FALSE(isValid(m, kLimits));
+  m = deltaRepair();
+  m.kind = repair_t::TICK;  // a tick is cov-sim's, not an agent's
+  EXPECT_FALSE(isValid(m, kLimits));
+  m.agent = -1;
+  EXPECT_TRUE(isValid(m, kLimits));
+  m = deltaRepair();
+  m.ticks[1] = -1;
+  EXPECT_FALSE(isValid(m, kLimits));
+  m = deltaRepair();
+  m.kind = repair_t::KEYFRAME;  // a keyframe names no tick
+  EXPECT_FALSE(isValid(m, kLimits));
+  m.n = 0;
+  m.ticks.clear();
+  EXPECT_TRUE(isValid(m, kLimits));  // agent 2's map
+  m.agent = -1;
+  EXPECT_TRUE(isValid(m, kLimits));  // the coordinator's
+  m.kind = 5;
+  EXPECT_FALSE(isValid(m, kLimits));
+  m = deltaRepair();
+  m.n = kMaxRepairTicks + 1;
+  m.ticks.assign(static_cast<std::size_t>(m.n), 1);
+  EXPECT_FALSE(isValid(m, kLimits));
+  m = deltaRepair();
+  m.agent = 7;
+  EXPECT_EQ(deliver(m, kLimits), (std::pair<int, std::int64_t>{0, 1}));  // dropped and counted
 }
 
 }  // namespace

@@ -11,5 +11,6 @@ inline constexpr const char* kObjectivesChannel = "COV_OBJECTIVES";  //!< object
 inline constexpr const char* kMapTileChannel = "COV_MAP_TILE";       //!< map_tile_t, coordinator
 inline constexpr const char* kMetricsChannel = "COV_METRICS";        //!< metrics_t, cov-sim
 inline constexpr const char* kStatusChannel = "COV_STATUS";          //!< status_t, everyone
+inline constexpr const char* kRepairChannel = "COV_REPAIR";          //!< repair_t, any receiver
 
 }  // namespace cov::net

@@ -13,6 +13,7 @@
 #include <cov/map_tile_t.hpp>
 #include <cov/metrics_t.hpp>
 #include <cov/objectives_t.hpp>
+#include <cov/repair_t.hpp>
 #include <cov/status_t.hpp>
 #include <cov/tick_t.hpp>
 #include <cstdint>
@@ -60,6 +61,9 @@ std::optional<BoxStats> distributionOf(const metrics_t& msg);
 /// The largest patch side accepted [cells] (a footprint is 2R/h + 1 wide).
 inline constexpr int kMaxPatchSide = 4096;
 
+/// The most ticks one repair request may name.
+inline constexpr int kMaxRepairTicks = 256;
+
 /// What the receivers check, given the team size and the grid.
 struct MessageLimits {
   int agents{0};
@@ -73,6 +77,7 @@ bool isValid(const objectives_t& m, const MessageLimits& l);
 bool isValid(const map_tile_t& m, const MessageLimits& l);
 bool isValid(const metrics_t& m, const MessageLimits& l);
 bool isValid(const status_t& m, const MessageLimits& l);
+bool isValid(const repair_t& m, const MessageLimits& l);
 
 /// Checks, before decoding, that every array count of an encoded message fits in its bytes.
 /// LCM's generated decode resizes a vector to the count it reads before it checks the buffer,
@@ -83,6 +88,7 @@ bool arraysFit(const coverage_delta_t*, const void* data, int size);
 bool arraysFit(const objectives_t*, const void* data, int size);
 bool arraysFit(const map_tile_t*, const void* data, int size);
 bool arraysFit(const metrics_t*, const void* data, int size);
+bool arraysFit(const repair_t*, const void* data, int size);
 inline bool arraysFit(const void*, const void*, int) { return true; }
 
 /// Cuts every array of a decoded message to its count. LCM's generated decode resizes an
@@ -95,6 +101,7 @@ void fitArrays(coverage_delta_t& m);
 void fitArrays(objectives_t& m);
 void fitArrays(map_tile_t& m);
 void fitArrays(metrics_t& m);
+void fitArrays(repair_t& m);
 template <class Msg>
 void fitArrays(Msg&) {}
 
