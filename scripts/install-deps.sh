@@ -11,7 +11,7 @@ packages=(
   libmrpt-containers-dev libmrpt-config-dev
   liblcm-dev liblcm-bin libglib2.0-dev
   gnuplot-nox nlohmann-json3-dev
-  iproute2
+  iproute2 nftables
   "$@"
 )
 

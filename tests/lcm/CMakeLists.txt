@@ -26,7 +26,7 @@ add_test(NAME lcm.multiprocess.lockstep_equals_inprocess
 set_tests_properties(lcm.multiprocess.lockstep_equals_inprocess PROPERTIES TIMEOUT 120
                      SKIP_RETURN_CODE 77 LABELS "lcm;multiprocess")
 foreach(t realtime_completes late_agent other_mission sigint_stops_children child_dies
-          absent_agent_recovers)
+          absent_agent_recovers hosts_lockstep hosts_realtime)
   add_test(NAME lcm.multiprocess.${t}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${COV_LCM_BIN} ${COV_SIM1}
                    ${COV_LCM_WORK}/${t})
@@ -37,4 +37,5 @@ endforeach()
 # alone, so that another test's load on the 2 cores does not starve them into missing their
 # bounds (late_agent failed once beside the unit tests under ctest -j2).
 set_tests_properties(lcm.multiprocess.absent_agent_recovers lcm.multiprocess.realtime_completes
-                     lcm.multiprocess.late_agent PROPERTIES RUN_SERIAL TRUE)
+                     lcm.multiprocess.late_agent lcm.multiprocess.hosts_realtime
+                     PROPERTIES RUN_SERIAL TRUE)

@@ -12,13 +12,7 @@ timeout 100 ip netns exec "$COV_NS" "$BIN/cov-launch" "$SCEN" "${SET[@]}" --mode
   --lcm-url "$COV_URL" --mission t1 --out "$WORK/launch" --dump-maps --no-plots --timeout 90 \
   2> "$WORK/launch.log" > "$WORK/launch.out" || { tail -30 "$WORK/launch.log"; exit 1; }
 grep -E "cov-sim: done|exit codes" "$WORK/launch.log"
-"$BIN/cov_lcm_reference" "$SCEN" "${SET[@]}" > "$WORK/reference.csv"
-compare_columns "$WORK/reference.csv" "$WORK/launch/metrics.csv" 1e-9 t rms_error mean_error mean_power objectives
-"$BIN/cov-run" "$SCEN" "${SET[@]}" --out "$WORK/cov-run" --no-plots --quiet > /dev/null
-compare_columns "$WORK/cov-run/timeseries.csv" "$WORK/launch/timeseries.csv" 1e-6 t rms_error mean_error mean_power lambda_median lambda_max
-maps=("$WORK"/launch/map-cov-agent-*.txt "$WORK/launch/map-cov-coordinator.txt")
-[ "${#maps[@]}" -eq 7 ] || { echo "expected 7 maps, got ${#maps[@]}"; exit 1; }
-compare_maps 1e-9 "$WORK/launch/map-cov-sim.txt" "${maps[@]}"
+equals_inprocess "$BIN" "$SCEN" "$WORK" "$WORK/launch" 6 "${SET[@]}"
 # Every process (cov-sim, cov-coordinator, 6 agents, cov-launch) printed its counters, none a drop.
 [ "$(grep -c 'counters:' "$WORK/launch.log")" -eq 9 ] || { echo "expected 9 counter lines"; exit 1; }
 if grep -E "counters: received [0-9]+ dropped [1-9]" "$WORK/launch.log"; then
