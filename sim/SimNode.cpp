@@ -254,6 +254,7 @@ void SimNode::publishTick() {
   for (auto& p : m.poses) {  // each pose carries its tick's header (pose_t.lcm)
     p.utime = m.utime;
     p.seq = m.seq;
+    p.boot = m.boot;
   }
   endpoint_.send(net::kTickChannel, m);
 }

@@ -13,18 +13,25 @@ std::string Counters::line() const {
 }
 
 void SequenceTracker::record(const std::string& channel, const std::string& sender,
-                             std::int64_t seq, Counters& c) {
-  const std::string key = channel + '\n' + sender;
-  auto it = last_.find(key);
-  if (it == last_.end()) {
-    last_.emplace(key, seq);
+                             std::int64_t boot, std::int64_t seq, Counters& c) {
+  key_.assign(channel);
+  key_ += '\n';
+  key_ += sender;
+  auto it = streams_.find(key_);
+  if (it == streams_.end()) {
+    streams_.emplace(key_, Stream{boot, seq});
     return;
   }
-  if (seq > it->second) {
-    c.dropped += seq - it->second - 1;
-    it->second = seq;
+  Stream& s = it->second;
+  if (boot > s.boot) {  // the sender started again: a new stream, nothing lost
+    s = Stream{boot, seq};
+    return;
+  }
+  if (boot == s.boot && seq > s.last) {
+    c.dropped += seq - s.last - 1;
+    s.last = seq;
   } else {
-    ++c.reordered;
+    ++c.reordered;  // late, a duplicate, or a message of the sender's previous incarnation
   }
 }
 

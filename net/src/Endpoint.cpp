@@ -7,7 +7,8 @@ Endpoint::Endpoint(lcm::LCM& lcm, std::string mission, std::string sender, int q
     : lcm_(lcm),
       mission_(std::move(mission)),
       sender_(std::move(sender)),
-      queueCapacity_(queueCapacity) {}
+      queueCapacity_(queueCapacity),
+      boot_(nowUtime()) {}
 
 Endpoint::~Endpoint() {
   for (auto& s : subs_)

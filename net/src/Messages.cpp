@@ -198,12 +198,12 @@ class Reader {
     if (count < 0 || static_cast<std::int64_t>(count) * minBytes > left_) ok_ = false;
     return ok_;
   }
-  // utime, mission, sender, seq
+  // utime, mission, sender, seq, boot
   void header() {
     skip(8);
     str();
     str();
-    skip(8);
+    skip(8 + 8);
   }
 
  private:
@@ -220,7 +220,7 @@ bool arraysFit(const tick_t*, const void* data, int size) {
   r.header();
   r.skip(8 + 8 + 8);  // tick, t, total_ticks
   const std::int32_t n = r.i32();
-  if (!r.plausible(n, 8 + 4 + 4 + 8 + 4 + 8 + 8 + 32 + 1)) return false;
+  if (!r.plausible(n, 8 + 4 + 4 + 8 + 8 + 4 + 8 + 8 + 32 + 1)) return false;
   for (std::int32_t i = 0; i < n && r.ok(); ++i) {
     r.header();
     r.skip(4 + 8 + 8 + 32 + 1);  // agent, tick, t, x, y, vx, vy, present

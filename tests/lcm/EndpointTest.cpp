@@ -58,6 +58,51 @@ TEST(Endpoint, DeliversValidMessagesAndCountsSequenceGaps) {
   EXPECT_EQ(rx.counters().rejected(), 0);
 }
 
+// A stream is one incarnation of a sender: a restarted process (a larger boot) starts a new
+// stream at its own seq 0, with nothing counted lost or reordered; a message of the older
+// incarnation arriving after it is counted reordered.
+TEST(Endpoint, ARestartedSenderIsANewStreamNotALossOrAReorder) {
+  lcm::LCM lcm("memq://");
+  Endpoint rx(lcm, "m1", "rx", 100);
+  Sink sink;
+  rx.subscribe<coverage_delta_t>("D", &Sink::on, &sink);
+  std::int64_t boot = 0;
+  {
+    Endpoint first(lcm, "m1", "tx", 100);
+    boot = first.boot();
+    coverage_delta_t d = delta(1, 1);
+    for (int i = 0; i < 5; ++i) first.publish("D", d);  // seq 0..4
+    pump(lcm);
+  }
+  EXPECT_GT(boot, 0);
+  coverage_delta_t d = delta(1, 1);
+  d.mission = "m1";
+  d.sender = "tx";
+  d.boot = boot + 1000;  // the same name started again 1 ms later
+  d.seq = 0;
+  lcm.publish("D", &d);
+  d.seq = 1;
+  lcm.publish("D", &d);
+  pump(lcm);
+  EXPECT_EQ(rx.counters().received, 7);
+  EXPECT_EQ(rx.counters().dropped, 0);
+  EXPECT_EQ(rx.counters().reordered, 0);
+  d.boot = boot;  // a late message of the first incarnation
+  d.seq = 5;
+  lcm.publish("D", &d);
+  pump(lcm);
+  EXPECT_EQ(rx.counters().reordered, 1);
+  EXPECT_EQ(rx.counters().dropped, 0);
+  d.boot = boot + 1000;  // the new incarnation goes on: seq 3 after 1, one lost
+  d.seq = 3;
+  lcm.publish("D", &d);
+  pump(lcm);
+  EXPECT_EQ(rx.counters().dropped, 1);
+  ASSERT_EQ(sink.got.size(), 9u);
+  EXPECT_EQ(sink.got[4].boot, boot);
+  EXPECT_EQ(sink.got[5].boot, boot + 1000);
+}
+
 TEST(Endpoint, RejectsAnotherMissionGarbageAndInvalidFieldsWithoutCrashing) {
   lcm::LCM lcm("memq://");
   Endpoint other(lcm, "m2", "tx", 100), rx(lcm, "m1", "rx", 100);

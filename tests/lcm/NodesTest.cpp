@@ -200,7 +200,10 @@ TEST(SimNode, StepsOnlyWithEveryLiveAgentsCommandAndTheObjectivesOfAnObjectiveTi
     EXPECT_EQ(p.seq, t1.seq);
     EXPECT_EQ(p.utime, t1.utime);
     EXPECT_EQ(p.sender, t1.sender);
+    EXPECT_EQ(p.boot, t1.boot);
   }
+  EXPECT_EQ(t1.boot, sim.endpoint().boot());
+  EXPECT_GT(t1.boot, 0);
   EXPECT_EQ(t1.contributors, (std::vector<int>{0, 1}));
   ASSERT_FALSE(metrics.got.empty());
   EXPECT_EQ(metrics.got.back().tick, 1);

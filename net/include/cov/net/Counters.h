@@ -22,15 +22,26 @@ struct Counters {
   std::string line() const;
 };
 
-/// Per-stream sequence tracking: a stream is (channel, sender). The first message of a stream
-/// sets its base (a process that starts late has lost nothing).
+/// Per-stream sequence tracking: a stream is (channel, sender), the messages of one
+/// incarnation of the sender (its `boot`). The first message of a stream sets its base (a
+/// process that starts late has lost nothing); a larger boot is the sender started again, a
+/// new stream from its first message. docs/ARCHITECTURE.md "Messages".
 class SequenceTracker {
  public:
-  /// Records seq on the stream; adds a gap to `c.dropped`, an old number to `c.reordered`.
-  void record(const std::string& channel, const std::string& sender, std::int64_t seq, Counters& c);
+  /// Records (boot, seq) on the stream; adds a gap to `c.dropped`, an old number or a message
+  /// of an older incarnation to `c.reordered`.
+  void record(const std::string& channel, const std::string& sender, std::int64_t boot,
+              std::int64_t seq, Counters& c);
+  /// Streams held: one per (channel, sender) ever seen.
+  std::size_t streams() const { return streams_.size(); }
 
  private:
-  std::map<std::string, std::int64_t> last_;
+  struct Stream {
+    std::int64_t boot{0};
+    std::int64_t last{0};  // the highest seq seen of this boot
+  };
+  std::map<std::string, Stream, std::less<>> streams_;
+  std::string key_;  // reused: building a stream's key allocates only while it grows
 };
 
 }  // namespace cov::net

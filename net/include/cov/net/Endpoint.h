@@ -34,13 +34,18 @@ class Endpoint {
   /// The heartbeat every process sends: who it is, its state and tick, and its counters.
   void publishStatus(const std::string& process, int agent, std::int8_t state, std::int64_t tick);
 
-  /// Fills the header fields of `msg`: now, the mission, the sender, the channel's next seq.
+  /// This incarnation of the process: µs since the Unix epoch when the Endpoint was made.
+  std::int64_t boot() const { return boot_; }
+
+  /// Fills the header fields of `msg`: now, the mission, the sender, the channel's next seq,
+  /// the boot.
   template <class Msg>
   void stamp(const char* channel, Msg& msg) {
     msg.utime = nowUtime();
     msg.mission = mission_;
     msg.sender = sender_;
     msg.seq = nextSeq_[channel]++;
+    msg.boot = boot_;
   }
   /// Publishes `msg` as it is (stamped by stamp()); a failure is counted.
   template <class Msg>
@@ -115,7 +120,7 @@ class Endpoint {
         ++c.rejectedInvalid;
         return;
       }
-      endpoint->tracker_.record(channel, msg.sender, msg.seq, c);
+      endpoint->tracker_.record(channel, msg.sender, msg.boot, msg.seq, c);
       ++c.received;
       (obj->*handler)(msg);
     }
@@ -125,6 +130,7 @@ class Endpoint {
   std::string mission_;
   std::string sender_;
   int queueCapacity_;
+  std::int64_t boot_;
   Counters counters_;
   SequenceTracker tracker_;
   std::map<std::string, std::int64_t> nextSeq_;
