@@ -63,11 +63,13 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
   late_.assign(n, false);
   for (int i : options_.lateAgents)
     if (i >= 0 && i < agents_) late_[static_cast<std::size_t>(i)] = true;
-  metrics_.start(map_, static_cast<std::size_t>(total_) + 1);
+  // Only the last sample: each one is published, and a mission may never end.
+  metrics_.start(map_, 0, MetricsTracker::History::kLast);
 
   endpoint_.subscribe<command_t>(net::kCommandChannel, &SimNode::onCommand, this, limits_);
   endpoint_.subscribe<objectives_t>(net::kObjectivesChannel, &SimNode::onObjectives, this, limits_);
   endpoint_.subscribe<status_t>(net::kStatusChannel, &SimNode::onStatus, this, limits_);
+  endpoint_.subscribe<repair_t>(net::kRepairChannel, &SimNode::onRepair, this, limits_);
   created_ = net::nowSeconds();
   tickMsg_.n_agents = agents_;
   tickMsg_.poses.resize(n);
@@ -81,6 +83,19 @@ void SimNode::onStatus(const status_t& m) {
     ready_[static_cast<std::size_t>(m.agent)] = true;
 }
 
+// A metrics sample asked for again is published again, with a new header, when it is
+// still in the ring (docs/ARCHITECTURE.md "The truth report"); others are not answered.
+void SimNode::onRepair(const repair_t& m) {
+  if (m.kind != repair_t::METRICS) return;
+  for (const std::int64_t k : m.ticks) {
+    if (k < 0 || k > tick_ || metricsRing_.empty()) continue;
+    metrics_t& old = metricsRing_[static_cast<std::size_t>(k) % kMetricsRing];
+    if (old.tick != k) continue;
+    endpoint_.publish(net::kMetricsChannel, old);
+    ++metricsRepaired_;
+  }
+}
+
 void SimNode::onObjectives(const objectives_t& m) {
   if (m.tick < objectivesTick_) return;
   objectivesTick_ = m.tick;
@@ -92,7 +107,7 @@ void SimNode::onCommand(const command_t& m) {
   Held& h = commands_[static_cast<std::size_t>(m.agent)];
   if (m.tick < h.tick) return;  // older than the one held
   const double now = net::nowSeconds();
-  if (phase_ == Phase::kRunning && m.tick == tick_) latencies_.push_back(now - tickSent_);
+  if (phase_ == Phase::kRunning && m.tick == tick_) latencies_.add(now - tickSent_);
   h.have = true;
   h.tick = m.tick;
   net::fromMessage(m, h.decision);
@@ -272,6 +287,9 @@ void SimNode::publishMetrics() {
   m.path_length = pathLengths_;
   m.present.assign(present_.begin(), present_.end());
   endpoint_.publish(net::kMetricsChannel, m);
+  if (metricsRing_.empty()) metricsRing_.resize(kMetricsRing);  // once: no step allocates
+  metrics_t& kept = metricsRing_[static_cast<std::size_t>(tick_) % kMetricsRing];
+  kept = m;  // a copy into a slot whose vectors have the team's size after the first lap
 }
 
 void SimNode::publishStatus(std::int8_t state) {
@@ -287,19 +305,16 @@ double SimNode::ticksPerSecond() const {
 void SimNode::finish(bool interrupted) {
   publishStatus(interrupted ? status_t::STOPPED : status_t::DONE);
   if (!options_.dumpMap.empty()) net::writeMapFile(options_.dumpMap, map_);
-  std::vector<double> lat = latencies_;
-  double med = 0.0, p99 = 0.0;
-  if (!lat.empty()) {
-    med = quantile(lat, 0.5);
-    p99 = quantile(lat, 0.99);
-  }
+  const double med = latencies_.quantile(0.5), p99 = latencies_.quantile(0.99);
   std::fprintf(stderr,
                "cov-sim: %s at tick %lld/%lld, %.1f ticks/s, rms error %.6g, absent events %lld, "
-               "stale commands %lld, pose->command latency median %.1f us p99 %.1f us (%zu)\n",
+               "stale commands %lld, metrics repaired %lld, pose->command latency median %.1f us "
+               "p99 %.1f us (%llu)\n",
                interrupted ? "stopped" : "done", static_cast<long long>(tick_),
                static_cast<long long>(total_), ticksPerSecond(), metrics_.last().rmsError,
                static_cast<long long>(absentEvents_), static_cast<long long>(staleCommands_),
-               med * 1e6, p99 * 1e6, latencies_.size());
+               static_cast<long long>(metricsRepaired_), med * 1e6, p99 * 1e6,
+               static_cast<unsigned long long>(latencies_.seen()));
   std::fprintf(stderr, "cov-sim: counters: %s\n", endpoint_.counters().line().c_str());
 }
 

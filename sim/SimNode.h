@@ -2,6 +2,7 @@
 
 #include <cov/core/CoverageMap.h>
 #include <cov/metrics/Metrics.h>
+#include <cov/metrics/SampleReservoir.h>
 #include <cov/mission/AgentController.h>
 #include <cov/net/Endpoint.h>
 #include <cov/net/Messages.h>
@@ -39,8 +40,14 @@ class SimNode {
   const net::Endpoint& endpoint() const { return endpoint_; }
   std::int64_t tick() const { return tick_; }
   double ticksPerSecond() const;
-  /// Pose-to-command latencies [s], as seen by the sim (tick_t sent → command_t received).
-  const std::vector<double>& latencies() const { return latencies_; }
+  /// Pose-to-command latencies [s], as seen by the sim (tick_t sent → command_t received): a
+  /// bounded sample of them (exact for the first kLatencySamples).
+  const SampleReservoir& latencies() const { return latencies_; }
+  /// Latencies kept for the median and p99: 512 KiB, whatever the mission's length.
+  static constexpr std::size_t kLatencySamples = 65536;
+  /// The last metrics_t kept to answer a repair_t METRICS, 1024 steps (4 wall seconds at
+  /// rtf 25 with dt = 0.1): docs/ARCHITECTURE.md "The truth report".
+  static constexpr std::size_t kMetricsRing = 1024;
 
  private:
   enum class Phase { kWaiting, kRunning, kDone };
@@ -48,6 +55,7 @@ class SimNode {
   void onCommand(const command_t& m);
   void onObjectives(const objectives_t& m);
   void onStatus(const status_t& m);
+  void onRepair(const repair_t& m);
   void start();
   bool lockstepReady() const;
   void step();
@@ -98,11 +106,13 @@ class SimNode {
   double runStart_{0.0};
   double runEnd_{0.0};
   double lastHeartbeat_{-1e9};
-  std::vector<double> latencies_;
+  SampleReservoir latencies_{kLatencySamples};
   std::int64_t absentEvents_{0};
   std::int64_t staleCommands_{0};  // steps held with a command of an older tick
   tick_t tickMsg_;
   metrics_t metricsMsg_;
+  std::vector<metrics_t> metricsRing_;  // the metrics of tick k at k % kMetricsRing
+  std::int64_t metricsRepaired_{0};
 };
 
 }  // namespace cov

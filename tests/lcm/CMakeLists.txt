@@ -4,7 +4,7 @@ include(GoogleTest)
 # In-process, no network: the LCM boundary on memq://, the node classes and the memq
 # mission. A test file of this folder is listed here by hand.
 add_executable(cov_lcm_tests EndpointTest.cpp MapReplicaTest.cpp MemqMissionTest.cpp MessagesTest.cpp
-                             NodesTest.cpp ReplicaLifecycleTest.cpp)
+                             NodesTest.cpp ReplicaLifecycleTest.cpp TruthReportTest.cpp)
 cov_target_settings(cov_lcm_tests)
 target_include_directories(cov_lcm_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(cov_lcm_tests PRIVATE cov::team GTest::gtest_main)
@@ -26,7 +26,7 @@ add_test(NAME lcm.multiprocess.lockstep_equals_inprocess
 set_tests_properties(lcm.multiprocess.lockstep_equals_inprocess PROPERTIES TIMEOUT 120
                      SKIP_RETURN_CODE 77 LABELS "lcm;multiprocess")
 foreach(t realtime_completes late_agent other_mission sigint_stops_children child_dies
-          absent_agent_recovers hosts_lockstep hosts_realtime)
+          absent_agent_recovers hosts_lockstep hosts_realtime lossy_truth_report)
   add_test(NAME lcm.multiprocess.${t}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${COV_LCM_BIN} ${COV_SIM1}
                    ${COV_LCM_WORK}/${t})
@@ -38,4 +38,5 @@ endforeach()
 # bounds (late_agent failed once beside the unit tests under ctest -j2).
 set_tests_properties(lcm.multiprocess.absent_agent_recovers lcm.multiprocess.realtime_completes
                      lcm.multiprocess.late_agent lcm.multiprocess.hosts_realtime
+                     lcm.multiprocess.lossy_truth_report
                      PROPERTIES RUN_SERIAL TRUE)

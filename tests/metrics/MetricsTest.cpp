@@ -1,4 +1,5 @@
 #include <cov/metrics/Metrics.h>
+#include <cov/metrics/SampleReservoir.h>
 #include <gtest/gtest.h>
 #include <helpers/Domains.h>
 
@@ -67,24 +68,53 @@ TEST(Metrics, CoverageDistributionEqualsTheQuantilesOfItsValues) {
 }
 
 TEST(MetricsTracker, IntegratedErrorIsTheTimeMeanOfTheRmsError) {
-  auto d = test::squareDomain(1, 1, 50.0);
-  CoverageMap m = test::paperMap(d);
-  MetricsTracker t;
-  t.start(m, 3);
-  EXPECT_DOUBLE_EQ(t.last().rmsError, 50.0);
-  m.advance(1.0);
-  m.addAt(0, 40.0);  // Λ = 40 at t = 1: ê = 10
-  t.record(m, 123.0, 2);
-  EXPECT_NEAR(t.last().rmsError, 10.0, 1e-9);
-  EXPECT_NEAR(t.last().meanError, 30.0, 1e-9);  // (50 + 10)/2 over one unit
-  EXPECT_DOUBLE_EQ(t.last().meanPower, 123.0);
-  EXPECT_EQ(t.last().objectives, 2);
-  m.advance(1.0);  // Λ decays to 40·e^{−1/200}
-  t.record(m, 0.0, 0);
-  const double e2 = 50.0 - 40.0 * std::exp(-1.0 / 200.0);  // 10.199501
-  EXPECT_NEAR(t.last().rmsError, e2, 1e-9);
-  EXPECT_NEAR(t.last().meanError, (30.0 + 0.5 * (10.0 + e2)) / 2.0, 1e-9);
-  EXPECT_EQ(t.samples().size(), 3u);
+  // The same figures whether the tracker keeps every sample or the last one alone.
+  for (const auto history : {MetricsTracker::History::kAll, MetricsTracker::History::kLast}) {
+    const bool all = history == MetricsTracker::History::kAll;
+    SCOPED_TRACE(all ? "all" : "last");
+    auto d = test::squareDomain(1, 1, 50.0);
+    CoverageMap m = test::paperMap(d);
+    MetricsTracker t;
+    t.start(m, 3, history);
+    EXPECT_DOUBLE_EQ(t.last().rmsError, 50.0);
+    m.advance(1.0);
+    m.addAt(0, 40.0);  // Λ = 40 at t = 1: ê = 10
+    t.record(m, 123.0, 2);
+    EXPECT_NEAR(t.last().rmsError, 10.0, 1e-9);
+    EXPECT_NEAR(t.last().meanError, 30.0, 1e-9);  // (50 + 10)/2 over one unit
+    EXPECT_DOUBLE_EQ(t.last().meanPower, 123.0);
+    EXPECT_EQ(t.last().objectives, 2);
+    m.advance(1.0);  // Λ decays to 40·e^{−1/200}
+    t.record(m, 0.0, 0);
+    const double e2 = 50.0 - 40.0 * std::exp(-1.0 / 200.0);  // 10.199501
+    EXPECT_NEAR(t.last().rmsError, e2, 1e-9);
+    EXPECT_NEAR(t.last().meanError, (30.0 + 0.5 * (10.0 + e2)) / 2.0, 1e-9);
+    EXPECT_DOUBLE_EQ(t.last().time, 2.0);
+    EXPECT_EQ(t.samples().size(), all ? 3u : 1u);
+  }
+}
+
+TEST(SampleReservoir, QuantilesAreExactUpToItsCapacityThenOfAUniformSample) {
+  SampleReservoir r(4);
+  EXPECT_EQ(r.quantile(0.5), 0.0);  // empty
+  for (double x : {4.0, 1.0, 3.0}) r.add(x);
+  EXPECT_DOUBLE_EQ(r.quantile(0.5), 3.0);
+  r.add(2.0);
+  EXPECT_DOUBLE_EQ(r.quantile(0.5), 2.5);  // 1 2 3 4, as quantile() gives
+  EXPECT_EQ(r.seen(), 4u);
+  EXPECT_EQ(r.kept(), 4u);
+  // Past the capacity it keeps 4 of the values seen (none other), and counts all.
+  for (int i = 0; i < 1000; ++i) r.add(100.0 + i);
+  EXPECT_EQ(r.seen(), 1004u);
+  EXPECT_EQ(r.kept(), 4u);
+  EXPECT_GE(r.quantile(0.0), 1.0);
+  EXPECT_LE(r.quantile(1.0), 1099.0);
+  // A uniform sample: of 100 000 values 0..99 999 in a reservoir of 1000, the median is
+  // near 50 000 (its standard deviation is about 1600) and the 99th percentile near 99 000.
+  SampleReservoir big(1000);
+  for (int i = 0; i < 100000; ++i) big.add(i);
+  EXPECT_NEAR(big.quantile(0.5), 50000.0, 8000.0);
+  EXPECT_NEAR(big.quantile(0.99), 99000.0, 1500.0);
 }
 
 }  // namespace

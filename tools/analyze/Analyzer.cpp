@@ -276,7 +276,7 @@ void Analyzer::writeReports() {
   const std::int64_t total = static_cast<std::int64_t>(scenario_.steps());
   const double logSeconds = info_["log_seconds"].get<double>();
   report::RunResult truth;
-  if (analysis_.hasTruth()) truth = analysis_.truth()->prefix(logSeconds);
+  if (analysis_.hasTruth()) truth = analysis_.truth()->result(logSeconds);
   const std::uint64_t seed = truth.samples.empty() ? scenario_.seed : truth.seed;
   const std::string power =
       truth.samples.empty() ? teamPowerName(scenario_, std::nullopt) : truth.power;
@@ -288,19 +288,14 @@ void Analyzer::writeReports() {
   info_["team_missing_deltas"] = team.missingDeltas();
   info_["team_late_deltas"] = team.lateDeltas();
   info_["total_ticks"] = total;
-  if (!truth.samples.empty() && static_cast<std::int64_t>(truth.samples.size()) < total + 1) {
-    const std::int64_t received = analysis_.truth()->samples();
-    if (received > static_cast<std::int64_t>(truth.samples.size()))
-      std::cerr << "cov-analyze: warning: " << analysis_.truth()->missing()
-                << " of cov-sim's metrics samples were lost; the true reports stop at the "
-                   "first gap, t = "
-                << truth.samples.back().time
-                << " (the team/ reports cover "
-                   "the whole log)\n";
-    else
-      std::cerr << "cov-analyze: cov-sim's metrics end at t = " << truth.samples.back().time
-                << " of " << scenario_.duration << " (the log stops before the mission's end)\n";
-  }
+  info_["truth_interpolated"] = truth.metricsMissing;
+  if (truth.metricsMissing > 0)
+    std::cerr << "cov-analyze: warning: " << truth.metricsMissing
+              << " of cov-sim's metrics samples are not in the log: interpolated between their "
+                 "neighbours (metrics_missing in summary.json)\n";
+  if (!truth.samples.empty() && static_cast<std::int64_t>(truth.samples.size()) < total + 1)
+    std::cerr << "cov-analyze: cov-sim's metrics end at t = " << truth.samples.back().time << " of "
+              << scenario_.duration << " (the log stops before the mission's end)\n";
   if (truth.samples.empty())
     std::cerr << "cov-analyze: no metrics of cov-sim in the log: the reports are the team's "
                  "view\n";

@@ -209,6 +209,7 @@ int Launcher::waitForTheTeam() {
   for (;;) {
     net::handleFor(lcm_, 0.02);
     const double now = net::nowSeconds();
+    collector_.poll(now);
     if (net::stopRequested()) {
       std::cerr << "cov-launch: interrupted, stopping the team\n";
       return 130;
@@ -239,12 +240,22 @@ int Launcher::collectChildren(int exitCode, bool stopped) {
   return exitCode;
 }
 
-int Launcher::report(double wall) const {
-  if (!collector_.finished() || collector_.missing() != 0) {
-    std::cerr << "cov-launch: error: " << collector_.missing() << " metrics samples missing\n";
+// The outputs from cov-sim's metrics; samples lost on the way (and not sent again on request)
+// are interpolated, or missing at the end, and counted in summary.json's metrics_missing.
+int Launcher::report(double wall) {
+  collector_.finish();
+  report::RunResult r = collector_.result(wall);
+  const std::int64_t tail = collector_.total() + 1 - static_cast<std::int64_t>(r.samples.size());
+  r.metricsMissing += tail;
+  if (collector_.missing() > 0 || collector_.recovered() > 0)
+    std::cerr << "cov-launch: metrics: " << collector_.missing() << " of " << collector_.total() + 1
+              << " samples never arrived (" << collector_.interpolated() << " interpolated, "
+              << tail << " missing at the end), " << collector_.recovered()
+              << " late or sent again, " << collector_.repairRequests() << " repair requests\n";
+  if (r.samples.size() < 2) {
+    std::cerr << "cov-launch: error: fewer than two metrics samples arrived: no outputs\n";
     return 1;
   }
-  const report::RunResult r = collector_.result(wall);
   team::writeRunOutputs(outDir_, scenario_, r, o_.plots);
   std::cout << "\n";
   report::printSummaryTable(std::cout, {report::summariseRun(r)});

@@ -39,7 +39,8 @@ class Launcher {
   /// @throw UsageError for a late agent outside the team, std::runtime_error
   explicit Launcher(LaunchOptions options);
 
-  /// @return the exit code: 0, 1 (a child died, the timeout, missing samples), 130 (interrupted)
+  /// @return the exit code: 0, 1 (a child died, the timeout, fewer than two samples), 130
+  /// (interrupted)
   int run();
 
  private:
@@ -51,7 +52,7 @@ class Launcher {
   bool teamFinished(double now);
   void showProgress(double now);
   int collectChildren(int exitCode, bool stopped);
-  int report(double wall) const;
+  int report(double wall);
   std::vector<std::string> dumpArguments(const std::string& process) const;
 
   LaunchOptions o_;

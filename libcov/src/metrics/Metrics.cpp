@@ -1,4 +1,5 @@
 #include <cov/metrics/Metrics.h>
+#include <cov/metrics/SampleReservoir.h>
 
 #include <algorithm>
 #include <array>
@@ -22,6 +23,12 @@ double quantile(std::vector<double>& values, double p) {
   const double b =
       *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(lo) + 1, values.end());
   return a + frac * (b - a);
+}
+
+double SampleReservoir::quantile(double p) const {
+  if (kept_.empty()) return 0.0;
+  std::vector<double> v = kept_;  // cov::quantile reorders its values
+  return cov::quantile(v, p);
 }
 
 BoxStats coverageDistribution(const CoverageMap& map) {
@@ -129,9 +136,10 @@ BoxStats coverageDistribution(const CoverageMap& map, DistributionScratch& scrat
   return b;
 }
 
-void MetricsTracker::start(const CoverageMap& map, std::size_t expectedSamples) {
+void MetricsTracker::start(const CoverageMap& map, std::size_t expectedSamples, History history) {
+  history_ = history;
   samples_.clear();
-  samples_.reserve(expectedSamples);
+  if (history_ == History::kAll) samples_.reserve(expectedSamples);
   integral_ = 0.0;
   startTime_ = map.time();
   MetricsSample s;
@@ -155,7 +163,10 @@ const MetricsSample& MetricsTracker::record(const CoverageMap& map, double meanP
   s.meanError = span > 0.0 ? integral_ / span : s.rmsError;
   s.meanPower = meanPower;
   s.objectives = objectives;
-  samples_.push_back(s);
+  if (history_ == History::kLast)
+    samples_.back() = s;
+  else
+    samples_.push_back(s);
   return samples_.back();
 }
 

@@ -78,6 +78,7 @@ void writeSummaryJson(const std::string& path, const std::string& scenario,
     o["path_length"] = s.pathLength;
     o["wall_seconds"] = s.wallSeconds;
     o["mean_objectives"] = s.meanObjectives;
+    o["metrics_missing"] = s.metricsMissing;
     j["settings"].push_back(o);
   }
   auto f = openOut(path);

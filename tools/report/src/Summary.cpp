@@ -64,6 +64,7 @@ void SettingAccumulator::add(const RunResult& run) {
     path_ += std::accumulate(run.pathLengths.begin(), run.pathLengths.end(), 0.0) /
              static_cast<double>(run.pathLengths.size());
   wall_ += run.wallSeconds;
+  metricsMissing_ += run.metricsMissing;
   ++runs_;
 }
 
@@ -109,6 +110,7 @@ SettingSummary SettingAccumulator::finish() const {
   r.pathLength = path_ / n;
   r.wallSeconds = wall_ / n;
   r.meanObjectives = objMean_ / n;
+  r.metricsMissing = metricsMissing_;
   return r;
 }
 

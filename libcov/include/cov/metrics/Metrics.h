@@ -45,15 +45,23 @@ BoxStats coverageDistribution(const CoverageMap& map, DistributionScratch& scrat
 /// incrementally, so a sample is O(1).
 class MetricsTracker {
  public:
-  /// Starts at the map's current state (sample 0); reserves `expectedSamples`.
-  void start(const CoverageMap& map, std::size_t expectedSamples = 0);
-  /// Adds the sample after a step. O(1) (amortised; no allocation within the reservation).
+  /// What the tracker keeps: every sample (a study's series), or the last one alone (a
+  /// process that publishes each sample and may run for days: memory O(1)).
+  enum class History { kAll, kLast };
+
+  /// Starts at the map's current state (sample 0); reserves `expectedSamples` (kAll).
+  void start(const CoverageMap& map, std::size_t expectedSamples = 0,
+             History history = History::kAll);
+  /// Adds the sample after a step. O(1) (amortised; no allocation within the reservation,
+  /// none at all with kLast).
   const MetricsSample& record(const CoverageMap& map, double meanPower, int objectives);
 
+  /// Every sample (kAll), or the last one (kLast).
   const std::vector<MetricsSample>& samples() const { return samples_; }
   const MetricsSample& last() const { return samples_.back(); }
 
  private:
+  History history_{History::kAll};
   std::vector<MetricsSample> samples_;
   double integral_{0.0};  // ∫ ê dt since the start
   double startTime_{0.0};

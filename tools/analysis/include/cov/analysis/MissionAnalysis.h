@@ -57,8 +57,12 @@ class MissionAnalysis {
     sub->setQueueCapacity(net::kDefaultQueueCapacity);
     return sub;
   }
-  /// No more events: the team view applies the steps that are known to be over.
-  void finish() { team_.finish(); }
+  /// No more events: the team view applies the steps that are known to be over, the true
+  /// metrics interpolate the samples still missing.
+  void finish() {
+    team_.finish();
+    if (collector_) collector_->finish();
+  }
 
   const std::string& mission() const { return mission_; }
   std::int64_t events() const { return events_; }

@@ -23,6 +23,8 @@ struct RunResult {
   std::vector<DistributionSample> distribution;  //!< at the sampling times
   std::vector<double> pathLengths;               //!< per agent [units]
   double wallSeconds{0.0};
+  /// Samples that never arrived and were interpolated (a lossy LCM run); 0 in-process.
+  std::int64_t metricsMissing{0};
 };
 
 }  // namespace cov::report
