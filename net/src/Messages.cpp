@@ -187,7 +187,13 @@ class Reader {
     skip(4);
     return static_cast<std::int32_t>(v);
   }
-  void str() { skip(i32()); }
+  // A string's length counts its NUL: below 1 it is no string (LCM's decode would copy
+  // length - 1 bytes: 2^31 - 1 of them for a length of -2^31).
+  void str() {
+    const std::int32_t n = i32();
+    if (n < 1) ok_ = false;
+    skip(n);
+  }
   /// `count` elements of `bytes` each.
   void array(std::int32_t count, int bytes) {
     if (count < 0) ok_ = false;
@@ -226,6 +232,23 @@ bool arraysFit(const tick_t*, const void* data, int size) {
     r.skip(4 + 8 + 8 + 32 + 1);  // agent, tick, t, x, y, vx, vy, present
   }
   r.array(r.i32(), 4);
+  return r.ok();
+}
+
+bool arraysFit(const command_t*, const void* data, int size) {
+  Reader r(data, size);
+  r.skip(8);
+  r.header();
+  r.skip(4 + 8 + 8 + 48 + 4 + 1 + 16 + 8);  // agent, tick, t, u..w_glo, objective, tick_utime
+  return r.ok();
+}
+
+bool arraysFit(const status_t*, const void* data, int size) {
+  Reader r(data, size);
+  r.skip(8);
+  r.header();
+  r.str();                 // process
+  r.skip(4 + 1 + 8 + 24);  // agent, state, tick, the counters
   return r.ok();
 }
 

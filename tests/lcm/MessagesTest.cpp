@@ -344,6 +344,45 @@ TEST(Messages, ArraysFitFollowsEveryMessageLayout) {
   r.n = 2;
   r.ticks = {4, 7};
   EXPECT_TRUE(fits(r));
+  command_t c;
+  EXPECT_TRUE(fits(c));
+  status_t st;
+  st.process = "cov-sim";
+  EXPECT_TRUE(fits(st));
+}
+
+// A string's length counts its NUL, so it is at least 1; LCM's decode copies length - 1
+// bytes, 2^31 - 1 of them for a length of -2^31 (cov-fuzz found it: a status_t or command_t
+// with that mission length crashed the receiver). The mission's length is the int32 after
+// the fingerprint and utime.
+template <class Msg>
+void refusesImpossibleMissionLengths(Msg m) {
+  std::vector<std::uint8_t> buf = encoded(m);
+  for (std::uint32_t length : {0x80000000u, 0xffffffffu, 0u}) {
+    for (int i = 0; i < 4; ++i)
+      buf[16 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(length >> (24 - 8 * i));
+    EXPECT_FALSE(arraysFit(&m, buf.data(), static_cast<int>(buf.size()))) << length;
+    lcm::LCM lcm("memq://");
+    Endpoint rx(lcm, "m", "rx", 10);
+    Receiver<Msg> r;
+    rx.subscribe<Msg>("C", &Receiver<Msg>::on, &r);
+    lcm.publish("C", buf.data(), static_cast<unsigned int>(buf.size()));
+    while (lcm.handleTimeout(0) > 0) {
+    }
+    EXPECT_EQ(r.handled, 0);
+    EXPECT_EQ(rx.counters().rejectedDecode, 1);
+  }
+}
+
+TEST(Messages, AStringLengthBelowOneIsRefusedBeforeDecoding) {
+  refusesImpossibleMissionLengths(tick_t{});
+  refusesImpossibleMissionLengths(command_t{});
+  refusesImpossibleMissionLengths(coverage_delta_t{});
+  refusesImpossibleMissionLengths(objectives_t{});
+  refusesImpossibleMissionLengths(map_tile_t{});
+  refusesImpossibleMissionLengths(metrics_t{});
+  refusesImpossibleMissionLengths(status_t{});
+  refusesImpossibleMissionLengths(repair_t{});
 }
 
 /// Agent 2's deltas of steps 4 and 7, asked for again.

@@ -79,17 +79,19 @@ bool isValid(const metrics_t& m, const MessageLimits& l);
 bool isValid(const status_t& m, const MessageLimits& l);
 bool isValid(const repair_t& m, const MessageLimits& l);
 
-/// Checks, before decoding, that every array count of an encoded message fits in its bytes.
-/// LCM's generated decode resizes a vector to the count it reads before it checks the buffer,
-/// so a forged count of 2^31 would allocate and zero 16 GiB (docs/PLATFORM.md "LCM"): a
-/// receiver must refuse it first. Messages without arrays always pass.
+/// Checks, before decoding, that every array count and string length of an encoded message
+/// fits in its bytes. LCM's generated decode resizes a vector to the count it reads before it
+/// checks the buffer, so a forged count of 2^31 would allocate and zero 16 GiB, and copies a
+/// string of its length - 1 bytes, 2^31 - 1 of them for a length of -2^31 (docs/PLATFORM.md
+/// "LCM"): a receiver must refuse them first.
 bool arraysFit(const tick_t*, const void* data, int size);
+bool arraysFit(const command_t*, const void* data, int size);
+bool arraysFit(const status_t*, const void* data, int size);
 bool arraysFit(const coverage_delta_t*, const void* data, int size);
 bool arraysFit(const objectives_t*, const void* data, int size);
 bool arraysFit(const map_tile_t*, const void* data, int size);
 bool arraysFit(const metrics_t*, const void* data, int size);
 bool arraysFit(const repair_t*, const void* data, int size);
-inline bool arraysFit(const void*, const void*, int) { return true; }
 
 /// Cuts every array of a decoded message to its count. LCM's generated decode resizes an
 /// array only when its count is not 0, so a message decoded into the one a receiver reuses
