@@ -19,3 +19,18 @@ if(COV_SANITIZE)
     add_link_options(-fno-sanitize=vptr)
   endif()
 endif()
+
+# COV_FUZZ: the libFuzzer targets of the fuzz drivers (tests/fuzz/, cov_fuzz_<type>;
+# tests/README.md "Fuzzing"). Needs clang with libFuzzer (Debian: clang-14, libfuzzer-14-dev,
+# libclang-rt-14-dev; CXX=clang++-14). Every target gets libFuzzer's coverage instrumentation
+# and AddressSanitizer.
+option(COV_FUZZ "Build the libFuzzer targets of the fuzz drivers (clang)" OFF)
+if(COV_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "COV_FUZZ=ON needs clang with libFuzzer, not ${CMAKE_CXX_COMPILER_ID} "
+                        "(apt-get install clang-14 libfuzzer-14-dev libclang-rt-14-dev; "
+                        "CXX=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address)
+endif()
