@@ -335,6 +335,48 @@ TEST(Scenario, OutOfRangeIsAnError) {
                   {"bad.ini", "[robot]", "starts", "150 10", "outside"});
 }
 
+TEST(Scenario, NumbersThatWouldOverflowOrNeedMoreMemoryThanTheMachineHasAreRefused) {
+  struct Case {
+    std::string text;
+    std::vector<std::string> parts;
+  };
+  const std::vector<Case> cases{
+      // 1000 / 1e-300 = 1e303 steps; 1e12 / 0.1 = 1e13 steps: more than 2^40 = 1.1e12.
+      {"[mission]\ndt = 1e-300\n",
+       {"[mission]", "dt", "\"1e-300\"", "1e+303 steps", "2^40",
+        "must be >= 9.094947017729282e-10"}},
+      {"[mission]\nduration = 1e12\n",
+       {"[mission]", "duration", "\"1e12\"", "1e+13 steps", "must be <= 109951162777.6"}},
+      // 31623² ≈ 10^9 cells at 72 bytes: 72 GB, more than any test machine has available; the
+      // key named is the one furthest from its default (x_max: 316 times 100).
+      {"[domain]\nx_max = 31623\ny_max = 31623\nresolution = 1\n",
+       {"[domain]", "x_max", "\"31623\"", "1000014129 cells", "72 bytes per cell", "MemAvailable"}},
+      // The same number of cells by a fine resolution names the resolution.
+      {"[domain]\nresolution = 0.0031623\n",
+       {"[domain]", "resolution", "\"0.0031623\"", "1000014129 cells", "MemAvailable"}},
+      // Λ can reach K_max·B/(−A) = 3000·1e308·200: over 10^4 cells the squared error must stay
+      // below 1e290, so Λ ≤ 1e143 and B ≤ 1e143/(3000·200) = 1.6667e137; with A = −1e−300,
+      // Λ reaches 3000·(1/400)·1e300 = 7.5e300: A must be <= −7.5/1e143.
+      {"[coverage]\nB = 1e308\n",
+       {"[coverage]", "B", "\"1e308\"", "K·B/(−A) = inf", "must be <= 1.66666666666666"}},
+      {"[coverage]\nA = -1e-300\n",
+       {"[coverage]", "A", "\"-1e-300\"", "K = 3000", "must be <= -7.4999999999999"}},
+      {"[coverage]\ntarget = 1e200\n", {"[coverage]", "target", "\"1e200\"", "<= 1e+143"}},
+      {"[robot]\nradius = 1e308\n", {"[robot]", "radius", "\"1e308\"", "patches", "MemAvailable"}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.text);
+    std::vector<std::string> parts = c.parts;
+    parts.push_back("bad.ini");
+    expectTextError(kMinimal + c.text, parts);
+  }
+  // Just inside the limits: a mission of 2^40 steps, Λ* = 1e143, a footprint as large as the
+  // domain.
+  EXPECT_NO_THROW(Scenario::parse(kMinimal + "[mission]\nduration = 109951162777.6\n", "ok.ini"));
+  EXPECT_NO_THROW(Scenario::parse(kMinimal + "[coverage]\ntarget = 1e143\n", "ok.ini"));
+  EXPECT_NO_THROW(Scenario::parse(kMinimal + "[robot]\nradius = 100\n", "ok.ini"));
+}
+
 TEST(Scenario, CountStartsMismatchIsAnError) {
   expectTextError("[team]\nclasses = robot\n[robot]\ncount = 3\nstarts = \"1 1; 2 2\"\n",
                   {"bad.ini", "[robot]", "count", "\"3\"", "number of starts (2)"});

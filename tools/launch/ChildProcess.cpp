@@ -18,19 +18,34 @@ namespace cov::launch {
 
 ChildProcess::ChildProcess(std::string name, const std::string& exe,
                            const std::vector<std::string>& args, int nice)
-    : name_(std::move(name)) {
+    : name_(std::move(name)), exe_(exe), args_(args), nice_(nice) {
+  start();
+}
+
+void ChildProcess::restart() {
+  if (!poll()) return;
+  exited_ = false;
+  status_ = 0;
+  statusKnown_ = true;
+  ++restarts_;
+  start();
+}
+
+void ChildProcess::start() {
   process::SpawnOptions o;
   o.ownProcessGroup = true;
   o.defaultStopSignals = true;
-  o.nice = nice;
+  o.nice = nice_;
+  const std::string& exe = exe_;
   const std::string path = process::findProgram(exe);
   process::Spawned s;
   try {
-    s = process::spawn(path.empty() ? exe : path, args, o);
+    s = process::spawn(path.empty() ? exe : path, args_, o);
   } catch (const std::system_error& e) {
     throw std::runtime_error("fork for " + name_ + ": " + e.code().message());
   }
   pid_ = s.pid;
+  startedAt_ = net::nowSeconds();
   // The child has ended with status 126 (a set-up step) or 127 (exec), which poll() reports as
   // the child's exit.
   if (!s.started())

@@ -18,6 +18,13 @@ class ChildProcess {
                int nice = 0);
 
   const std::string& name() const { return name_; }
+  /// Starts the program again with the same command, once it has ended (--on-exit restart).
+  /// @throw std::runtime_error
+  void restart();
+  /// Times restart() started it again.
+  int restarts() const { return restarts_; }
+  /// When it was last started [s, net::nowSeconds()].
+  double startedAt() const { return startedAt_; }
   pid_t pid() const { return pid_; }
   bool running() const { return !exited_; }
   /// Reaps the child if it has ended. @return true when it is (now or before) ended.
@@ -29,7 +36,14 @@ class ChildProcess {
   bool succeeded() const;
 
  private:
+  void start();
+
   std::string name_;
+  std::string exe_;
+  std::vector<std::string> args_;
+  int nice_{0};
+  int restarts_{0};
+  double startedAt_{0.0};
   pid_t pid_{-1};
   bool exited_{false};
   int status_{0};

@@ -22,6 +22,15 @@ namespace {
 
 // The logger runs ahead of the nodes when the system allows (see startChildren).
 constexpr int kLoggerNice = -10;
+// --on-exit restart: a child is started again at most once per kRestartGap wall seconds after
+// its last start, and at most kMaxRestarts times (a program that cannot run is not restarted
+// in a loop); after that it is left out, as with continue.
+constexpr double kRestartGap = 1.0;
+constexpr int kMaxRestarts = 10;
+
+const char* policyName(OnExit p) {
+  return p == OnExit::kStop ? "stop" : p == OnExit::kContinue ? "continue" : "restart";
+}
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
@@ -53,6 +62,13 @@ lcm::LCM& opened(lcm::LCM& lcm, const std::string& url) {
 
 }  // namespace
 
+OnExit parseOnExit(const std::string& option, const std::string& value) {
+  if (value == "stop") return OnExit::kStop;
+  if (value == "continue") return OnExit::kContinue;
+  if (value == "restart") return OnExit::kRestart;
+  throw UsageError(option + " \"" + value + "\": expected stop, continue or restart");
+}
+
 LaunchOptions parseLaunchOptions(int argc, char** argv) {
   // Launcher flags are taken out; the rest is parsed as the nodes' own options.
   LaunchOptions o;
@@ -80,7 +96,13 @@ LaunchOptions parseLaunchOptions(int argc, char** argv) {
       o.plots = false;
     else if (a == "--progress")
       o.progress = true;
-    else {
+    else if (a == "--on-exit")
+      o.onExit = parseOnExit(a, value());
+    else if (a == "--on-exit-sim") {
+      o.onSimExit = parseOnExit(a, value());
+      if (o.onSimExit == OnExit::kContinue)
+        throw UsageError("--on-exit-sim continue: without cov-sim nothing moves (stop or restart)");
+    } else {
       if (a == "--mission") missionGiven = true;
       if (a == "--id" || a == "--dump-map") throw UsageError(a + " is a cov-agent/cov-sim option");
       nodeArgv.push_back(argv[i]);
@@ -163,22 +185,52 @@ void Launcher::startLateAgents(double now) {
   lateToStart_.clear();
 }
 
-// A child that ended is a failure unless it is cov-sim ending well, or any child ending well
-// once the mission is over.
-bool Launcher::childDied() {
+// A child that ended is a death unless it is cov-sim ending well, or any child ending well
+// once the mission is over. A death is reported, and handled as --on-exit (the agents and
+// the coordinator) or --on-exit-sim says; lcm-logger's is reported alone. @return true when
+// the mission must stop.
+bool Launcher::childDied(double now) {
   const bool ending = simDone_ || collector_.finished();
-  bool failed = false;
-  for (auto& c : children_) {
+  bool stop = false;
+  deaths_.resize(children_.size(), 0);
+  for (std::size_t i = 0; i < children_.size(); ++i) {
+    ChildProcess& c = children_[i];
+    const bool isSim = c.name() == net::kSimName;
+    const bool isLogger = c.name() == "lcm-logger";
+    const OnExit policy = isSim ? o_.onSimExit : isLogger ? OnExit::kContinue : o_.onExit;
     if (c.running() && c.poll()) {
-      if (c.name() == "cov-sim" && c.succeeded()) {
+      if (isSim && c.succeeded()) {
         simDone_ = true;
-      } else if (!(ending && c.succeeded())) {
-        std::cerr << "cov-launch: " << c.name() << " died: " << c.describe() << "\n";
-        failed = true;
+        continue;
       }
+      if (ending && c.succeeded()) continue;
+      ++deaths_[i];
+      const bool restartable = policy == OnExit::kRestart && c.restarts() < kMaxRestarts;
+      std::cerr << "cov-launch: " << c.name() << " died: " << c.describe() << " ("
+                << (policy == OnExit::kStop ? "stopping the mission"
+                    : restartable           ? "starting it again"
+                                            : "going on without it")
+                << ", --on-exit" << (isSim ? "-sim " : " ") << policyName(policy) << ")\n";
+      stop = stop || policy == OnExit::kStop;
+    }
+    // A restart waits kRestartGap after the last start; none once the mission is over.
+    if (!c.running() && deaths_[i] > 0 && policy == OnExit::kRestart && !ending &&
+        c.restarts() < kMaxRestarts && now - c.startedAt() >= kRestartGap) {
+      c.restart();
+      std::cerr << "cov-launch: started " << c.name() << " again (restart " << c.restarts()
+                << " of at most " << kMaxRestarts << ")\n";
     }
   }
-  return failed;
+  return stop;
+}
+
+// processes.csv: each child's deaths during the mission, restarts and last exit.
+void Launcher::writeProcesses() const {
+  std::ofstream f(outDir_ + "/processes.csv");
+  f << "process,deaths,restarts,exit\n";
+  for (std::size_t i = 0; i < children_.size(); ++i)
+    f << children_[i].name() << ',' << (i < deaths_.size() ? deaths_[i] : 0) << ','
+      << children_[i].restarts() << ',' << children_[i].describe() << '\n';
 }
 
 // Over when cov-sim has ended, the others too and every sample is in, or 5 s after the end
@@ -215,7 +267,7 @@ int Launcher::waitForTheTeam() {
       return 130;
     }
     startLateAgents(now);
-    if (childDied()) return 1;
+    if (childDied(now)) return 1;
     if (teamFinished(now)) return 0;
     if (o_.timeout > 0.0 && now - t0_ > o_.timeout) {
       std::cerr << "cov-launch: timeout after " << o_.timeout << " s\n";
@@ -225,13 +277,19 @@ int Launcher::waitForTheTeam() {
   }
 }
 
+// Stops the children; a child that failed at the end is a failure (one that died during the
+// mission was handled by --on-exit, in childDied).
 int Launcher::collectChildren(int exitCode, bool stopped) {
   stopChildren(children_, o_.grace);
   std::cerr << "cov-launch: exit codes:";
-  for (const auto& c : children_) {
+  deaths_.resize(children_.size(), 0);
+  for (std::size_t i = 0; i < children_.size(); ++i) {
+    const ChildProcess& c = children_[i];
     std::cerr << " " << c.name() << "=" << c.describe() << ";";
-    if (!stopped && !c.succeeded() && c.name() != "lcm-logger") exitCode = exitCode ? exitCode : 1;
+    if (!stopped && !c.succeeded() && c.name() != "lcm-logger" && deaths_[i] == 0)
+      exitCode = exitCode ? exitCode : 1;
   }
+  writeProcesses();
   std::cerr << "\ncov-launch: counters: " << collector_.endpoint().counters().line() << "\n";
   for (const auto& [name, s] : collector_.statuses())
     std::cerr << "cov-launch: last status of " << name << ": state " << int(s.state) << " tick "

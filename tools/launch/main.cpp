@@ -15,7 +15,9 @@ constexpr const char* kUsage =
     "usage: cov-launch SCENARIO.ini [--mode lockstep|realtime] [--log FILE.lcm]\n"
     "                  [--lcm-url URL] [--seed N] [--set section.key=value ...] [--out DIR]\n"
     "                  [--mission ID] [--late-agent I] [--late-delay S] [--dump-maps]\n"
-    "                  [--grace S] [--timeout S] [--no-plots] [--progress] [node options]\n"
+    "                  [--grace S] [--timeout S] [--no-plots] [--progress]\n"
+    "                  [--on-exit stop|continue|restart] [--on-exit-sim stop|restart]\n"
+    "                  [node options]\n"
     "\n"
     "  --log FILE        also run lcm-logger into FILE\n"
     "  --out DIR         output folder (default: runs/<scenario>-lcm-<date>-<time>/)\n"
@@ -26,6 +28,11 @@ constexpr const char* kUsage =
     "  --timeout S       stop the mission after S wall seconds (default: none)\n"
     "  --no-plots        no fig2.png\n"
     "  --progress        progress lines on stderr even when it is not a terminal\n"
+    "  --on-exit P       when an agent or the coordinator dies before the end: stop the\n"
+    "                    mission, continue without it (default), or restart it (the same\n"
+    "                    command, at most 10 times, 1 s apart); reported on stderr and in\n"
+    "                    DIR/processes.csv\n"
+    "  --on-exit-sim P   the same for cov-sim, the world: stop (default) or restart\n"
     "node options, handed to every child (cov-sim --help): --rtf --deadline --start-timeout\n"
     "  --keyframe-every --tile --sample-every --drain --queue --power --quiet\n";
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -36,6 +37,104 @@ const std::array<const char*, 6> kFixedSections{"domain",     "coverage", "missi
 
 constexpr long long kMaxCount = 100000;
 constexpr long long kMaxQ = 1000;
+
+// The limits of checkSizes (docs/ARCHITECTURE.md "Errors").
+// Steps of a mission: tick k and t_k = k·dt stay exact (k < 2^53) with room to spare, and a
+// mission at dt = 0.1 may still last 1.1·10^11 time units.
+constexpr double kMaxSteps = 1099511627776.0;  // 2^40
+// Resident bytes per grid cell of one process (the domain's arrays, the map, the
+// distribution's buffers, Algorithm 1's labels): cov-run measured 68 (RSS of 2000 × 2000 and
+// 1000 × 1000 cells: 318 and 119 MB).
+constexpr double kBytesPerCell = 72.0;
+// Σ (Λ − Λ*)² over the cells, and Σ M² (M = Λ/s with s ≥ CoverageMap::kRenormaliseBelow =
+// 1e-3, so up to 10^6 times more), must stay below DBL_MAX ≈ 1.8e308.
+constexpr double kMaxSquaredSum = 1e290;
+
+// MemAvailable of /proc/meminfo [bytes]; nothing where it cannot be read.
+std::optional<double> availableMemory() {
+  std::ifstream f("/proc/meminfo");
+  std::string key;
+  double kib = 0.0;
+  std::string unit;
+  while (f >> key >> kib >> unit)
+    if (key == "MemAvailable:") return kib * 1024.0;
+  return std::nullopt;
+}
+
+std::string gigabytes(double bytes) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g GB", bytes / 1e9);
+  return b;
+}
+
+// The numbers that would overflow, underflow, give NaN or need more memory than the machine
+// has, refused before any run with the key and the limit: the step count, the grid's size,
+// the largest Λ the dynamics can reach (K·B/(−A), eq. (1)'s equilibrium under the highest
+// power) and Λ* against the squared sums, the footprints' patches.
+void checkSizes(const ScenarioIni& ini, const Scenario& s) {
+  const double steps = s.duration / s.dt;
+  if (!(steps <= kMaxSteps)) {
+    const bool blameDt = Scenario{}.dt / s.dt >= s.duration / Scenario{}.duration;
+    const std::string why = "duration / dt = " + shortestText(steps) +
+                            " steps, more than 2^40 = " + shortestText(kMaxSteps);
+    if (blameDt)
+      ini.fail("mission", "dt", why + ": must be >= " + shortestText(s.duration / kMaxSteps));
+    ini.fail("mission", "duration", why + ": must be <= " + shortestText(s.dt * kMaxSteps));
+  }
+  // A limit names the key furthest from its default (Scenario{}) by ratio.
+  const Scenario d;
+  const Domain::Geometry& g = s.geometry;
+  const double sideX = std::ceil((g.xMax - g.xMin) / g.resolution);
+  const double sideY = std::ceil((g.yMax - g.yMin) / g.resolution);
+  const double cells = sideX * sideY;
+  const double fine = d.geometry.resolution / g.resolution;
+  const double wideX = (g.xMax - g.xMin) / (d.geometry.xMax - d.geometry.xMin);
+  const double wideY = (g.yMax - g.yMin) / (d.geometry.yMax - d.geometry.yMin);
+  const std::string gridKey = fine >= std::max(wideX, wideY) ? "resolution"
+                              : wideX >= wideY               ? "x_max"
+                                                             : "y_max";
+  if (const std::optional<double> available = availableMemory()) {
+    const std::string more =
+        ", more than the " + gigabytes(*available) + " available (/proc/meminfo MemAvailable)";
+    const double need = cells * kBytesPerCell;
+    if (!(need <= *available))
+      ini.fail("domain", gridKey,
+               shortestText(cells) + " cells need about " + gigabytes(need) + " (" +
+                   shortestText(kBytesPerCell) + " bytes per cell) in every process" + more);
+    // Each agent's deposit is a patch over its footprint's bounding box, 8 bytes a cell.
+    for (const AgentClass& c : s.classes) {
+      const double side = 2.0 * std::ceil(c.motion.radius / g.resolution) + 1.0;
+      const double patches = side * side * 8.0 * c.size();
+      if (!(patches <= *available))
+        ini.fail(c.name, "radius",
+                 "the footprints' patches of " + shortestText(side) + " × " + shortestText(side) +
+                     " cells need about " + gigabytes(patches) + more);
+    }
+  }
+  if (!(cells <= static_cast<double>(std::numeric_limits<int>::max())))
+    ini.fail("domain", gridKey,
+             shortestText(cells) + " cells: must be at most 2^31 - 1 = 2147483647");
+
+  const double perCellLimit = std::sqrt(kMaxSquaredSum / cells);  // the largest Λ, Λ* allowed
+  const double target = s.target.png.empty() ? s.target.value : s.target.hi;
+  if (!(target <= perCellLimit))
+    ini.fail("coverage", s.target.png.empty() ? "target" : "target_range",
+             "over " + shortestText(cells) +
+                 " cells the squared error overflows: must be <= " + shortestText(perCellLimit));
+  double peak = 0.0;  // the highest power of any class
+  for (const AgentClass& c : s.classes)
+    peak = std::max(peak, c.power.law == kConstantLaw ? c.power.k : c.power.kMax);
+  const double lambdaMax = peak * s.B / -s.A;
+  if (!(lambdaMax <= perCellLimit)) {
+    const std::string why = "Λ can reach K·B/(−A) = " + shortestText(lambdaMax) +
+                            " (K = " + shortestText(peak) +
+                            ", the highest power), whose squared error " + "over " +
+                            shortestText(cells) + " cells overflows: ";
+    if (s.B / d.B >= d.A / s.A)
+      ini.fail("coverage", "B", why + "must be <= " + shortestText(perCellLimit * -s.A / peak));
+    ini.fail("coverage", "A", why + "must be <= " + shortestText(-peak * s.B / perCellLimit));
+  }
+}
 
 bool contains(const std::vector<std::string>& known, const std::string& key) {
   const std::string l = ScenarioIni::lower(key);
@@ -377,6 +476,7 @@ Scenario Scenario::parse(const std::string& text, const std::string& origin,
       s.compare.push_back(*p);
     }
   }
+  checkSizes(ini, s);
   return s;
 }
 
