@@ -24,8 +24,9 @@ AgentNode::AgentNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOpt
       controller_(makeAgentController(scenario, options.agentId, options.power)),
       keyframeNotBefore_(net::nowUtime() + kKeyframeGuard) {
   endpoint_.subscribe<objectives_t>(net::kObjectivesChannel, &AgentNode::onObjectives, this,
-                                    limits_);
-  endpoint_.subscribe<map_tile_t>(net::kMapTileChannel, &AgentNode::onTile, this, limits_);
+                                    inWindow<objectives_t>());
+  endpoint_.subscribe<map_tile_t>(net::kMapTileChannel, &AgentNode::onTile, this,
+                                  inWindow<map_tile_t>());
 }
 
 void AgentNode::onFirstTick(const tick_t& m) {

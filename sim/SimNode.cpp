@@ -44,7 +44,7 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
       powerName_(teamPowerName(scenario, options.power)),
       seed_(options.seed.value_or(scenario.seed)) {
   if (agents_ <= 0) throw std::invalid_argument("cov-sim: the team has no agent");
-  limits_ = {agents_, map_.domain().sizeX(), map_.domain().sizeY()};
+  limits_ = net::messageLimits(scenario_, map_.domain());
   const std::vector<int> classes = teamClasses(scenario_);
   for (int c : classes) {
     const AgentClass& k = scenario_.classes[static_cast<std::size_t>(c)];
@@ -66,8 +66,13 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
   // Only the last sample: each one is published, and a mission may never end.
   metrics_.start(map_, 0, MetricsTracker::History::kLast);
 
-  endpoint_.subscribe<command_t>(net::kCommandChannel, &SimNode::onCommand, this, limits_);
-  endpoint_.subscribe<objectives_t>(net::kObjectivesChannel, &SimNode::onObjectives, this, limits_);
+  // Commands and objectives answer a tick cov-sim has published: none of a later one.
+  endpoint_.subscribe<command_t>(
+      net::kCommandChannel, &SimNode::onCommand, this,
+      [this](const command_t& m) { return net::isValid(m, limits_) && m.tick <= tick_; });
+  endpoint_.subscribe<objectives_t>(
+      net::kObjectivesChannel, &SimNode::onObjectives, this,
+      [this](const objectives_t& m) { return net::isValid(m, limits_) && m.tick <= tick_; });
   endpoint_.subscribe<status_t>(net::kStatusChannel, &SimNode::onStatus, this, limits_);
   endpoint_.subscribe<repair_t>(net::kRepairChannel, &SimNode::onRepair, this, limits_);
   created_ = net::nowSeconds();

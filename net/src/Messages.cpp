@@ -1,7 +1,9 @@
 #include <cov/net/Messages.h>
+#include <cov/net/ProcessNames.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cov::net {
 
@@ -151,6 +153,7 @@ std::optional<BoxStats> distributionOf(const metrics_t& msg) {
 }
 
 namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 bool finite(double x) { return std::isfinite(x); }
 bool agentOk(int a, const MessageLimits& l) { return a >= 0 && a < l.agents; }
 template <class V>
@@ -342,11 +345,48 @@ void fitArrays(metrics_t& m) {
 
 void fitArrays(repair_t& m) { fit(m.ticks, m.n); }
 
+MessageLimits messageLimits(const Scenario& scenario, const Domain& domain) {
+  MessageLimits l;
+  l.agents = scenario.agentCount();
+  l.sizeX = domain.sizeX();
+  l.sizeY = domain.sizeY();
+  l.totalTicks = static_cast<std::int64_t>(scenario.steps());
+  l.dt = scenario.dt;
+  // A footprint's box spans the cells of [p − R, p + R]: at most ⌈2R/h⌉ + 1, one more at a
+  // cell edge.
+  double radius = 0.0;
+  for (const AgentClass& c : scenario.classes) radius = std::max(radius, c.motion.radius);
+  const double side = std::ceil(2.0 * radius / domain.resolution()) + 2.0;
+  l.maxPatchSide = side < kMaxPatchSide ? static_cast<int>(side) : kMaxPatchSide;
+  return l;
+}
+
+bool isTimeOf(double t, double expected, double dt) {
+  return finite(t) && std::abs(t - expected) <= 1e-6 * dt + 1e-12 * std::abs(expected);
+}
+
+namespace {
+// A tick of the mission, and its time t_k = k·dt.
+bool tickOk(std::int64_t k, const MessageLimits& l) { return k >= 0 && k <= l.totalTicks; }
+bool tickTimeOk(std::int64_t k, double t, const MessageLimits& l) {
+  return tickOk(k, l) && isTimeOf(t, static_cast<double>(k) * l.dt, l.dt);
+}
+// A step k (a deposit, a command) is over [t_k, t_k+1]: the last tick has none.
+bool stepOk(std::int64_t k, const MessageLimits& l) { return k >= 0 && k < l.totalTicks; }
+// [x0, x0 + w) meets [0, size), in 64 bits.
+bool meets(std::int32_t x0, std::int32_t w, int size) {
+  return x0<size&& static_cast<std::int64_t>(x0) + w> 0;
+}
+}  // namespace
+
 bool isValid(const tick_t& m, const MessageLimits& l) {
-  if (m.n_agents != l.agents || m.tick < 0 || m.tick > m.total_ticks || !finite(m.t)) return false;
+  if (m.sender != kSimName || m.n_agents != l.agents || m.total_ticks != l.totalTicks ||
+      !tickTimeOk(m.tick, m.t, l))
+    return false;
   for (int i = 0; i < m.n_agents; ++i) {
     const pose_t& p = m.poses[static_cast<std::size_t>(i)];
-    if (p.agent != i || !finite(p.x) || !finite(p.y) || !finite(p.vx) || !finite(p.vy))
+    if (p.agent != i || p.tick != m.tick || p.t != m.t || !finite(p.x) || !finite(p.y) ||
+        !finite(p.vx) || !finite(p.vy))
       return false;
   }
   int prev = -1;
@@ -358,36 +398,54 @@ bool isValid(const tick_t& m, const MessageLimits& l) {
 }
 
 bool isValid(const command_t& m, const MessageLimits& l) {
-  return agentOk(m.agent, l) && m.tick >= 0 && finite(m.t) && finite(m.ux) && finite(m.uy) &&
-         finite(m.power) && m.power >= 0.0 && finite(m.varsigma) && finite(m.w_loc) &&
-         finite(m.w_glo) && m.objective_id >= -1 && finite(m.objective_x) && finite(m.objective_y);
+  return agentOk(m.agent, l) && agentOf(m.sender, l.agents) == m.agent && stepOk(m.tick, l) &&
+         tickTimeOk(m.tick, m.t, l) && finite(m.ux) && finite(m.uy) && finite(m.power) &&
+         m.power >= 0.0 && finite(m.varsigma) && finite(m.w_loc) && finite(m.w_glo) &&
+         m.objective_id >= -1 && finite(m.objective_x) && finite(m.objective_y);
 }
 
 bool isValid(const coverage_delta_t& m, const MessageLimits& l) {
-  return agentOk(m.agent, l) && m.tick >= 0 && finite(m.stamp) && m.width >= 0 && m.height >= 0 &&
-         m.width <= kMaxPatchSide && m.height <= kMaxPatchSide &&
+  // From the depositing agent, or from the coordinator answering a repair (repair_t).
+  const bool senderOk = agentOf(m.sender, l.agents) == m.agent || m.sender == kCoordinatorName;
+  // An empty patch (a footprint off the grid) or a rectangle that meets the grid.
+  const bool rectOk =
+      m.n == 0 || (meets(m.cx0, m.width, l.sizeX) && meets(m.cy0, m.height, l.sizeY));
+  return agentOk(m.agent, l) && senderOk && stepOk(m.tick, l) &&
+         isTimeOf(m.stamp, static_cast<double>(m.tick + 1) * l.dt, l.dt) && m.width >= 0 &&
+         m.height >= 0 && m.width <= l.maxPatchSide && m.height <= l.maxPatchSide &&
          static_cast<std::int64_t>(m.n) == static_cast<std::int64_t>(m.width) * m.height &&
-         allFinite(m.increments);
+         rectOk && allFinite(m.increments);
 }
 
 bool isValid(const objectives_t& m, const MessageLimits& l) {
-  if (m.n_agents != l.agents || m.tick < 0 || !finite(m.t) || m.n_blobs < 0) return false;
+  if (m.sender != kCoordinatorName || m.n_agents != l.agents || !tickTimeOk(m.tick, m.t, l) ||
+      m.n_blobs < 0)
+    return false;
   for (std::int32_t id : m.objective_id)
     if (id < -1) return false;  // -1: a point that stands for no objective
   for (std::int32_t cells : m.blob_cells)
     if (cells < 0) return false;
+  for (double born : m.blob_born)
+    if (!(born >= 0.0 && born <= m.t + l.dt)) return false;  // NaN fails too
   return allFinite(m.point_x) && allFinite(m.point_y) && allFinite(m.blob_x) &&
-         allFinite(m.blob_y) && allFinite(m.blob_error) && allFinite(m.blob_born);
+         allFinite(m.blob_y) && allFinite(m.blob_error);
 }
 
 bool isValid(const map_tile_t& m, const MessageLimits& l) {
+  // The coordinator's keyframe, or an agent's map asked for by a repair (repair_t KEYFRAME).
+  if (m.sender != kCoordinatorName && agentOf(m.sender, l.agents) < 0) return false;
+  // Keyframes are numbered from 0, at most one per tick; the map holds deposits of the steps
+  // before its tick.
+  if (!tickTimeOk(m.tick, m.t, l) || m.keyframe < 0 || m.keyframe > m.tick + 1) return false;
+  for (std::int64_t a : m.applied_tick)
+    if (a < -1 || a >= m.tick) return false;
   // The tile inside the grid, compared without sums that could overflow (cx0 ≥ 0 first), and
   // no more tiles than cells: a receiver allocates a flag per tile.
   const std::int64_t cells = static_cast<std::int64_t>(l.sizeX) * l.sizeY;
   return m.tile_count > 0 && m.tile_count <= cells && m.tile_index >= 0 &&
-         m.tile_index < m.tile_count && m.tick >= 0 && finite(m.t) && m.cx0 >= 0 && m.cy0 >= 0 &&
-         m.cx0 < l.sizeX && m.cy0 < l.sizeY && m.width > 0 && m.height > 0 &&
-         m.width <= l.sizeX - m.cx0 && m.height <= l.sizeY - m.cy0 &&
+         m.tile_index < m.tile_count && m.cx0 >= 0 && m.cy0 >= 0 && m.cx0 < l.sizeX &&
+         m.cy0 < l.sizeY && m.width > 0 && m.height > 0 && m.width <= l.sizeX - m.cx0 &&
+         m.height <= l.sizeY - m.cy0 &&
          static_cast<std::int64_t>(m.n) == static_cast<std::int64_t>(m.width) * m.height &&
          m.n_agents == l.agents && allFinite(m.values);
 }
@@ -397,24 +455,34 @@ bool isValid(const metrics_t& m, const MessageLimits& l) {
       !m.has_distribution ||
       (finite(m.lambda_min) && finite(m.lambda_q1) && finite(m.lambda_median) &&
        finite(m.lambda_q3) && finite(m.lambda_max) && finite(m.lambda_mean));
-  return m.tick >= 0 && m.tick <= m.total_ticks && m.n_agents == l.agents && finite(m.t) &&
-         finite(m.error) && finite(m.rms_error) && finite(m.mean_error) && finite(m.mean_power) &&
-         m.objectives >= 0 && distributionOk && allFinite(m.path_length);
+  for (double d : m.path_length)
+    if (!(d >= 0.0 && d < kInfinity)) return false;
+  return m.sender == kSimName && m.total_ticks == l.totalTicks && tickTimeOk(m.tick, m.t, l) &&
+         m.n_agents == l.agents && finite(m.error) && finite(m.rms_error) && finite(m.mean_error) &&
+         finite(m.mean_power) && m.objectives >= 0 && distributionOk;
 }
 
 bool isValid(const status_t& m, const MessageLimits& l) {
-  return m.agent >= -1 && m.agent < l.agents && m.state >= status_t::STARTING &&
-         m.state <= status_t::STOPPED;
+  // The process and agent its sender is: an agent says "cov-agent" and its index, the
+  // others their own name and -1.
+  const int agent = agentOf(m.sender, l.agents);
+  const bool whoOk = agent >= 0
+                         ? m.process == kAgentProcess && m.agent == agent
+                         : isTeamName(m.sender, l.agents) && m.process == m.sender && m.agent == -1;
+  // tick: the last step handled, -1 before a map (an unsynced replica).
+  return whoOk && m.state >= status_t::STARTING && m.state <= status_t::STOPPED && m.tick >= -1 &&
+         m.tick <= l.totalTicks;
 }
 
 bool isValid(const repair_t& m, const MessageLimits& l) {
+  if (!isTeamName(m.sender, l.agents)) return false;
   if (m.kind < repair_t::TICK || m.kind > repair_t::KEYFRAME) return false;
   if (m.kind == repair_t::DELTA ? !agentOk(m.agent, l) : m.agent < -1 || m.agent >= l.agents)
     return false;
   if (m.kind != repair_t::DELTA && m.kind != repair_t::KEYFRAME && m.agent != -1) return false;
   if (m.n < 0 || m.n > kMaxRepairTicks || (m.kind == repair_t::KEYFRAME && m.n != 0)) return false;
   for (std::int64_t t : m.ticks)
-    if (t < 0) return false;
+    if (!tickOk(t, l)) return false;
   return true;
 }
 

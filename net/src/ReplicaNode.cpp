@@ -14,11 +14,14 @@ ReplicaNode::ReplicaNode(lcm::LCM& lcm, const Scenario& scenario, const NodeOpti
       identity_(std::move(identity)),
       endpoint_(lcm, options.mission, identity_.sender, options.queueCapacity),
       replica_(scenario.buildDomain(), scenario.A, scenario.B, scenario.dt, scenario.agentCount(),
-               options.mode) {
-  limits_ = {scenario.agentCount(), replica_.map().domain().sizeX(),
-             replica_.map().domain().sizeY()};
-  endpoint_.subscribe<tick_t>(kTickChannel, &ReplicaNode::onTick, this, limits_);
-  endpoint_.subscribe<coverage_delta_t>(kDeltaChannel, &ReplicaNode::onDelta, this, limits_);
+               options.mode),
+      window_(TickWindow::of(options, scenario.dt)) {
+  limits_ = messageLimits(scenario, replica_.map().domain());
+  endpoint_.subscribe<tick_t>(kTickChannel, &ReplicaNode::onTick, this, [this](const tick_t& m) {
+    return isValid(m, limits_) && window_.admitsTick(m.tick, nowSeconds());
+  });
+  endpoint_.subscribe<coverage_delta_t>(kDeltaChannel, &ReplicaNode::onDelta, this,
+                                        inWindow<coverage_delta_t>());
   endpoint_.subscribe<status_t>(kStatusChannel, &ReplicaNode::onStatus, this, limits_);
 }
 
@@ -31,6 +34,7 @@ void ReplicaNode::onTick(const tick_t& m) {
     life_.started();
     onFirstTick(m);
   }
+  window_.reached(m.tick, nowSeconds());
   ticks_.push_back(m);
   process();
 }
@@ -45,7 +49,11 @@ void ReplicaNode::onDelta(const coverage_delta_t& m) {
 }
 
 void ReplicaNode::onStatus(const status_t& m) {
-  if (m.process == kSimName && (m.state == status_t::DONE || m.state == status_t::STOPPED))
+  // A user's stop ends the mission; cov-sim's DONE only near this replica's own end (a
+  // replica still catching up), never mid-mission (docs/ARCHITECTURE.md "The end").
+  if (m.sender != kSimName) return;
+  const bool nearEnd = window_.position() >= limits_.totalTicks - kTicksAhead;
+  if (m.state == status_t::STOPPED || (m.state == status_t::DONE && nearEnd))
     life_.end(nowSeconds());
 }
 
@@ -65,7 +73,7 @@ void ReplicaNode::process() {
       ticks_.pop_front();
       continue;
     }
-    if (m.tick >= m.total_ticks) {
+    if (m.tick >= limits_.totalTicks) {  // the receiver's own scenario ends the mission
       onLastTick(m);
       ticks_.clear();
       life_.end(nowSeconds());

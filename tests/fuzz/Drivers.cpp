@@ -154,7 +154,7 @@ Scenario fuzzScenario() { return test::paperScenario(50.0, 20.0); }
 
 net::MessageLimits fuzzLimits(const Scenario& scenario) {
   const auto d = scenario.buildDomain();
-  return {scenario.agentCount(), d->sizeX(), d->sizeY()};
+  return net::messageLimits(scenario, *d);
 }
 
 Corpus::Corpus(const Scenario& scenario, std::uint64_t seed, std::size_t perType)

@@ -2,6 +2,7 @@
 #include <cov/net/Endpoint.h>
 #include <cov/net/LcmUrl.h>
 #include <cov/net/Messages.h>
+#include <cov/net/ProcessNames.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -21,7 +22,7 @@ void pump(lcm::LCM& lcm) {
 }
 
 coverage_delta_t delta(int w, int h) {
-  coverage_delta_t d;
+  coverage_delta_t d{};
   d.agent = 0;
   d.tick = 0;
   d.stamp = 0.1;
@@ -34,9 +35,9 @@ coverage_delta_t delta(int w, int h) {
 
 TEST(Endpoint, DeliversValidMessagesAndCountsSequenceGaps) {
   lcm::LCM lcm("memq://");
-  Endpoint tx(lcm, "m1", "tx", 100), rx(lcm, "m1", "rx", 100);
+  Endpoint tx(lcm, "m1", agentName(0), 100), rx(lcm, "m1", "rx", 100);
   Sink sink;
-  const MessageLimits limits{2, 10, 10};
+  const MessageLimits limits{2, 10, 10, 100, 0.1};
   rx.subscribe<coverage_delta_t>("D", &Sink::on, &sink,
                                  [&](const coverage_delta_t& m) { return isValid(m, limits); });
   coverage_delta_t d = delta(2, 3);
@@ -46,11 +47,11 @@ TEST(Endpoint, DeliversValidMessagesAndCountsSequenceGaps) {
   ASSERT_EQ(sink.got.size(), 2u);
   EXPECT_EQ(sink.got[1].seq, 1);
   EXPECT_EQ(sink.got[1].mission, "m1");
-  EXPECT_EQ(sink.got[1].sender, "tx");
+  EXPECT_EQ(sink.got[1].sender, agentName(0));
   // Two messages "lost" on the way: the next seen is seq 4.
   d.seq = 4;
   d.mission = "m1";
-  d.sender = "tx";
+  d.sender = agentName(0);
   lcm.publish("D", &d);
   pump(lcm);
   EXPECT_EQ(rx.counters().received, 3);
@@ -105,9 +106,9 @@ TEST(Endpoint, ARestartedSenderIsANewStreamNotALossOrAReorder) {
 
 TEST(Endpoint, RejectsAnotherMissionGarbageAndInvalidFieldsWithoutCrashing) {
   lcm::LCM lcm("memq://");
-  Endpoint other(lcm, "m2", "tx", 100), rx(lcm, "m1", "rx", 100);
+  Endpoint other(lcm, "m2", agentName(0), 100), rx(lcm, "m1", "rx", 100);
   Sink sink;
-  const MessageLimits limits{2, 10, 10};
+  const MessageLimits limits{2, 10, 10, 100, 0.1};
   rx.subscribe<coverage_delta_t>("D", &Sink::on, &sink,
                                  [&](const coverage_delta_t& m) { return isValid(m, limits); });
   coverage_delta_t d = delta(2, 2);
@@ -120,7 +121,7 @@ TEST(Endpoint, RejectsAnotherMissionGarbageAndInvalidFieldsWithoutCrashing) {
   lcm.publish("D", junk, sizeof junk);
   std::vector<std::uint8_t> buf(static_cast<std::size_t>(d.getEncodedSize()));
   d.mission = "m1";
-  d.sender = "tx";
+  d.sender = agentName(0);
   d.encode(buf.data(), 0, static_cast<int>(buf.size()));
   ASSERT_GT(buf.size(), 8u);
   std::vector<std::uint8_t> wrongHash = buf;
@@ -141,10 +142,11 @@ TEST(Endpoint, RejectsAnotherMissionGarbageAndInvalidFieldsWithoutCrashing) {
   // Decodes, but width·height ≠ n; then an agent out of the team.
   coverage_delta_t bad = delta(2, 2);
   bad.width = 3;
-  rx.publish("D", bad);
+  Endpoint agent0(lcm, "m1", agentName(0), 100);
+  agent0.publish("D", bad);
   coverage_delta_t stranger = delta(1, 1);
   stranger.agent = 7;
-  rx.publish("D", stranger);
+  agent0.publish("D", stranger);
   pump(lcm);
   EXPECT_EQ(rx.counters().rejectedInvalid, 2);
   EXPECT_TRUE(sink.got.empty());

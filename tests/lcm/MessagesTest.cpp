@@ -3,6 +3,7 @@
 // receiver's check and counted by an Endpoint, never handed on. memq:// only.
 #include <cov/net/Endpoint.h>
 #include <cov/net/Messages.h>
+#include <cov/net/ProcessNames.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,7 +18,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 template <class Msg>
 std::vector<std::uint8_t> encoded(Msg& m) {
   m.mission = "m";
-  m.sender = "s";
   std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
   m.encode(buf.data(), 0, static_cast<int>(buf.size()));
   return buf;
@@ -32,8 +32,8 @@ Msg overTheWire(Msg m) {
   return out;
 }
 
-/// Publishes `bad` on memq to an Endpoint that checks it with isValid(·, limits): how many
-/// reached the handler, and what the Endpoint counted as invalid.
+/// Publishes `bad` from its sender on memq to an Endpoint that checks it with isValid(·,
+/// limits): how many reached the handler, and what the Endpoint counted as invalid.
 template <class Msg>
 struct Receiver {
   int handled{0};
@@ -42,7 +42,7 @@ struct Receiver {
 template <class Msg>
 std::pair<int, std::int64_t> deliver(Msg bad, const MessageLimits& limits) {
   lcm::LCM lcm("memq://");
-  Endpoint tx(lcm, "m", "tx", 10), rx(lcm, "m", "rx", 10);
+  Endpoint tx(lcm, "m", bad.sender, 10), rx(lcm, "m", "rx", 10);
   Receiver<Msg> r;
   rx.subscribe<Msg>("C", &Receiver<Msg>::on, &r,
                     [&limits](const Msg& m) { return isValid(m, limits); });
@@ -52,18 +52,20 @@ std::pair<int, std::int64_t> deliver(Msg bad, const MessageLimits& limits) {
   return {r.handled, rx.counters().rejectedInvalid};
 }
 
-const MessageLimits kLimits{3, 20, 10};  // 3 agents on a 20 × 10 grid
+// 3 agents on a 20 × 10 grid, 1000 steps of 0.1, patches of at most 7 × 7 cells.
+const MessageLimits kLimits{3, 20, 10, 1000, 0.1, 7};
 
 TEST(Messages, ADepositRoundTripsThroughItsDelta) {
   CoveragePatch p;
-  p.stamp = 1.25;
-  p.cx0 = -1;  // a footprint may stick out of the grid
+  p.stamp = 1.3;  // t_13, the end of step 12
+  p.cx0 = -1;     // a footprint may stick out of the grid
   p.cy0 = 4;
   p.width = 2;
   p.height = 3;
   p.increments = {0.5, 1.0, 0.0, 2.0, 0.125, 3.0};
   coverage_delta_t msg{};
   toMessage(p, 2, 12, msg);
+  msg.sender = agentName(2);
   const coverage_delta_t got = overTheWire(msg);
   EXPECT_EQ(got.agent, 2);
   EXPECT_EQ(got.tick, 12);
@@ -95,6 +97,7 @@ TEST(Messages, AnAgentsDecisionRoundTripsThroughItsCommand) {
   heading.objectiveId = 6;
   command_t msg{};
   toMessage(d, heading, 1, 42, 4.2, msg);
+  msg.sender = agentName(1);
   msg.tick_utime = 0;
   const command_t got = overTheWire(msg);
   EXPECT_EQ(got.agent, 1);
@@ -148,9 +151,10 @@ TEST(Messages, AnObjectivesUpdateRoundTripsAssignmentsAndObjectives) {
   objectives[1].position = Vec2(40.0, 60.5);
   objectives[1].cells = 1;
   objectives[1].error = 0.25;
-  objectives[1].born = 17.5;
+  objectives[1].born = 2.5;
   objectives_t msg{};
   toMessage(assignments, objectives, 30, 3.0, msg);
+  msg.sender = kCoordinatorName;
   const objectives_t got = overTheWire(msg);
   EXPECT_EQ(got.tick, 30);
   EXPECT_EQ(got.t, 3.0);
@@ -208,6 +212,7 @@ TEST(Messages, AMetricsSampleRoundTripsWithAndWithoutItsDistribution) {
   msg.n_agents = 3;
   msg.path_length = {1.0, 2.0, 3.0};
   msg.present = {true, true, false};
+  msg.sender = kSimName;
   toMessage(s, box, msg);
   const metrics_t got = overTheWire(msg);
   ASSERT_TRUE(isValid(got, kLimits));
@@ -259,6 +264,7 @@ bool fits(Msg& m) {
 /// A tile of a keyframe of a 20 × 10 grid, 3 agents: the top right 5 × 2 cells.
 map_tile_t cornerTile() {
   map_tile_t m;
+  m.sender = kCoordinatorName;
   m.keyframe = 1;
   m.tick = 10;
   m.t = 1.0;
@@ -388,6 +394,7 @@ TEST(Messages, AStringLengthBelowOneIsRefusedBeforeDecoding) {
 /// Agent 2's deltas of steps 4 and 7, asked for again.
 repair_t deltaRepair() {
   repair_t m;
+  m.sender = kCoordinatorName;
   m.kind = repair_t::DELTA;
   m.agent = 2;
   m.n = 2;
@@ -428,6 +435,237 @@ TEST(Messages, ARepairRequestNamesAnAgentOnlyWhereItsKindHasOne) {
   m = deltaRepair();
   m.agent = 7;
   EXPECT_EQ(deliver(m, kLimits), (std::pair<int, std::int64_t>{0, 1}));  // dropped and counted
+}
+
+// The receiver's own scenario bounds every tick and time: 1000 steps of 0.1 (kLimits).
+TEST(Messages, TicksAndTimesLieInTheReceiversMissionWithTheirTimesTheirTicksTimesDt) {
+  tick_t t{};
+  t.sender = kSimName;
+  t.tick = 1000;  // the last tick
+  t.t = 100.0;
+  t.total_ticks = 1000;
+  t.n_agents = 3;
+  for (int i = 0; i < 3; ++i) {
+    pose_t p{};
+    p.agent = i;
+    p.tick = t.tick;
+    p.t = t.t;
+    t.poses.push_back(p);
+  }
+  EXPECT_TRUE(isValid(t, kLimits));
+  tick_t m = t;
+  m.tick = std::int64_t{1} << 62;  // the forged tick that made the replicas spin
+  m.t = static_cast<double>(m.tick) * 0.1;
+  for (auto& p : m.poses) p.tick = m.tick, p.t = m.t;
+  EXPECT_FALSE(isValid(m, kLimits));
+  m = t;
+  m.total_ticks = 10;  // the end is the receiver's scenario's, not the message's
+  m.tick = 10;
+  m.t = 1.0;
+  for (auto& p : m.poses) p.tick = m.tick, p.t = m.t;
+  EXPECT_FALSE(isValid(m, kLimits));
+  m = t;
+  m.t = 100.001;  // t_1000 = 100: a thousandth off is not rounding
+  for (auto& p : m.poses) p.t = m.t;
+  EXPECT_FALSE(isValid(m, kLimits));
+  m = t;
+  m.t = std::nextafter(100.0, 200.0);  // one ulp off is
+  for (auto& p : m.poses) p.t = m.t;
+  EXPECT_TRUE(isValid(m, kLimits));
+  m = t;
+  m.poses[1].tick = 999;  // a pose of another tick
+  EXPECT_FALSE(isValid(m, kLimits));
+  m = t;
+  m.sender = kCoordinatorName;  // ticks are cov-sim's
+  EXPECT_FALSE(isValid(m, kLimits));
+
+  // A delta's stamp is the end of its step, (tick + 1)·dt; the last tick has no step.
+  coverage_delta_t d{};
+  d.sender = agentName(1);
+  d.agent = 1;
+  d.tick = 999;
+  d.stamp = 100.0;
+  d.width = d.height = 1;
+  d.n = 1;
+  d.increments = {1.0};
+  EXPECT_TRUE(isValid(d, kLimits));
+  coverage_delta_t e = d;
+  e.stamp = 99.9;  // the start of its step
+  EXPECT_FALSE(isValid(e, kLimits));
+  e = d;
+  e.tick = 1000;
+  e.stamp = 100.1;
+  EXPECT_FALSE(isValid(e, kLimits));
+
+  command_t c{};
+  c.sender = agentName(0);
+  c.tick = 5;
+  c.t = 0.5;
+  EXPECT_TRUE(isValid(c, kLimits));
+  c.t = 1.1e11;
+  EXPECT_FALSE(isValid(c, kLimits));
+
+  // A keyframe 10⁶ at t ≈ 1.1·10¹¹ (the forged tile an agent synced from).
+  map_tile_t k = cornerTile();
+  k.keyframe = 1000000;
+  EXPECT_FALSE(isValid(k, kLimits));  // keyframe numbers grow by one per keyframe tick at most
+  k = cornerTile();
+  k.t = 109951162777.6;
+  EXPECT_FALSE(isValid(k, kLimits));
+  k = cornerTile();
+  k.applied_tick[2] = 10;  // a map at tick 10 holds steps up to 9
+  EXPECT_FALSE(isValid(k, kLimits));
+
+  metrics_t x{};
+  x.sender = kSimName;
+  x.tick = 3;
+  x.t = 0.3;
+  x.total_ticks = 1000;
+  x.n_agents = 3;
+  x.path_length = {0.0, 1.0, 2.0};
+  x.present = {true, true, true};
+  EXPECT_TRUE(isValid(x, kLimits));
+  x.path_length[1] = -1.0;
+  EXPECT_FALSE(isValid(x, kLimits));
+  x.path_length[1] = 1.0;
+  x.tick = 1001;
+  x.t = 100.1;
+  EXPECT_FALSE(isValid(x, kLimits));
+
+  objectives_t o{};
+  o.sender = kCoordinatorName;
+  o.tick = 20;
+  o.t = 2.0;
+  o.n_agents = 3;
+  o.objective_id = {-1, -1, -1};
+  o.has_point = {false, false, false};
+  o.point_x = o.point_y = {0.0, 0.0, 0.0};
+  o.n_blobs = 1;
+  o.blob_id = {1};
+  o.blob_x = o.blob_y = o.blob_error = {1.0};
+  o.blob_cells = {1};
+  o.blob_born = {2.0};
+  EXPECT_TRUE(isValid(o, kLimits));
+  o.blob_born = {40.0};  // born after the update that names it
+  EXPECT_FALSE(isValid(o, kLimits));
+}
+
+// Each message from the roles that publish it (net/ProcessNames.h); a name outside the team is
+// nobody's.
+TEST(Messages, EachMessageComesFromTheRolesThatPublishIt) {
+  EXPECT_EQ(agentOf("cov-agent-2", 3), 2);
+  EXPECT_EQ(agentOf("cov-agent-3", 3), -1);   // the team is 0..2
+  EXPECT_EQ(agentOf("cov-agent-02", 3), -1);  // one spelling per agent
+  EXPECT_EQ(agentOf("cov-agent-", 3), -1);
+  EXPECT_EQ(agentOf("cov-agent-1x", 3), -1);
+  EXPECT_EQ(agentOf("cov-agent-99999999999", 3), -1);
+  EXPECT_EQ(agentOf("cov-sim", 3), -1);
+
+  command_t c{};
+  c.sender = agentName(0);
+  c.agent = 1;  // agent 0 commanding agent 1's robot
+  c.tick = 5;
+  c.t = 0.5;
+  EXPECT_FALSE(isValid(c, kLimits));
+  c.sender = agentName(1);
+  EXPECT_TRUE(isValid(c, kLimits));
+
+  coverage_delta_t d{};
+  d.agent = 2;
+  d.tick = 4;
+  d.stamp = 0.5;
+  d.sender = agentName(1);  // agent 1 depositing for agent 2
+  EXPECT_FALSE(isValid(d, kLimits));
+  d.sender = kCoordinatorName;  // a holder's answer to a repair
+  EXPECT_TRUE(isValid(d, kLimits));
+  d.sender = kSimName;
+  EXPECT_FALSE(isValid(d, kLimits));
+
+  map_tile_t k = cornerTile();
+  k.sender = agentName(2);  // an agent's map, asked for by a repair
+  EXPECT_TRUE(isValid(k, kLimits));
+  k.sender = kSimName;
+  EXPECT_FALSE(isValid(k, kLimits));
+
+  status_t st{};
+  st.sender = kSimName;
+  st.process = kSimName;
+  st.agent = -1;
+  st.state = status_t::DONE;
+  st.tick = 1000;
+  EXPECT_TRUE(isValid(st, kLimits));
+  st.sender = agentName(0);  // an agent saying it is cov-sim
+  EXPECT_FALSE(isValid(st, kLimits));
+  st.process = kAgentProcess;
+  EXPECT_FALSE(isValid(st, kLimits));  // with agent -1
+  st.agent = 0;
+  EXPECT_TRUE(isValid(st, kLimits));
+  st.agent = 1;  // agent 0 speaking for agent 1
+  EXPECT_FALSE(isValid(st, kLimits));
+  st.sender = "cov-intruder";
+  st.process = "cov-intruder";
+  st.agent = -1;
+  EXPECT_FALSE(isValid(st, kLimits));
+  st.sender = st.process = kLaunchName;
+  EXPECT_TRUE(isValid(st, kLimits));
+
+  repair_t r = deltaRepair();
+  r.sender = kLaunchName;
+  EXPECT_TRUE(isValid(r, kLimits));
+  r.sender = "cov-agent-7";
+  EXPECT_FALSE(isValid(r, kLimits));
+}
+
+// A delta's rectangle meets the grid (sums in 64 bits), its sides within the widest footprint.
+TEST(Messages, ADeltaMeetsTheGridWithSidesOfAFootprint) {
+  coverage_delta_t d{};
+  d.sender = agentName(0);
+  d.agent = 0;
+  d.tick = 0;
+  d.stamp = 0.1;
+  d.cx0 = -6;  // columns -6..0: the last one on the grid
+  d.cy0 = 9;   // row 9, the top one
+  d.width = 7;
+  d.height = 1;
+  d.n = 7;
+  d.increments.assign(7, 1.0);
+  EXPECT_TRUE(isValid(d, kLimits));
+  d.cx0 = -7;  // columns -7..-1: off the grid
+  EXPECT_FALSE(isValid(d, kLimits));
+  d.cx0 = 20;
+  EXPECT_FALSE(isValid(d, kLimits));
+  d.cx0 = std::numeric_limits<std::int32_t>::min();  // cx0 + width must not wrap
+  EXPECT_FALSE(isValid(d, kLimits));
+  d.cx0 = 0;
+  d.cy0 = 10;
+  EXPECT_FALSE(isValid(d, kLimits));
+  d.cy0 = 0;
+  d.width = 8;  // wider than a footprint of this scenario
+  d.n = 8;
+  d.increments.assign(8, 1.0);
+  EXPECT_FALSE(isValid(d, kLimits));
+  d.width = d.height = d.n = 0;  // a footprint off the grid deposits nothing
+  d.increments.clear();
+  d.cx0 = 5000;
+  EXPECT_TRUE(isValid(d, kLimits));
+
+  // The limits of a scenario: R = 2 on unit cells spans at most 6 cells (⌈4⌉ + 2).
+  Scenario sc;
+  sc.geometry.xMax = 20;
+  sc.geometry.yMax = 10;
+  sc.duration = 3.0;
+  AgentClass robot;
+  robot.motion.radius = 2.0;
+  robot.count = 2;
+  robot.starts = {Vec2(1, 1), Vec2(2, 2)};
+  sc.classes.push_back(robot);
+  const MessageLimits l = messageLimits(sc, *sc.buildDomain());
+  EXPECT_EQ(l.agents, 2);
+  EXPECT_EQ(l.sizeX, 20);
+  EXPECT_EQ(l.sizeY, 10);
+  EXPECT_EQ(l.totalTicks, 30);
+  EXPECT_EQ(l.dt, 0.1);
+  EXPECT_EQ(l.maxPatchSide, 6);
 }
 
 }  // namespace

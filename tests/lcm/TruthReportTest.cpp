@@ -75,8 +75,10 @@ TEST(SimNode, SendsAMetricsSampleAgainWhenAskedWithANewHeader) {
   Inbox<metrics_t> metrics;
   metrics.listen(launch, net::kMetricsChannel);
   team.publishStatus(net::kCoordinatorName, -1, status_t::READY, -1);
-  team.publishStatus(net::kAgentProcess, 0, status_t::READY, -1);
-  team.publishStatus(net::kAgentProcess, 1, status_t::READY, -1);
+  Endpoint agent0(lcm, kMission, net::agentName(0), kQueue);
+  Endpoint agent1(lcm, kMission, net::agentName(1), kQueue);
+  agent0.publishStatus(net::kAgentProcess, 0, status_t::READY, -1);
+  agent1.publishStatus(net::kAgentProcess, 1, status_t::READY, -1);
   pump(lcm);
   sim.poll();  // starts: the metrics of tick 0
   pump(lcm);

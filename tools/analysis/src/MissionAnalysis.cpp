@@ -70,7 +70,7 @@ MissionAnalysis::MissionAnalysis(const Scenario& scenario, std::string mission, 
     : scenario_(scenario), memq_("memq://"), team_(scenario, sampleEvery) {
   if (!memq_.good()) throw std::runtime_error("MissionAnalysis: cannot open memq://");
   const auto domain = scenario.buildDomain();
-  limits_ = {scenario.agentCount(), domain->sizeX(), domain->sizeY()};
+  limits_ = net::messageLimits(scenario, *domain);
   for (const OurChannel& c : ourChannels()) {
     auto ch = std::make_unique<Channel>();
     ch->name = c.channel;

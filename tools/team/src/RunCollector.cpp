@@ -24,7 +24,7 @@ RunCollector::RunCollector(lcm::LCM& lcm, const Scenario& scenario, const std::s
       spool_(std::tmpfile(), &std::fclose) {
   if (!spool_) throw std::runtime_error("RunCollector: cannot make a spool file for the metrics");
   const auto domain = scenario.buildDomain();
-  const net::MessageLimits limits{scenario.agentCount(), domain->sizeX(), domain->sizeY()};
+  const net::MessageLimits limits = net::messageLimits(scenario, *domain);
   endpoint_.subscribe<metrics_t>(net::kMetricsChannel, &RunCollector::onMetrics, this, limits);
   endpoint_.subscribe<status_t>(net::kStatusChannel, &RunCollector::onStatus, this, limits);
   request_.kind = repair_t::METRICS;

@@ -30,6 +30,8 @@ class Endpoint {
   const std::string& sender() const { return sender_; }
   lcm::LCM& lcm() { return lcm_; }
   const Counters& counters() const { return counters_; }
+  /// Sender streams held (SequenceTracker): bounded by the team's names.
+  std::size_t streams() const { return tracker_.streams(); }
 
   /// The heartbeat every process sends: who it is, its state and tick, and its counters.
   void publishStatus(const std::string& process, int agent, std::int8_t state, std::int64_t tick);

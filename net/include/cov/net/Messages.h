@@ -7,6 +7,7 @@
 #include <cov/metrics/Metrics.h>
 #include <cov/mission/AgentController.h>
 #include <cov/objectives/Objective.h>
+#include <cov/scenario/Scenario.h>
 
 #include <cov/command_t.hpp>
 #include <cov/coverage_delta_t.hpp>
@@ -64,12 +65,20 @@ inline constexpr int kMaxPatchSide = 4096;
 /// The most ticks one repair request may name.
 inline constexpr int kMaxRepairTicks = 256;
 
-/// What the receivers check, given the team size and the grid.
+/// What the receivers check, from their own scenario (docs/ARCHITECTURE.md "Messages"): the
+/// team, the grid, the mission's length and step.
 struct MessageLimits {
   int agents{0};
   int sizeX{0};
   int sizeY{0};
+  std::int64_t totalTicks{0};       //!< Scenario::steps(): every tick lies in [0, totalTicks]
+  double dt{0.0};                   //!< a message's times are its tick · dt
+  int maxPatchSide{kMaxPatchSide};  //!< a delta's sides: the widest footprint's box [cells]
 };
+/// The limits of `scenario`'s team on its grid `domain`.
+MessageLimits messageLimits(const Scenario& scenario, const Domain& domain);
+/// Whether `t` is the time `expected` (a tick · dt) to rounding: within 10⁻⁶·dt + 10⁻¹²·|t|.
+bool isTimeOf(double t, double expected, double dt);
 bool isValid(const tick_t& m, const MessageLimits& l);
 bool isValid(const command_t& m, const MessageLimits& l);
 bool isValid(const coverage_delta_t& m, const MessageLimits& l);

@@ -6,10 +6,12 @@
 #include <cov/net/Messages.h>
 #include <cov/net/NodeOptions.h>
 #include <cov/net/ReplicaLifecycle.h>
+#include <cov/net/TickWindow.h>
 #include <cov/scenario/Scenario.h>
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <string>
 
 namespace cov::net {
@@ -74,6 +76,13 @@ class ReplicaNode {
   MessageLimits limits_;
   MapReplica replica_;
   ReplicaLifecycle life_{options_};  // heartbeat and end of the mission
+  TickWindow window_;                // the newest tick taken from cov-sim
+
+  /// A subscription's check: isValid, and the message's tick inside window_.
+  template <class Msg>
+  std::function<bool(const Msg&)> inWindow() const {
+    return [this](const Msg& m) { return isValid(m, limits_) && window_.admits(m.tick); };
+  }
 
  private:
   void onTick(const tick_t& m);

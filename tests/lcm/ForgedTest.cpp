@@ -1,0 +1,386 @@
+// Forged messages against the real nodes on memq://, each a case measured on a team without
+// a key: what one message with numbers outside the receiver's own mission did (a replica
+// spinning, the mission ended, agents parked, a robot's commands overridden, a summary
+// replaced), and what it must do: be dropped and counted, never adopted
+// (docs/ARCHITECTURE.md "Messages").
+#include <AgentNode.h>
+#include <CoordinatorNode.h>
+#include <SimNode.h>
+#include <cov/net/Channels.h>
+#include <cov/net/Endpoint.h>
+#include <cov/net/ProcessNames.h>
+#include <cov/net/TickWindow.h>
+#include <cov/team/RunCollector.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace cov {
+namespace {
+
+using net::Endpoint;
+
+constexpr const char* kMission = "m";
+constexpr int kQueue = 1 << 16;
+
+/// Two agents of radius 2 at (5, 5) and (15, 5) on 20 × 10 unit cells, dt = 0.1, objectives
+/// every 10 steps, `steps` steps.
+Scenario pair(int steps) {
+  Scenario s;
+  s.file = "<test>";
+  s.name = "forged";
+  s.geometry.xMax = 20;
+  s.geometry.yMax = 10;
+  s.duration = 0.1 * steps;
+  s.objectives.period = 1.0;
+  AgentClass c;
+  c.name = "robot";
+  c.motion.radius = 2.0;
+  c.count = 2;
+  c.starts = {Vec2(5, 5), Vec2(15, 5)};
+  s.classes.push_back(c);
+  return s;
+}
+
+net::NodeOptions options(int agent = -1) {
+  net::NodeOptions o;
+  o.url = "memq://";
+  o.mission = kMission;
+  o.quiet = true;
+  o.deadline = 60.0;  // no wait of these tests runs out
+  o.queueCapacity = kQueue;
+  o.agentId = agent;
+  return o;
+}
+
+/// The bus and an Endpoint for each role a test plays or forges.
+struct Bus {
+  lcm::LCM lcm{"memq://"};
+  Endpoint sim{lcm, kMission, net::kSimName, kQueue};
+  Endpoint coordinator{lcm, kMission, net::kCoordinatorName, kQueue};
+  Endpoint agent0{lcm, kMission, net::agentName(0), kQueue};
+  Endpoint agent1{lcm, kMission, net::agentName(1), kQueue};
+  Endpoint listener{lcm, kMission, "test", kQueue};
+
+  template <class Node>
+  void settle(Node& node) {
+    while (lcm.handleTimeout(0) > 0) {
+    }
+    node.poll();
+    while (lcm.handleTimeout(0) > 0) {
+    }
+  }
+};
+
+template <class Msg>
+struct Inbox {
+  std::vector<Msg> got;
+  void on(const Msg& m) { got.push_back(m); }
+};
+
+/// Tick k of a 200-step mission of pair(): both agents at their starts, present.
+tick_t tickAt(std::int64_t k, std::vector<int> contributors = {}, std::int64_t total = 200) {
+  tick_t m{};
+  m.tick = k;
+  m.t = static_cast<double>(k) * 0.1;
+  m.total_ticks = total;
+  m.n_agents = 2;
+  for (int i = 0; i < 2; ++i) {
+    pose_t p{};
+    p.agent = i;
+    p.tick = k;
+    p.t = m.t;
+    p.x = i == 0 ? 5.0 : 15.0;
+    p.y = 5.0;
+    p.present = true;
+    m.poses.push_back(p);
+  }
+  m.n_contributors = static_cast<std::int32_t>(contributors.size());
+  m.contributors = std::move(contributors);
+  return m;
+}
+
+/// Objectives of tick k sending agent 0 to (12, 5) under objective `id`.
+objectives_t objectivesAt(std::int64_t k, int id) {
+  std::vector<ObjectiveAssignment> a(2);
+  a[0].point = Vec2(12, 5);
+  a[0].objectiveId = id;
+  objectives_t o{};
+  net::toMessage(a, {}, k, static_cast<double>(k) * 0.1, o);
+  return o;
+}
+
+status_t statusOf(const char* process, int agent, std::int8_t state, std::int64_t tick) {
+  status_t s{};
+  s.process = process;
+  s.agent = agent;
+  s.state = state;
+  s.tick = tick;
+  return s;
+}
+
+// One forged tick_t at 2^62 made agents and coordinator spin (2^62 decays); one at the last
+// tick, or one status "cov-sim DONE", ended the team's mission mid-way.
+TEST(Forged, ATickOrAnEndOutsideTheReplicasOwnMissionNeitherSpinsNorEndsIt) {
+  const Scenario sc = pair(200);
+  Bus bus;
+  AgentNode agent(bus.lcm, sc, options(0));
+  Inbox<command_t> commands;
+  bus.listener.subscribe<command_t>(net::kCommandChannel, &Inbox<command_t>::on, &commands);
+  tick_t t0 = tickAt(0);
+  bus.sim.publish(net::kTickChannel, t0);
+  objectives_t o = objectivesAt(0, 4);
+  bus.coordinator.publish(net::kObjectivesChannel, o);
+  bus.settle(agent);
+  ASSERT_EQ(commands.got.size(), 1u);
+
+  tick_t huge = tickAt(std::int64_t{1} << 62);
+  bus.sim.publish(net::kTickChannel, huge);
+  tick_t last = tickAt(200);  // inside the mission, 200 ticks past the agent's 0
+  bus.sim.publish(net::kTickChannel, last);
+  status_t done = statusOf(net::kSimName, -1, status_t::DONE, 200);
+  bus.sim.publish(net::kStatusChannel, done);  // cov-sim's name, mid-mission
+  status_t posing = statusOf(net::kSimName, -1, status_t::DONE, 200);
+  bus.agent1.publish(net::kStatusChannel, posing);  // an agent saying it is cov-sim
+  bus.settle(agent);
+  EXPECT_FALSE(agent.done());
+  EXPECT_EQ(agent.map().time(), 0.0);
+  // 2 ticks and the impostor refused; the DONE is cov-sim's, taken and set aside.
+  EXPECT_EQ(agent.endpoint().counters().rejectedInvalid, 3);
+
+  // The mission goes on: tick 1 (agent 0's own deposit of step 0 in it) is decided.
+  tick_t t1 = tickAt(1, {0});
+  bus.sim.publish(net::kTickChannel, t1);
+  bus.settle(agent);
+  ASSERT_EQ(commands.got.size(), 2u);
+  EXPECT_EQ(commands.got[1].tick, 1);
+  EXPECT_EQ(agent.map().time(), 0.1);
+
+  // A user's stop, from cov-sim, ends it: tick 2 is not decided any more.
+  status_t stopped = statusOf(net::kSimName, -1, status_t::STOPPED, 1);
+  bus.sim.publish(net::kStatusChannel, stopped);
+  tick_t t2 = tickAt(2, {0});
+  bus.sim.publish(net::kTickChannel, t2);
+  bus.settle(agent);
+  EXPECT_EQ(commands.got.size(), 2u);
+}
+
+// The same for the coordinator, which has no decision of its own: its map stays at the tick
+// it is at, and it goes on with the next.
+TEST(Forged, ACoordinatorTakesNoTickBeyondItsWindow) {
+  const Scenario sc = pair(200);
+  Bus bus;
+  CoordinatorNode coordinator(bus.lcm, sc, options());
+  for (std::int64_t k = 0; k <= 3; ++k) {
+    tick_t t = tickAt(k);
+    bus.sim.publish(net::kTickChannel, t);
+    bus.settle(coordinator);
+  }
+  tick_t far = tickAt(3 + net::kTicksAhead + 1);
+  bus.sim.publish(net::kTickChannel, far);
+  tick_t edge = tickAt(3 + net::kTicksAhead);  // inside the window: a tick after a loss
+  bus.sim.publish(net::kTickChannel, edge);
+  bus.settle(coordinator);
+  EXPECT_EQ(coordinator.endpoint().counters().rejectedInvalid, 1);
+  EXPECT_EQ(coordinator.map().time(), static_cast<double>(3 + net::kTicksAhead) * 0.1);
+  EXPECT_FALSE(coordinator.done());
+}
+
+// A forged keyframe tile with keyframe 10^6 and t = 1.1·10^11: an agent "synced from keyframe
+// 1000000 at t = 109951162777.6".
+TEST(Forged, AKeyframeOutsideTheMissionIsNotSyncedFrom) {
+  const Scenario sc = pair(200);
+  Bus bus;
+  AgentNode agent(bus.lcm, sc, options(0));
+  tick_t t50 = tickAt(50);  // a late start: waits for a keyframe
+  bus.sim.publish(net::kTickChannel, t50);
+  bus.settle(agent);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));  // past its 20 ms guard
+  map_tile_t tile{};
+  tile.keyframe = 5;
+  tile.tick = 50;
+  tile.t = 5.0;
+  tile.tile_index = 0;
+  tile.tile_count = 1;
+  tile.width = 20;
+  tile.height = 10;
+  tile.n = 200;
+  tile.values.assign(200, 7.0);
+  tile.n_agents = 2;
+  tile.applied_tick = {49, 49};
+  map_tile_t forged = tile;
+  forged.keyframe = 1000000;
+  bus.coordinator.publish(net::kMapTileChannel, forged);
+  forged = tile;
+  forged.t = 109951162777.6;
+  bus.coordinator.publish(net::kMapTileChannel, forged);
+  forged = tile;  // a keyframe of the last tick, 150 past the agent's position
+  forged.tick = 200;
+  forged.t = 20.0;
+  forged.applied_tick = {199, 199};
+  bus.coordinator.publish(net::kMapTileChannel, forged);
+  bus.settle(agent);
+  EXPECT_EQ(agent.endpoint().counters().rejectedInvalid, 3);
+  EXPECT_EQ(agent.map().value(3, 3), 0.0);  // not synced
+
+  bus.coordinator.publish(net::kMapTileChannel, tile);
+  bus.settle(agent);
+  EXPECT_EQ(agent.map().time(), 5.0);
+  EXPECT_EQ(agent.map().value(3, 3), 7.0);
+}
+
+// Forged objectives of a future tick parked the agents: every real update after them was
+// "older" and ignored.
+TEST(Forged, ObjectivesOfAFutureTickDoNotParkAnAgent) {
+  const Scenario sc = pair(200);
+  Bus bus;
+  AgentNode agent(bus.lcm, sc, options(0));
+  Inbox<command_t> commands;
+  bus.listener.subscribe<command_t>(net::kCommandChannel, &Inbox<command_t>::on, &commands);
+  tick_t t0 = tickAt(0);
+  bus.sim.publish(net::kTickChannel, t0);
+  bus.settle(agent);
+  objectives_t future = objectivesAt(200, 9);
+  bus.coordinator.publish(net::kObjectivesChannel, future);
+  objectives_t beyond = objectivesAt(std::int64_t{1} << 40, 9);
+  bus.coordinator.publish(net::kObjectivesChannel, beyond);
+  bus.settle(agent);
+  EXPECT_TRUE(commands.got.empty());  // still waiting for tick 0's objectives
+  EXPECT_EQ(agent.endpoint().counters().rejectedInvalid, 2);
+  objectives_t real = objectivesAt(0, 4);
+  bus.coordinator.publish(net::kObjectivesChannel, real);
+  bus.settle(agent);
+  ASSERT_EQ(commands.got.size(), 1u);
+  EXPECT_EQ(commands.got[0].objective_id, 4);
+  EXPECT_EQ(commands.got[0].objective_x, 12.0);
+}
+
+// Forged commands overrode a robot's: one for agent 1 from agent 0's name, one for a tick
+// cov-sim has not published (held, it made the real one "older" and agent 1 absent).
+TEST(Forged, CommandsFromAnotherAgentOrForATickNotYetPublishedAreNotObeyed) {
+  const Scenario sc = pair(200);
+  Bus bus;
+  net::NodeOptions o = options();
+  o.mode = net::Mode::kLockstep;
+  SimNode sim(bus.lcm, sc, o);
+  Inbox<tick_t> ticks;
+  bus.listener.subscribe<tick_t>(net::kTickChannel, &Inbox<tick_t>::on, &ticks);
+  status_t ready = statusOf(net::kCoordinatorName, -1, status_t::READY, -1);
+  bus.coordinator.publish(net::kStatusChannel, ready);
+  ready = statusOf(net::kAgentProcess, 0, status_t::READY, -1);
+  bus.agent0.publish(net::kStatusChannel, ready);
+  ready = statusOf(net::kAgentProcess, 1, status_t::READY, -1);
+  bus.agent1.publish(net::kStatusChannel, ready);
+  bus.settle(sim);
+  ASSERT_EQ(ticks.got.size(), 1u);
+
+  command_t c{};
+  c.agent = 1;
+  c.tick = 0;
+  c.t = 0.0;
+  c.uy = 5.0;
+  c.power = 100.0;
+  c.objective_id = -1;
+  command_t hijack = c;
+  bus.agent0.publish(net::kCommandChannel, hijack);  // agent 0's name, agent 1's robot
+  command_t early = c;
+  early.tick = 1;
+  early.t = 0.1;
+  bus.agent1.publish(net::kCommandChannel, early);
+  bus.settle(sim);
+  EXPECT_EQ(sim.endpoint().counters().rejectedInvalid, 2);
+
+  command_t c0 = c, c1 = c;
+  c0.agent = 0;
+  c0.uy = 0.0;
+  c0.ux = 1.0;
+  c1.uy = -2.0;
+  bus.agent0.publish(net::kCommandChannel, c0);
+  bus.agent1.publish(net::kCommandChannel, c1);
+  objectives_t obj = objectivesAt(0, -1);
+  bus.coordinator.publish(net::kObjectivesChannel, obj);
+  bus.settle(sim);
+  ASSERT_EQ(sim.tick(), 1);
+  ASSERT_EQ(ticks.got.size(), 2u);
+  // ṗ = u over dt = 0.1: agent 1 moved by its own (0, −2), not the forged (0, 5).
+  EXPECT_DOUBLE_EQ(ticks.got[1].poses[1].y, 4.8);
+  EXPECT_DOUBLE_EQ(ticks.got[1].poses[0].x, 5.1);
+}
+
+// Far-future deltas grew every node from 54 to 237 MB: nothing is held for a step beyond the
+// window, and a flood of names outside the team holds no per-sender state.
+TEST(Forged, FarFutureDeltasAndUnknownSendersAreRefusedBeforeAnythingIsHeld) {
+  const Scenario sc = pair(20000);
+  Bus bus;
+  CoordinatorNode coordinator(bus.lcm, sc, options());
+  tick_t t0 = tickAt(0, {}, 20000);
+  bus.sim.publish(net::kTickChannel, t0);
+  bus.settle(coordinator);
+  // Before the flood: tick 0 and the coordinator's own heartbeats, on 2 streams.
+  const std::int64_t received = coordinator.endpoint().counters().received;
+  ASSERT_EQ(coordinator.endpoint().streams(), 2u);
+  coverage_delta_t d{};
+  d.agent = 0;
+  d.width = d.height = d.n = 1;
+  d.cx0 = d.cy0 = 3;
+  d.increments = {1.0};
+  for (std::int64_t k = net::kTicksAhead + 1; k < net::kTicksAhead + 10001; ++k) {
+    d.tick = k;
+    d.stamp = static_cast<double>(k + 1) * 0.1;
+    bus.agent0.publish(net::kDeltaChannel, d);
+  }
+  bus.settle(coordinator);
+  EXPECT_EQ(coordinator.endpoint().counters().rejectedInvalid, 10000);
+
+  status_t s = statusOf(net::kAgentProcess, 0, status_t::RUNNING, 0);
+  s.mission = kMission;
+  for (int i = 0; i < 1000; ++i) {
+    s.sender = "intruder-" + std::to_string(i);
+    s.seq = 0;
+    bus.lcm.publish(net::kStatusChannel, &s);
+    s.sender = net::agentName(2 + i);  // an agent's name beyond the team of 2
+    bus.lcm.publish(net::kStatusChannel, &s);
+  }
+  bus.settle(coordinator);
+  EXPECT_EQ(coordinator.endpoint().counters().rejectedInvalid, 12000);
+  EXPECT_EQ(coordinator.endpoint().streams(), 2u);
+  EXPECT_LE(coordinator.endpoint().counters().received, received + 1);  // a heartbeat at most
+}
+
+// Forged metrics replaced the reported summary: cov-launch keeps the first sample of a tick,
+// and takes samples from cov-sim only.
+TEST(Forged, MetricsFromAnotherSenderOrAgainForATickHeldDoNotReplaceTheSummary) {
+  const Scenario sc = pair(200);
+  Bus bus;
+  team::RunCollector collector(bus.lcm, sc, kMission, kQueue);
+  metrics_t m{};
+  m.tick = 0;
+  m.t = 0.0;
+  m.total_ticks = 200;
+  m.rms_error = 50.0;
+  m.power = "variable";
+  m.n_agents = 2;
+  m.path_length = {0.0, 0.0};
+  m.present = {true, true};
+  bus.sim.publish(net::kMetricsChannel, m);
+  metrics_t again = m;
+  again.rms_error = 1.0;
+  bus.sim.publish(net::kMetricsChannel, again);
+  bus.agent0.publish(net::kMetricsChannel, again);
+  metrics_t other = m;  // another mission length
+  other.total_ticks = 100;
+  bus.sim.publish(net::kMetricsChannel, other);
+  while (bus.lcm.handleTimeout(0) > 0) {
+  }
+  EXPECT_EQ(collector.endpoint().counters().rejectedInvalid, 2);
+  collector.finish();
+  const report::RunResult r = collector.result(0.0);
+  ASSERT_EQ(r.samples.size(), 1u);
+  EXPECT_EQ(r.samples[0].rmsError, 50.0);
+}
+
+}  // namespace
+}  // namespace cov
