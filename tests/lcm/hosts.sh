@@ -100,16 +100,24 @@ rate() {
   fi
 }
 
-# partition HOST: nothing reaches HOST and nothing leaves it, but its own loopback; heal HOST
-# undoes it. The drop is on HOST's port of the bridge, so HOST's own stack is untouched (its
-# sends succeed, as a robot's do when it is out of radio range).
+# partition HOST [KEEP...]: nothing reaches HOST and nothing leaves it, but from and to the
+# hosts KEEP (a robot keeps its own sensors and body: in the harness, cov-sim on host sim
+# stands for them); heal HOST undoes it. The drop is on HOST's port of the bridge, so HOST's
+# own stack is untouched (its sends succeed, as a robot's do when it is out of radio range).
 partition() {
+  local h="$1" i k keep=""
+  shift
+  i=$(cov_host_index "$h")
+  for k in "$@"; do keep="$keep${keep:+, }vh$(cov_host_index "$k")"; done
   ip netns exec "$COV_HUB" nft add table bridge cov 2> /dev/null || true
   ip netns exec "$COV_HUB" nft add chain bridge cov cut '{ type filter hook forward priority 0; }'
-  local i
-  i=$(cov_host_index "$1")
-  ip netns exec "$COV_HUB" nft add rule bridge cov cut iifname "vh$i" drop comment "\"$1\""
-  ip netns exec "$COV_HUB" nft add rule bridge cov cut oifname "vh$i" drop comment "\"$1\""
+  if [ -n "$keep" ]; then
+    ip netns exec "$COV_HUB" nft add rule bridge cov cut iifname "vh$i" oifname != "{ $keep }" drop comment "\"$h\""
+    ip netns exec "$COV_HUB" nft add rule bridge cov cut oifname "vh$i" iifname != "{ $keep }" drop comment "\"$h\""
+  else
+    ip netns exec "$COV_HUB" nft add rule bridge cov cut iifname "vh$i" drop comment "\"$h\""
+    ip netns exec "$COV_HUB" nft add rule bridge cov cut oifname "vh$i" drop comment "\"$h\""
+  fi
 }
 heal() {
   local h
