@@ -1,5 +1,6 @@
 #include <cov/net/Counters.h>
 
+#include <limits>
 #include <sstream>
 
 namespace cov::net {
@@ -28,7 +29,11 @@ void SequenceTracker::record(const std::string& channel, const std::string& send
     return;
   }
   if (boot == s.boot && seq > s.last) {
-    c.dropped += seq - s.last - 1;
+    // A forged seq near 2^63 makes a gap as large: the count stops at the largest int64.
+    const std::int64_t gap = seq - s.last - 1;
+    c.dropped = gap > std::numeric_limits<std::int64_t>::max() - c.dropped
+                    ? std::numeric_limits<std::int64_t>::max()
+                    : c.dropped + gap;
     s.last = seq;
   } else {
     ++c.reordered;  // late, a duplicate, or a message of the sender's previous incarnation

@@ -9,6 +9,7 @@
 #include <helpers/Scenarios.h>
 
 #include <fstream>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -107,14 +108,20 @@ struct Recorder {
   }
 };
 
+// Sums that stop at the largest int64: forged sequence numbers make `dropped` that large.
+void add(std::int64_t& into, std::int64_t c) {
+  into = c > std::numeric_limits<std::int64_t>::max() - into
+             ? std::numeric_limits<std::int64_t>::max()
+             : into + c;
+}
 void add(net::Counters& into, const net::Counters& c) {
-  into.received += c.received;
-  into.dropped += c.dropped;
-  into.reordered += c.reordered;
-  into.rejectedDecode += c.rejectedDecode;
-  into.rejectedInvalid += c.rejectedInvalid;
-  into.rejectedMission += c.rejectedMission;
-  into.publishFailures += c.publishFailures;
+  add(into.received, c.received);
+  add(into.dropped, c.dropped);
+  add(into.reordered, c.reordered);
+  add(into.rejectedDecode, c.rejectedDecode);
+  add(into.rejectedInvalid, c.rejectedInvalid);
+  add(into.rejectedMission, c.rejectedMission);
+  add(into.publishFailures, c.publishFailures);
 }
 
 repair_t repairRequest(std::int8_t kind, int agent, std::vector<std::int64_t> ticks) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <limits>
 #include <vector>
 
 namespace cov::net {
@@ -195,6 +196,28 @@ TEST(LcmUrl, AppendsTheReceiveBufferToUdpmOnly) {
   EXPECT_EQ(resolveLcmUrl(""), "udpm://239.255.1.2:7000?ttl=0&recv_buf_size=4194304");
   unsetenv("LCM_DEFAULT_URL");
   EXPECT_EQ(resolveLcmUrl(""), std::string(kLcmDefaultUrl) + "&recv_buf_size=4194304");
+}
+
+}  // namespace
+}  // namespace cov::net
+
+namespace cov::net {
+namespace {
+
+// A forged sequence number near 2^63 makes a gap as large; the dropped count stops at the
+// largest int64 instead of overflowing (a fuzzed seq did, under UBSan).
+TEST(SequenceTracker, ADroppedCountStopsAtTheLargestInt64) {
+  SequenceTracker t;
+  Counters c;
+  const std::int64_t top = std::numeric_limits<std::int64_t>::max();
+  t.record("A", "s", 1, 0, c);
+  t.record("A", "s", 1, top, c);  // 2^63 - 2 messages "lost" between 0 and 2^63 - 1
+  EXPECT_EQ(c.dropped, top - 1);
+  t.record("B", "s", 1, 0, c);
+  t.record("B", "s", 1, 5, c);  // 4 more
+  EXPECT_EQ(c.dropped, top);
+  t.record("B", "s", 1, 6, c);  // none lost
+  EXPECT_EQ(c.dropped, top);
 }
 
 }  // namespace
