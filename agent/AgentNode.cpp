@@ -9,12 +9,6 @@
 
 namespace cov {
 
-namespace {
-// A keyframe published less than this after we started listening may lack a delta sent just
-// before we listened (still on its way to the coordinator) [µs]: the bus latency, with margin.
-constexpr std::int64_t kKeyframeGuard = 20000;
-}  // namespace
-
 AgentNode::AgentNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions& options)
     : ReplicaNode(lcm, scenario, options,
                   {net::kAgentProcess, options.agentId, net::agentName(options.agentId)}),
@@ -22,64 +16,101 @@ AgentNode::AgentNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOpt
       dt_(scenario.dt),
       periodSteps_(objectivePeriodSteps(scenario)),
       controller_(makeAgentController(scenario, options.agentId, options.power)),
-      keyframeNotBefore_(net::nowUtime() + kKeyframeGuard) {
+      selector_(makeObjectiveSelector(scenario.objectives)),
+      localAssignments_(static_cast<std::size_t>(scenario.agentCount())),
+      positions_(static_cast<std::size_t>(scenario.agentCount()), Vec2(0, 0)) {
   endpoint_.subscribe<objectives_t>(net::kObjectivesChannel, &AgentNode::onObjectives, this,
                                     inWindow<objectives_t>());
-  endpoint_.subscribe<map_tile_t>(net::kMapTileChannel, &AgentNode::onTile, this,
-                                  inWindow<map_tile_t>());
 }
 
 void AgentNode::onFirstTick(const tick_t& m) {
-  firstTickTime_ = m.t;
   if (m.tick == 0) {
     replica_.startEmpty();
     return;
   }
   lateStart_ = true;
   if (!options_.quiet)
-    std::fprintf(stderr, "cov-agent-%d: first tick %lld (t = %g): waiting for a keyframe\n", id_,
+    std::fprintf(stderr, "cov-agent-%d: first tick %lld (t = %g): asking for a keyframe\n", id_,
                  static_cast<long long>(m.tick), m.t);
 }
 
 void AgentNode::onObjectives(const objectives_t& m) {
   if (m.tick < objectivesTick_) return;
   objectivesTick_ = m.tick;
-  assignment_ = net::assignmentOf(m, id_);
+  coordinators_ = net::assignmentOf(m, id_);
+  assignment_ = coordinators_;
+  if (coordinatorGoneSaid_) {
+    coordinatorGoneSaid_ = false;
+    std::fprintf(stderr, "cov-agent-%d: objectives from cov-coordinator again (tick %lld)\n", id_,
+                 static_cast<long long>(m.tick));
+  }
+  compareLocal();
   process();
 }
 
-void AgentNode::onTile(const map_tile_t& m) {
-  // Keyframes published before we listened may miss deltas we never saw: wait for a newer one.
-  if (replica_.addTile(m, keyframeNotBefore_)) {
-    std::fprintf(stderr,
-                 "cov-agent-%d: synced from keyframe %lld at t = %.17g (first tick seen at t = "
-                 "%.17g, %.6g time units later)\n",
-                 id_, static_cast<long long>(m.keyframe), m.t, firstTickTime_,
-                 m.t - firstTickTime_);
-    process();
-  }
-}
-
 bool AgentNode::onLoss(const tick_t& m) {
-  // A delta (or a tick) was lost: our copy is wrong; rebuild it from the next keyframe.
+  // A delta (or a tick) was lost: our copy is wrong; rebuild it from a keyframe.
   std::fprintf(stderr,
                "cov-agent-%d: lost deltas before tick %lld: rebuilding the map from the next "
                "keyframe\n",
                id_, static_cast<long long>(m.tick));
-  replica_.desync();
-  keyframeNotBefore_ = net::nowUtime() + kKeyframeGuard;
+  desync();
   ++resyncs_;
   return true;
 }
 
+void AgentNode::chooseLocally(const tick_t& m) {
+  // Algorithm 1 and the assignment on our map and the tick's poses, as the coordinator runs
+  // them (CoordinatorNode::publishObjectives): with the same map and the same history every
+  // agent gets the coordinator's assignment. One update costs well under a millisecond on a
+  // 100 × 100 grid, once per objective period.
+  for (std::size_t i = 0; i < positions_.size(); ++i)
+    positions_[i] = Vec2(m.poses[i].x, m.poses[i].y);
+  selector_->update(replica_.map(), positions_, localAssignments_);
+  localTick_ = m.tick;
+  compareLocal();
+}
+
+void AgentNode::compareLocal() {
+  if (localTick_ < 0 || localTick_ != objectivesTick_ || comparedTick_ == localTick_) return;
+  comparedTick_ = localTick_;
+  ++localCompared_;
+  const ObjectiveAssignment& mine = localAssignments_[static_cast<std::size_t>(id_)];
+  // The point is what the robot heads for; the objective ids are each selector's own labels
+  // (a selector started later numbers its blobs from 0 again).
+  if (mine.point == coordinators_.point) ++localAgreed_;
+}
+
 bool AgentNode::onStep(const tick_t& m) {
   if (queuedTicks() > 1) return true;  // a newer tick is waiting: this one is past (we were absent)
-  if (m.tick <= decidedTick_) return true;
+  if (m.tick == decidedTick_) {
+    // The same tick again (a restarted cov-sim resumes from it): answer it again, a duplicate
+    // for everyone who has the first answer.
+    endpoint_.publish(net::kDeltaChannel, deltaMsg_);
+    endpoint_.publish(net::kCommandChannel, commandMsg_);
+    return true;
+  }
+  if (m.tick < decidedTick_) return true;
   if (life_.ended()) return true;  // catching up after the end: nobody waits for a decision
   const bool objectiveTick = static_cast<std::size_t>(m.tick) % periodSteps_ == 0;
-  if (options_.mode == net::Mode::kLockstep && objectiveTick && objectivesTick_ < m.tick &&
-      !objectivesWait_.expired(m.tick, net::nowSeconds(), options_.deadline))
-    return false;
+  if (objectiveTick && localTick_ < m.tick) chooseLocally(m);
+  if (objectiveTick && objectivesTick_ < m.tick) {
+    if (coordinatorGone()) {
+      // No coordinator: our own choice, the one it would have made from the same map.
+      if (!coordinatorGoneSaid_) {
+        coordinatorGoneSaid_ = true;
+        std::fprintf(stderr,
+                     "cov-agent-%d: cov-coordinator gone (silent for %.1f s): choosing "
+                     "objectives on my own map from tick %lld\n",
+                     id_, net::kGoneAfter, static_cast<long long>(m.tick));
+      }
+      assignment_ = localAssignments_[static_cast<std::size_t>(id_)];
+      ++localUsed_;
+    } else if (options_.mode == net::Mode::kLockstep &&
+               !objectivesWait_.expired(m.tick, net::nowSeconds(), options_.deadline)) {
+      return false;
+    }
+  }
   decide(m);
   return true;
 }
@@ -107,12 +138,15 @@ void AgentNode::printSummary(bool interrupted) const {
   std::fprintf(
       stderr,
       "cov-agent-%d: %s at tick %lld, %lld decisions, deposited %.6g, late start %s, "
-      "map rms error %.6g, late deltas discarded %lld applied %lld missing %lld, resyncs %lld\n",
+      "map rms error %.6g, late deltas discarded %lld applied %lld missing %lld, resyncs %lld, "
+      "own objective points same as the coordinator's %lld of %lld, used %lld\n",
       id_, interrupted ? "stopped" : "done", static_cast<long long>(replica_.tick()),
       static_cast<long long>(decisions_), deposited_, lateStart_ ? "yes" : "no",
       replica_.map().rmsError(), static_cast<long long>(replica_.lateDiscarded()),
       static_cast<long long>(replica_.lateApplied()),
-      static_cast<long long>(replica_.missingDeltas()), static_cast<long long>(resyncs_));
+      static_cast<long long>(replica_.missingDeltas()), static_cast<long long>(resyncs_),
+      static_cast<long long>(localAgreed_), static_cast<long long>(localCompared_),
+      static_cast<long long>(localUsed_));
 }
 
 }  // namespace cov

@@ -3,8 +3,11 @@
 #include <cov/mission/AgentController.h>
 #include <cov/net/ReplicaNode.h>
 #include <cov/objectives/Objective.h>
+#include <cov/objectives/ObjectiveSelector.h>
 
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 namespace cov {
 
@@ -13,8 +16,10 @@ namespace cov {
 /// its objective (AgentController, the code Mission runs) and publishes the command and the
 /// deposit. Lockstep: before step k it has applied every deposit of step k-1 and, on an
 /// objective tick, it waits for the coordinator's objectives of k. An agent whose first tick
-/// is not 0 started late, and one that lost deltas has a wrong map: it rebuilds its map from
-/// the coordinator's next keyframe.
+/// is not 0 started late (or was restarted), and one that lost deltas has a wrong map: it asks
+/// the coordinator for a keyframe and rebuilds its map from it. On each objective tick it also
+/// runs Algorithm 1 on its own map (the coordinator's selector, in the same steps): while the
+/// coordinator is gone it heads for that choice (docs/ARCHITECTURE.md "Restarts").
 class AgentNode final : public net::ReplicaNode {
  public:
   AgentNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions& options);
@@ -24,15 +29,23 @@ class AgentNode final : public net::ReplicaNode {
   double depositedTotal() const { return deposited_; }  //!< Σ of its deposits' increments
   /// Times it found its map wrong (lost deltas) and rebuilt it from a keyframe.
   std::int64_t resyncs() const { return resyncs_; }
+  /// Objective ticks at which both its own choice and the coordinator's were there, and at
+  /// which they sent it to the same point.
+  std::int64_t localCompared() const { return localCompared_; }
+  std::int64_t localAgreed() const { return localAgreed_; }
+  /// Objective ticks decided with its own choice (the coordinator gone).
+  std::int64_t localUsed() const { return localUsed_; }
 
  private:
   void onObjectives(const objectives_t& m);
-  void onTile(const map_tile_t& m);
   void onFirstTick(const tick_t& m) override;
   bool onLoss(const tick_t& m) override;
   bool onStep(const tick_t& m) override;
   void printSummary(bool interrupted) const override;
+  int keyframeSource() override { return -1; }  // the coordinator's map
   void decide(const tick_t& m);
+  void chooseLocally(const tick_t& m);
+  void compareLocal();
 
   int id_;
   double dt_;
@@ -40,16 +53,25 @@ class AgentNode final : public net::ReplicaNode {
   AgentController controller_;
   std::int64_t decidedTick_{-1};
   std::int64_t objectivesTick_{-1};
-  ObjectiveAssignment assignment_;  // from the coordinator's last objectives
+  ObjectiveAssignment assignment_;  // from the coordinator's last objectives, or our own
+  ObjectiveAssignment coordinators_;  // the coordinator's for objectivesTick_
   bool lateStart_{false};
-  double firstTickTime_{0.0};
-  std::int64_t keyframeNotBefore_;  // [µs] a keyframe older may miss deltas we never saw
   std::int64_t resyncs_{0};
   net::DeadlineWatch objectivesWait_;  // for the objectives of a tick
   std::int64_t decisions_{0};
   double deposited_{0.0};
   coverage_delta_t deltaMsg_;
   command_t commandMsg_;
+  // Algorithm 1 on our own map, on every objective tick (docs/ARCHITECTURE.md "Restarts").
+  std::unique_ptr<ObjectiveSelector> selector_;
+  std::vector<ObjectiveAssignment> localAssignments_;
+  std::vector<Vec2> positions_;
+  std::int64_t localTick_{-1};
+  std::int64_t comparedTick_{-1};
+  std::int64_t localCompared_{0};
+  std::int64_t localAgreed_{0};
+  std::int64_t localUsed_{0};
+  bool coordinatorGoneSaid_{false};
 };
 
 }  // namespace cov

@@ -18,23 +18,48 @@ CoordinatorNode::CoordinatorNode(lcm::LCM& lcm, const Scenario& scenario,
       positions_(static_cast<std::size_t>(scenario.agentCount()), Vec2(0, 0)) {}
 
 void CoordinatorNode::onFirstTick(const tick_t& m) {
-  // A restarted coordinator has no keyframe to learn from: it starts from the first tick it
-  // sees with an empty map (documented limitation; the agents keep theirs).
-  if (m.tick != 0)
-    std::fprintf(stderr, "cov-coordinator: warning: started at tick %lld, map from empty\n",
-                 static_cast<long long>(m.tick));
-  replica_.startEmpty();
+  firstTick_ = m.tick;
+  if (m.tick == 0) {
+    replica_.startEmpty();
+    return;
+  }
+  // A restarted coordinator: the agents hold the map; ask them (keyframeSource) until one
+  // answers with its replica (docs/ARCHITECTURE.md "Restarts").
+  std::fprintf(stderr,
+               "cov-coordinator: started at tick %lld: rebuilding the map from an agent's\n",
+               static_cast<long long>(m.tick));
+}
+
+int CoordinatorNode::keyframeSource() {
+  // The next agent present in the newest tick after the one asked last: one that does not
+  // answer within kKeyframeRequestEvery is passed over for another.
+  const int n = scenario_.agentCount();
+  const tick_t* t = newestTick();
+  for (int step = 1; step <= n; ++step) {
+    const int a = (askedAgent_ + step) % n;
+    if (!t || t->poses[static_cast<std::size_t>(a)].present) {
+      askedAgent_ = a;
+      return a;
+    }
+  }
+  askedAgent_ = (askedAgent_ + 1) % n;  // nobody present: ask anyway, in turn
+  return askedAgent_;
 }
 
 bool CoordinatorNode::onStep(const tick_t& m) {
   const auto k = static_cast<std::size_t>(m.tick);
-  if (k % periodSteps_ == 0 && m.tick > objectivesTick_) publishObjectives(m);
-  if (k % keyframeSteps_ == 0 && m.tick > lastKeyframeTick_) publishKeyframe();
+  if (k % periodSteps_ == 0) {
+    if (m.tick > objectivesTick_)
+      publishObjectives(m);
+    else if (m.tick == objectivesTick_)  // the same tick again (a resumed cov-sim): answer again
+      endpoint_.publish(net::kObjectivesChannel, objectivesMsg_);
+  }
+  if (k % keyframeSteps_ == 0 && m.tick > lastKeyframeTick_) publishPeriodicKeyframe();
   return true;
 }
 
 void CoordinatorNode::onLastTick(const tick_t& m) {
-  if (m.tick > lastKeyframeTick_) publishKeyframe();  // the final map, for logs and checks
+  if (m.tick > lastKeyframeTick_) publishPeriodicKeyframe();  // the final map, for logs and checks
 }
 
 void CoordinatorNode::publishObjectives(const tick_t& m) {
@@ -43,23 +68,24 @@ void CoordinatorNode::publishObjectives(const tick_t& m) {
     positions_[i] = Vec2(m.poses[i].x, m.poses[i].y);
   selector_->update(replica_.map(), positions_, assignments_);
   objectivesTick_ = m.tick;
+  ++objectivesPublished_;
   net::toMessage(assignments_, selector_->objectives(), m.tick, m.t, objectivesMsg_);
   endpoint_.publish(net::kObjectivesChannel, objectivesMsg_);
 }
 
-void CoordinatorNode::publishKeyframe() {
+void CoordinatorNode::publishPeriodicKeyframe() {
   lastKeyframeTick_ = replica_.tick();
-  for (map_tile_t& t : replica_.keyframe(keyframes_, options_.tileSize))
-    endpoint_.publish(net::kMapTileChannel, t);
-  ++keyframes_;
+  publishKeyframe();
 }
 
 void CoordinatorNode::printSummary(bool interrupted) const {
   std::fprintf(stderr,
-               "cov-coordinator: %s at tick %lld, %lld keyframes, map rms error %.6g, late "
-               "deltas discarded %lld applied %lld missing %lld\n",
+               "cov-coordinator: %s at tick %lld, first tick %lld, %lld keyframes, %lld "
+               "objectives, map rms error %.6g, late deltas discarded %lld applied %lld missing "
+               "%lld\n",
                interrupted ? "stopped" : "done", static_cast<long long>(replica_.tick()),
-               static_cast<long long>(keyframes_), replica_.map().rmsError(),
+               static_cast<long long>(firstTick_), static_cast<long long>(keyframesPublished()),
+               static_cast<long long>(objectivesPublished_), replica_.map().rmsError(),
                static_cast<long long>(replica_.lateDiscarded()),
                static_cast<long long>(replica_.lateApplied()),
                static_cast<long long>(replica_.missingDeltas()));

@@ -13,20 +13,23 @@ namespace cov {
 /// deltas as the agents (ReplicaNode), runs the objective selector (Algorithm 1) on each
 /// objective tick from the map and the poses of that tick and publishes the assignment
 /// (objectives_t), and publishes the whole map as keyframe tiles every keyframeEvery time
-/// units, from which a late process rebuilds its map.
+/// units and when asked, from which a late process rebuilds its map. Started after tick 0 (a
+/// restart), it rebuilds its own map from an agent's (docs/ARCHITECTURE.md "Restarts").
 class CoordinatorNode final : public net::ReplicaNode {
  public:
   CoordinatorNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions& options);
 
-  std::int64_t keyframes() const { return keyframes_; }
+  std::int64_t keyframes() const { return keyframesPublished(); }
+  std::int64_t objectivesPublished() const { return objectivesPublished_; }
 
  private:
   void onFirstTick(const tick_t& m) override;
   bool onStep(const tick_t& m) override;
   void onLastTick(const tick_t& m) override;
   void printSummary(bool interrupted) const override;
+  int keyframeSource() override;
   void publishObjectives(const tick_t& m);
-  void publishKeyframe();
+  void publishPeriodicKeyframe();
 
   std::size_t periodSteps_;
   std::size_t keyframeSteps_;
@@ -34,8 +37,10 @@ class CoordinatorNode final : public net::ReplicaNode {
   std::vector<ObjectiveAssignment> assignments_;
   std::vector<Vec2> positions_;
   std::int64_t objectivesTick_{-1};
-  std::int64_t keyframes_{0};
+  std::int64_t objectivesPublished_{0};
   std::int64_t lastKeyframeTick_{-1};
+  std::int64_t firstTick_{-1};
+  int askedAgent_{-1};  // the last agent asked for its map
   objectives_t objectivesMsg_;
 };
 

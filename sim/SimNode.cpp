@@ -42,7 +42,9 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
       sampleSteps_(stepsOf(options.sampleEvery, scenario.dt)),
       map_(scenario.buildDomain(), scenario.A, scenario.B),
       powerName_(teamPowerName(scenario, options.power)),
-      seed_(options.seed.value_or(scenario.seed)) {
+      seed_(options.seed.value_or(scenario.seed)),
+      coordinatorSeen_(net::nowSeconds()),
+      keyframe_(map_.domain()) {
   if (agents_ <= 0) throw std::invalid_argument("cov-sim: the team has no agent");
   limits_ = net::messageLimits(scenario_, map_.domain());
   const std::vector<int> classes = teamClasses(scenario_);
@@ -75,6 +77,7 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
       [this](const objectives_t& m) { return net::isValid(m, limits_) && m.tick <= tick_; });
   endpoint_.subscribe<status_t>(net::kStatusChannel, &SimNode::onStatus, this, limits_);
   endpoint_.subscribe<repair_t>(net::kRepairChannel, &SimNode::onRepair, this, limits_);
+  endpoint_.subscribe<map_tile_t>(net::kMapTileChannel, &SimNode::onTile, this, limits_);
   created_ = net::nowSeconds();
   tickMsg_.n_agents = agents_;
   tickMsg_.poses.resize(n);
@@ -83,9 +86,63 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
 
 void SimNode::onStatus(const status_t& m) {
   if (m.state != status_t::READY && m.state != status_t::RUNNING) return;
-  if (m.process == net::kCoordinatorName) coordinatorReady_ = true;
-  if (m.process == net::kAgentProcess && m.agent >= 0 && m.agent < agents_)
-    ready_[static_cast<std::size_t>(m.agent)] = true;
+  const bool coordinator = m.process == net::kCoordinatorName;
+  if (coordinator) {
+    coordinatorReady_ = true;
+    coordinatorSeen_.heard(net::nowSeconds());
+  }
+  const bool agent = m.process == net::kAgentProcess && m.agent >= 0 && m.agent < agents_;
+  if (agent) ready_[static_cast<std::size_t>(m.agent)] = true;
+  // A team already past tick 0: we were restarted; resume from its map instead of starting.
+  if (phase_ == Phase::kWaiting && (coordinator || agent) && m.state == status_t::RUNNING &&
+      m.tick > 0 && m.tick > teamTick_) {
+    if (teamTick_ < 0 && !options_.quiet)
+      std::fprintf(stderr,
+                   "cov-sim: the team is running (%s at tick %lld): resuming from the "
+                   "coordinator's keyframe\n",
+                   m.sender.c_str(), static_cast<long long>(m.tick));
+    teamTick_ = m.tick;
+  }
+}
+
+void SimNode::onTile(const map_tile_t& m) {
+  if (phase_ != Phase::kWaiting || teamTick_ < 0 || requestedAt_ == 0) return;
+  if (m.sender != net::kCoordinatorName || m.tick > total_) return;
+  if (keyframe_.add(m, requestedAt_)) resume();
+}
+
+void SimNode::resume() {
+  // The world as the team last saw it: Λ(t_K) from the keyframe (values with scale 1), the
+  // poses of tick K with their velocities, presence and path lengths, and the contributors of
+  // step K-1 (the agents whose delta of K-1 is in the keyframe's map).
+  tick_ = keyframe_.tick();
+  map_.setValues(keyframe_.values(), keyframe_.time());
+  contributors_.clear();
+  for (int i = 0; i < agents_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const pose_t& p = keyframe_.poses()[k];
+    positions_[k] = Vec2(p.x, p.y);
+    velocity_[k] = Vec2(p.vx, p.vy);
+    pathLengths_[k] = p.path_length;
+    present_[k] = p.present;
+    if (keyframe_.applied()[k] == tick_ - 1) contributors_.push_back(i);
+  }
+  metrics_.start(map_, static_cast<std::size_t>(total_ - tick_) + 1);
+  resumedAt_ = tick_;
+  std::fprintf(stderr,
+               "cov-sim: resumed at tick %lld (t = %.17g) from keyframe %lld of %s, the team at "
+               "tick %lld\n",
+               static_cast<long long>(tick_), keyframe_.time(),
+               static_cast<long long>(keyframe_.number()), keyframe_.sender().c_str(),
+               static_cast<long long>(teamTick_));
+  start();
+}
+
+bool SimNode::waitsForObjectives(double now) const {
+  // Only from a coordinator that is there: one known gone (no heartbeat for kGoneAfter) would
+  // cost the deadline on every objective tick.
+  return static_cast<std::size_t>(tick_) % periodSteps_ == 0 && objectivesTick_ < tick_ &&
+         !coordinatorSeen_.gone(now);
 }
 
 // A metrics sample asked for again is published again, with a new header, when it is
@@ -102,6 +159,7 @@ void SimNode::onRepair(const repair_t& m) {
 }
 
 void SimNode::onObjectives(const objectives_t& m) {
+  coordinatorSeen_.heard(net::nowSeconds());
   if (m.tick < objectivesTick_) return;
   objectivesTick_ = m.tick;
   objectiveCount_ = m.n_blobs;
@@ -121,7 +179,7 @@ void SimNode::onCommand(const command_t& m) {
 }
 
 bool SimNode::lockstepReady() const {
-  if (static_cast<std::size_t>(tick_) % periodSteps_ == 0 && objectivesTick_ < tick_) return false;
+  if (waitsForObjectives(net::nowSeconds())) return false;
   for (int i = 0; i < agents_; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (present_[k] && commands_[k].tick != tick_) return false;
@@ -130,8 +188,9 @@ bool SimNode::lockstepReady() const {
 }
 
 void SimNode::start() {
-  for (int i = 0; i < agents_; ++i)
-    present_[static_cast<std::size_t>(i)] = ready_[static_cast<std::size_t>(i)];
+  if (resumedAt_ < 0)  // resumed: the keyframe's presence
+    for (int i = 0; i < agents_; ++i)
+      present_[static_cast<std::size_t>(i)] = ready_[static_cast<std::size_t>(i)];
   phase_ = Phase::kRunning;
   runStart_ = net::nowSeconds();
   nextStepAt_ = runStart_ + dt_ / options_.rtf;
@@ -158,6 +217,20 @@ void SimNode::poll() {
   if (now - lastHeartbeat_ >= beat)
     publishStatus(phase_ == Phase::kWaiting ? status_t::STARTING : status_t::RUNNING);
 
+  if (phase_ == Phase::kWaiting && teamTick_ >= 0) {
+    // Resuming: ask the coordinator for its map until a keyframe newer than the first request
+    // is whole (onTile).
+    if (now - lastRequest_ >= net::kKeyframeRequestEvery) {
+      if (requestedAt_ == 0) requestedAt_ = net::nowUtime();
+      lastRequest_ = now;
+      endpoint_.requestKeyframe(-1);
+    }
+    if (now - created_ > options_.startTimeout)
+      throw std::runtime_error("cov-sim: the team runs at tick " + std::to_string(teamTick_) +
+                               " but no keyframe of cov-coordinator came in " +
+                               std::to_string(options_.startTimeout) + " s");
+    return;
+  }
   if (phase_ == Phase::kWaiting) {
     bool all = coordinatorReady_;
     for (int i = 0; i < agents_; ++i)
@@ -185,7 +258,7 @@ void SimNode::poll() {
                        static_cast<long long>(tick_));
         }
       }
-      if (static_cast<std::size_t>(tick_) % periodSteps_ == 0 && objectivesTick_ < tick_)
+      if (waitsForObjectives(now))
         std::fprintf(stderr, "cov-sim: warning: no objectives for tick %lld\n",
                      static_cast<long long>(tick_));
       step();
@@ -263,6 +336,7 @@ void SimNode::publishTick() {
     p.y = positions_[k].y();
     p.vx = velocity_[k].x();
     p.vy = velocity_[k].y();
+    p.path_length = pathLengths_[k];
     p.present = present_[k];
     p.mission = endpoint_.mission();
     p.sender = endpoint_.sender();
@@ -304,7 +378,8 @@ void SimNode::publishStatus(std::int8_t state) {
 
 double SimNode::ticksPerSecond() const {
   const double end = phase_ == Phase::kDone ? runEnd_ : net::nowSeconds();
-  return end > runStart_ && runStart_ > 0.0 ? static_cast<double>(tick_) / (end - runStart_) : 0.0;
+  const std::int64_t ticks = tick_ - std::max<std::int64_t>(resumedAt_, 0);  // this run's
+  return end > runStart_ && runStart_ > 0.0 ? static_cast<double>(ticks) / (end - runStart_) : 0.0;
 }
 
 void SimNode::finish(bool interrupted) {
@@ -312,7 +387,7 @@ void SimNode::finish(bool interrupted) {
   if (!options_.dumpMap.empty()) net::writeMapFile(options_.dumpMap, map_);
   const double med = latencies_.quantile(0.5), p99 = latencies_.quantile(0.99);
   std::fprintf(stderr,
-               "cov-sim: %s at tick %lld/%lld, %.1f ticks/s, rms error %.6g, absent events %lld, "
+               "cov-sim: %s at tick %lld/%lld, %.1f ticks/s, rms error %.17g, absent events %lld, "
                "stale commands %lld, metrics repaired %lld, pose->command latency median %.1f us "
                "p99 %.1f us (%llu)\n",
                interrupted ? "stopped" : "done", static_cast<long long>(tick_),

@@ -5,8 +5,10 @@
 #include <cov/metrics/SampleReservoir.h>
 #include <cov/mission/AgentController.h>
 #include <cov/net/Endpoint.h>
+#include <cov/net/KeyframeAssembly.h>
 #include <cov/net/Messages.h>
 #include <cov/net/NodeOptions.h>
+#include <cov/net/ReplicaLifecycle.h>
 #include <cov/scenario/Scenario.h>
 
 #include <cstdint>
@@ -22,7 +24,9 @@ namespace cov {
 /// metrics (metrics_t). Lockstep: advances tick k → k+1 once every present agent has answered
 /// k (and, on an objective tick, the coordinator has published k's objectives), or when the
 /// deadline passes (the missing agents are then absent: still, zero power). Realtime: a step
-/// every dt/rtf wall seconds with the last command of each agent.
+/// every dt/rtf wall seconds with the last command of each agent. Started while the team is
+/// running (their RUNNING statuses with a tick > 0: a restart), it resumes from the
+/// coordinator's keyframe: Λ, the tick and the poses (docs/ARCHITECTURE.md "Restarts").
 class SimNode {
  public:
   SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions& options);
@@ -48,6 +52,8 @@ class SimNode {
   /// The last metrics_t kept to answer a repair_t METRICS, 1024 steps (4 wall seconds at
   /// rtf 25 with dt = 0.1): docs/ARCHITECTURE.md "The truth report".
   static constexpr std::size_t kMetricsRing = 1024;
+  /// The tick it resumed from (a restart into a running team), or -1.
+  std::int64_t resumedAt() const { return resumedAt_; }
 
  private:
   enum class Phase { kWaiting, kRunning, kDone };
@@ -56,6 +62,9 @@ class SimNode {
   void onObjectives(const objectives_t& m);
   void onStatus(const status_t& m);
   void onRepair(const repair_t& m);
+  void onTile(const map_tile_t& m);
+  void resume();
+  bool waitsForObjectives(double now) const;
   void start();
   bool lockstepReady() const;
   void step();
@@ -95,6 +104,14 @@ class SimNode {
   std::vector<bool> late_;     // not waited for at the start
   std::vector<int> contributors_;
   bool coordinatorReady_{false};
+  net::PeerWatch coordinatorSeen_;  // its heartbeats and objectives
+  // A restart into a running team: the team's tick seen in a RUNNING status, the keyframe
+  // asked of the coordinator (repair_t KEYFRAME -1) and gathered.
+  std::int64_t teamTick_{-1};
+  double lastRequest_{-1e9};
+  std::int64_t requestedAt_{0};  // [µs] our first request: the keyframe must be newer
+  net::KeyframeAssembly keyframe_;
+  std::int64_t resumedAt_{-1};
   std::int64_t objectivesTick_{-1};
   int objectiveCount_{0};
 

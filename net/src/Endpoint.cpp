@@ -28,4 +28,12 @@ void Endpoint::publishStatus(const std::string& process, int agent, std::int8_t 
   publish(kStatusChannel, s);
 }
 
+void Endpoint::requestKeyframe(int agent) {
+  repair_t r;
+  r.kind = repair_t::KEYFRAME;
+  r.agent = agent;
+  r.n = 0;
+  publish(kRepairChannel, r);
+}
+
 }  // namespace cov::net

@@ -12,7 +12,8 @@ MapReplica::MapReplica(std::shared_ptr<const Domain> domain, double A, double B,
       dt_(dt),
       agents_(agents),
       mode_(mode),
-      applied_(static_cast<std::size_t>(agents), -1) {}
+      applied_(static_cast<std::size_t>(agents), -1),
+      kf_(map_.domain()) {}
 
 void MapReplica::startEmpty() {
   if (synced()) return;
@@ -94,41 +95,14 @@ void MapReplica::applyDue() {
 
 void MapReplica::desync() {
   tick_ = -1;
-  kfNumber_ = -1;
+  kf_.reset();
 }
 
 bool MapReplica::addTile(const map_tile_t& msg, std::int64_t notBeforeUtime) {
-  if (synced()) return false;
-  const Domain& d = map_.domain();
-  if (msg.keyframe != kfNumber_) {
-    kfNumber_ = msg.keyframe;
-    kfTick_ = msg.tick;
-    kfTime_ = msg.t;
-    kfTilesSeen_ = 0;
-    kfUsable_ = msg.utime >= notBeforeUtime;
-    kfValues_.assign(d.cellCount(), 0.0);
-    kfHave_.assign(static_cast<std::size_t>(msg.tile_count), false);
-    kfApplied_ = msg.applied_tick;
-  }
-  if (msg.tick != kfTick_ || static_cast<std::size_t>(msg.tile_count) != kfHave_.size())
-    return false;
-  if (msg.utime < notBeforeUtime) kfUsable_ = false;
-  auto idx = static_cast<std::size_t>(msg.tile_index);
-  if (kfHave_[idx]) return false;
-  kfHave_[idx] = true;
-  ++kfTilesSeen_;
-  for (int r = 0; r < msg.height; ++r)
-    for (int c = 0; c < msg.width; ++c)
-      kfValues_[d.linearIndex(msg.cx0 + c, msg.cy0 + r)] =
-          msg.values[static_cast<std::size_t>(r) * static_cast<std::size_t>(msg.width) +
-                     static_cast<std::size_t>(c)];
-  for (std::size_t a = 0; a < kfApplied_.size(); ++a)
-    kfApplied_[a] = std::min(kfApplied_[a], msg.applied_tick[a]);
-  if (kfTilesSeen_ < msg.tile_count || !kfUsable_) return false;
-
-  map_.setValues(kfValues_, kfTime_);
-  tick_ = kfTick_;
-  applied_ = kfApplied_;
+  if (synced() || !kf_.add(msg, notBeforeUtime)) return false;
+  map_.setValues(kf_.values(), kf_.time());
+  tick_ = kf_.tick();
+  applied_ = kf_.applied();
   // Keep only the deposits the keyframe does not hold.
   for (auto it = pending_.begin(); it != pending_.end();) {
     auto& byAgent = it->second;
@@ -144,7 +118,8 @@ bool MapReplica::addTile(const map_tile_t& msg, std::int64_t notBeforeUtime) {
   return true;
 }
 
-std::vector<map_tile_t> MapReplica::keyframe(std::int64_t number, int tileSize) const {
+std::vector<map_tile_t> MapReplica::keyframe(std::int64_t number, int tileSize,
+                                             const std::vector<pose_t>& poses) const {
   const Domain& d = map_.domain();
   std::vector<map_tile_t> tiles;
   const int nx = (d.sizeX() + tileSize - 1) / tileSize, ny = (d.sizeY() + tileSize - 1) / tileSize;
@@ -167,6 +142,7 @@ std::vector<map_tile_t> MapReplica::keyframe(std::int64_t number, int tileSize) 
           t.values[static_cast<std::size_t>(r * t.width + c)] = map_.value(t.cx0 + c, t.cy0 + r);
       t.n_agents = agents_;
       t.applied_tick = applied_;
+      t.poses = poses;
       tiles.push_back(std::move(t));
     }
   return tiles;

@@ -1,3 +1,4 @@
+#include <cov/net/KeyframeAssembly.h>
 #include <cov/net/Messages.h>
 #include <cov/net/ProcessNames.h>
 
@@ -221,6 +222,16 @@ class Reader {
   bool ok_{true};
 };
 
+// `n` pose_t structs (nested: no fingerprint of their own).
+void poses(Reader& r, std::int32_t n) {
+  // header (utime, two string lengths, seq, boot), then the fields below
+  if (!r.plausible(n, 8 + 4 + 4 + 8 + 8 + 4 + 8 + 8 + 32 + 8 + 1)) return;
+  for (std::int32_t i = 0; i < n && r.ok(); ++i) {
+    r.header();
+    r.skip(4 + 8 + 8 + 32 + 8 + 1);  // agent, tick, t, x, y, vx, vy, path_length, present
+  }
+}
+
 }  // namespace
 
 bool arraysFit(const tick_t*, const void* data, int size) {
@@ -228,12 +239,7 @@ bool arraysFit(const tick_t*, const void* data, int size) {
   r.skip(8);  // fingerprint
   r.header();
   r.skip(8 + 8 + 8);  // tick, t, total_ticks
-  const std::int32_t n = r.i32();
-  if (!r.plausible(n, 8 + 4 + 4 + 8 + 8 + 4 + 8 + 8 + 32 + 1)) return false;
-  for (std::int32_t i = 0; i < n && r.ok(); ++i) {
-    r.header();
-    r.skip(4 + 8 + 8 + 32 + 1);  // agent, tick, t, x, y, vx, vy, present
-  }
+  poses(r, r.i32());
   r.array(r.i32(), 4);
   return r.ok();
 }
@@ -282,7 +288,9 @@ bool arraysFit(const map_tile_t*, const void* data, int size) {
   r.header();
   r.skip(8 + 8 + 8 + 4 + 4 + 16);
   r.array(r.i32(), 8);
-  r.array(r.i32(), 8);
+  const std::int32_t agents = r.i32();
+  r.array(agents, 8);
+  poses(r, agents);  // poses[n_agents]
   return r.ok();
 }
 
@@ -336,6 +344,7 @@ void fitArrays(objectives_t& m) {
 void fitArrays(map_tile_t& m) {
   fit(m.values, m.n);
   fit(m.applied_tick, m.n_agents);
+  fit(m.poses, m.n_agents);
 }
 
 void fitArrays(metrics_t& m) {
@@ -377,17 +386,26 @@ bool stepOk(std::int64_t k, const MessageLimits& l) { return k >= 0 && k < l.tot
 bool meets(std::int32_t x0, std::int32_t w, int size) {
   return x0<size&& static_cast<std::int64_t>(x0) + w> 0;
 }
+
+// The team's poses at index i = agent i: positions, velocities and path lengths finite.
+bool posesValid(const std::vector<pose_t>& poses) {
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const pose_t& p = poses[i];
+    if (p.agent != static_cast<std::int32_t>(i) || !finite(p.x) || !finite(p.y) ||
+        !finite(p.vx) || !finite(p.vy) || !finite(p.path_length) || p.path_length < 0.0)
+      return false;
+  }
+  return true;
+}
 }  // namespace
 
 bool isValid(const tick_t& m, const MessageLimits& l) {
   if (m.sender != kSimName || m.n_agents != l.agents || m.total_ticks != l.totalTicks ||
-      !tickTimeOk(m.tick, m.t, l))
+      !tickTimeOk(m.tick, m.t, l) || !posesValid(m.poses))
     return false;
   for (int i = 0; i < m.n_agents; ++i) {
     const pose_t& p = m.poses[static_cast<std::size_t>(i)];
-    if (p.agent != i || p.tick != m.tick || p.t != m.t || !finite(p.x) || !finite(p.y) ||
-        !finite(p.vx) || !finite(p.vy))
-      return false;
+    if (p.tick != m.tick || p.t != m.t) return false;
   }
   int prev = -1;
   for (int c : m.contributors) {
@@ -434,9 +452,10 @@ bool isValid(const objectives_t& m, const MessageLimits& l) {
 bool isValid(const map_tile_t& m, const MessageLimits& l) {
   // The coordinator's keyframe, or an agent's map asked for by a repair (repair_t KEYFRAME).
   if (m.sender != kCoordinatorName && agentOf(m.sender, l.agents) < 0) return false;
-  // Keyframes are numbered from 0, at most one per tick; the map holds deposits of the steps
-  // before its tick.
-  if (!tickTimeOk(m.tick, m.t, l) || m.keyframe < 0 || m.keyframe > m.tick + 1) return false;
+  // A keyframe's number is its tick's (keyframeNumber: tick·256 + the sender's keyframes
+  // before it at that tick); the map holds deposits of the steps before its tick.
+  if (!tickTimeOk(m.tick, m.t, l) || m.keyframe < 0 || m.keyframe / kKeyframesPerTick != m.tick)
+    return false;
   for (std::int64_t a : m.applied_tick)
     if (a < -1 || a >= m.tick) return false;
   // The tile inside the grid, compared without sums that could overflow (cx0 ≥ 0 first), and
@@ -447,7 +466,7 @@ bool isValid(const map_tile_t& m, const MessageLimits& l) {
          m.cy0 < l.sizeY && m.width > 0 && m.height > 0 && m.width <= l.sizeX - m.cx0 &&
          m.height <= l.sizeY - m.cy0 &&
          static_cast<std::int64_t>(m.n) == static_cast<std::int64_t>(m.width) * m.height &&
-         m.n_agents == l.agents && allFinite(m.values);
+         m.n_agents == l.agents && allFinite(m.values) && posesValid(m.poses);
 }
 
 bool isValid(const metrics_t& m, const MessageLimits& l) {

@@ -7,6 +7,16 @@
 
 namespace cov::net {
 
+namespace {
+// A keyframe published less than this after we started listening may lack a delta sent just
+// before we listened (still on its way to the keeper) [µs]: the bus latency, with margin.
+constexpr std::int64_t kKeyframeGuard = 20000;
+// Ticks an unsynced replica keeps for when its keyframe comes (the newest; at 200 ticks per
+// wall second, more than a second of them): lockstep then steps on from the keyframe's tick
+// without a gap.
+constexpr std::size_t kUnsyncedTicksKept = 256;
+}  // namespace
+
 ReplicaNode::ReplicaNode(lcm::LCM& lcm, const Scenario& scenario, const NodeOptions& options,
                          Identity identity)
     : scenario_(scenario),
@@ -15,14 +25,23 @@ ReplicaNode::ReplicaNode(lcm::LCM& lcm, const Scenario& scenario, const NodeOpti
       endpoint_(lcm, options.mission, identity_.sender, options.queueCapacity),
       replica_(scenario.buildDomain(), scenario.A, scenario.B, scenario.dt, scenario.agentCount(),
                options.mode),
-      window_(TickWindow::of(options, scenario.dt)) {
+      window_(TickWindow::of(options, scenario.dt)),
+      keyframeNotBefore_(nowUtime() + kKeyframeGuard),
+      simSeen_(nowSeconds()),
+      coordinatorSeen_(nowSeconds()) {
   limits_ = messageLimits(scenario, replica_.map().domain());
+  poses_.resize(static_cast<std::size_t>(scenario.agentCount()));
+  for (std::size_t i = 0; i < poses_.size(); ++i) poses_[i].agent = static_cast<std::int32_t>(i);
+  newest_.tick = -1;
   endpoint_.subscribe<tick_t>(kTickChannel, &ReplicaNode::onTick, this, [this](const tick_t& m) {
     return isValid(m, limits_) && window_.admitsTick(m.tick, nowSeconds());
   });
   endpoint_.subscribe<coverage_delta_t>(kDeltaChannel, &ReplicaNode::onDelta, this,
                                         inWindow<coverage_delta_t>());
   endpoint_.subscribe<status_t>(kStatusChannel, &ReplicaNode::onStatus, this, limits_);
+  endpoint_.subscribe<map_tile_t>(kMapTileChannel, &ReplicaNode::onTile, this,
+                                  inWindow<map_tile_t>());
+  endpoint_.subscribe<repair_t>(kRepairChannel, &ReplicaNode::onRepair, this, limits_);
 }
 
 bool ReplicaNode::onLoss(const tick_t&) { return false; }
@@ -30,8 +49,16 @@ bool ReplicaNode::onLoss(const tick_t&) { return false; }
 void ReplicaNode::onLastTick(const tick_t&) {}
 
 void ReplicaNode::onTick(const tick_t& m) {
+  simSeen_.heard(nowSeconds());
+  if (simSilentSaid_) {
+    simSilentSaid_ = false;
+    std::fprintf(stderr, "%s: cov-sim is back (tick %lld): carrying on\n",
+                 identity_.sender.c_str(), static_cast<long long>(m.tick));
+  }
+  newest_ = m;  // same team size every time: no allocation after the first
   if (!life_.isStarted()) {
     life_.started();
+    firstTickTime_ = m.t;
     onFirstTick(m);
   }
   window_.reached(m.tick, nowSeconds());
@@ -49,19 +76,73 @@ void ReplicaNode::onDelta(const coverage_delta_t& m) {
 }
 
 void ReplicaNode::onStatus(const status_t& m) {
+  const double now = nowSeconds();
+  if (m.sender == kCoordinatorName) coordinatorSeen_.heard(now);
   // A user's stop ends the mission; cov-sim's DONE only near this replica's own end (a
   // replica still catching up), never mid-mission (docs/ARCHITECTURE.md "The end").
   if (m.sender != kSimName) return;
+  simSeen_.heard(now);
   const bool nearEnd = window_.position() >= limits_.totalTicks - kTicksAhead;
-  if (m.state == status_t::STOPPED || (m.state == status_t::DONE && nearEnd))
-    life_.end(nowSeconds());
+  if (m.state == status_t::STOPPED || (m.state == status_t::DONE && nearEnd)) life_.end(now);
+}
+
+void ReplicaNode::onTile(const map_tile_t& m) {
+  if (m.sender == kCoordinatorName) coordinatorSeen_.heard(nowSeconds());
+  // Keyframes published before we listened may miss deltas we never saw: wait for a newer one.
+  if (!replica_.addTile(m, keyframeNotBefore_)) return;
+  const KeyframeAssembly& kf = replica_.lastKeyframe();
+  poses_ = kf.poses();
+  std::fprintf(stderr,
+               "%s: synced from keyframe %lld of %s at t = %.17g (first tick seen at t = %.17g, "
+               "%.6g time units later)\n",
+               identity_.sender.c_str(), static_cast<long long>(kf.number()), kf.sender().c_str(),
+               kf.time(), firstTickTime_, kf.time() - firstTickTime_);
+  process();
+}
+
+void ReplicaNode::onRepair(const repair_t& m) {
+  // A process that lacks a map asks for ours (docs/ARCHITECTURE.md "Restarts"): answered at
+  // most every kKeyframeAnswerEvery, so that a burst of requests costs one keyframe.
+  if (m.kind != repair_t::KEYFRAME || m.agent != identity_.agent || !replica_.synced()) return;
+  const double now = nowSeconds();
+  if (now - lastAnswer_ < kKeyframeAnswerEvery) return;
+  lastAnswer_ = now;
+  publishKeyframe();
+}
+
+void ReplicaNode::publishKeyframe() {
+  const std::int64_t k = replica_.tick();
+  if (k != keyframeTick_) {
+    keyframeTick_ = k;
+    keyframesAtTick_ = 0;
+  }
+  if (keyframesAtTick_ >= kKeyframesPerTick) return;  // this tick's numbers are used up
+  const std::int64_t number = keyframeNumber(k, keyframesAtTick_++);
+  for (map_tile_t& t : replica_.keyframe(number, options_.tileSize, poses_))
+    endpoint_.publish(kMapTileChannel, t);
+  ++keyframes_;
+}
+
+void ReplicaNode::desync() {
+  replica_.desync();
+  keyframeNotBefore_ = nowUtime() + kKeyframeGuard;
+}
+
+void ReplicaNode::requestKeyframe(double now) {
+  lastRequest_ = now;
+  endpoint_.requestKeyframe(keyframeSource());
 }
 
 void ReplicaNode::process() {
   while (!ticks_.empty()) {
+    if (!replica_.synced()) {
+      // Keep the newest ticks for when the keyframe comes: the node goes on from its tick.
+      while (ticks_.size() > kUnsyncedTicksKept) ticks_.pop_front();
+      return;
+    }
     const tick_t& m = ticks_.front();
-    if (!replica_.synced() || m.tick < replica_.tick()) {
-      ticks_.pop_front();  // before the keyframe the replica waits for, or stale
+    if (m.tick < replica_.tick()) {
+      ticks_.pop_front();  // before the keyframe the replica synced from, or stale
       continue;
     }
     // Lockstep: wait for the previous step's deltas, at most the deadline (then the delta
@@ -69,6 +150,7 @@ void ReplicaNode::process() {
     if (!replica_.advanceTo(
             m, life_.forcingEnd() || deltaWait_.expired(m.tick, nowSeconds(), options_.deadline)))
       return;
+    poses_ = m.poses;
     if (replica_.takeLoss() && onLoss(m)) {
       ticks_.pop_front();
       continue;
@@ -89,6 +171,16 @@ void ReplicaNode::poll() {
   if (!ticks_.empty() && !life_.ended()) process();  // a wait may have run out
   if (life_.heartbeatDue(now))
     publishStatus(life_.isStarted() ? status_t::RUNNING : status_t::READY);
+  // Unsynced: ask for a keyframe once the guard has passed, and again until one comes.
+  if (life_.isStarted() && !life_.ended() && !replica_.synced() &&
+      nowUtime() >= keyframeNotBefore_ && now - lastRequest_ >= kKeyframeRequestEvery)
+    requestKeyframe(now);
+  if (life_.isStarted() && !life_.ended() && !simSilentSaid_ && simSeen_.gone(now)) {
+    simSilentSaid_ = true;
+    std::fprintf(stderr, "%s: cov-sim silent for %.1f s: holding still at tick %lld until it is back\n",
+                 identity_.sender.c_str(), simSeen_.silentFor(now),
+                 static_cast<long long>(replica_.tick()));
+  }
   // Lockstep waits (deltas of a step, objectives of a tick) end after the deadline: what has
   // not come by then was lost on the bus, counted.
   const bool atEnd = replica_.tick() >= static_cast<std::int64_t>(scenario_.steps());

@@ -29,23 +29,27 @@ void header(V& v, Msg& m) {
 }
 
 template <class V>
+void visitPose(pose_t& p, V& v) {
+  header(v, p);
+  v(p.agent);
+  v(p.tick);
+  v(p.t);
+  v(p.x);
+  v(p.y);
+  v(p.vx);
+  v(p.vy);
+  v(p.path_length);
+  v(p.present);
+}
+
+template <class V>
 void visitFields(tick_t& m, V& v) {
   header(v, m);
   v(m.tick);
   v(m.t);
   v(m.total_ticks);
   v.count(m.n_agents);
-  for (pose_t& p : m.poses) {
-    header(v, p);
-    v(p.agent);
-    v(p.tick);
-    v(p.t);
-    v(p.x);
-    v(p.y);
-    v(p.vx);
-    v(p.vy);
-    v(p.present);
-  }
+  for (pose_t& p : m.poses) visitPose(p, v);
   v.count(m.n_contributors);
   each(v, m.contributors);
 }
@@ -118,6 +122,7 @@ void visitFields(map_tile_t& m, V& v) {
   each(v, m.values);
   v.count(m.n_agents);
   each(v, m.applied_tick);
+  for (pose_t& p : m.poses) visitPose(p, v);
 }
 
 template <class V>

@@ -200,7 +200,7 @@ TEST(Forged, AKeyframeOutsideTheMissionIsNotSyncedFrom) {
   bus.settle(agent);
   std::this_thread::sleep_for(std::chrono::milliseconds(30));  // past its 20 ms guard
   map_tile_t tile{};
-  tile.keyframe = 5;
+  tile.keyframe = 50 * 256;  // keyframeNumber(50, 0)
   tile.tick = 50;
   tile.t = 5.0;
   tile.tile_index = 0;
@@ -211,6 +211,7 @@ TEST(Forged, AKeyframeOutsideTheMissionIsNotSyncedFrom) {
   tile.values.assign(200, 7.0);
   tile.n_agents = 2;
   tile.applied_tick = {49, 49};
+  tile.poses = t50.poses;
   map_tile_t forged = tile;
   forged.keyframe = 1000000;
   bus.coordinator.publish(net::kMapTileChannel, forged);
@@ -319,9 +320,10 @@ TEST(Forged, FarFutureDeltasAndUnknownSendersAreRefusedBeforeAnythingIsHeld) {
   tick_t t0 = tickAt(0, {}, 20000);
   bus.sim.publish(net::kTickChannel, t0);
   bus.settle(coordinator);
-  // Before the flood: tick 0 and the coordinator's own heartbeats, on 2 streams.
+  // Before the flood: tick 0, the coordinator's own heartbeats and its own keyframe of tick 0
+  // (it listens to keyframes too, to rebuild its map after a restart), on 3 streams.
   const std::int64_t received = coordinator.endpoint().counters().received;
-  ASSERT_EQ(coordinator.endpoint().streams(), 2u);
+  ASSERT_EQ(coordinator.endpoint().streams(), 3u);
   coverage_delta_t d{};
   d.agent = 0;
   d.width = d.height = d.n = 1;
@@ -346,7 +348,7 @@ TEST(Forged, FarFutureDeltasAndUnknownSendersAreRefusedBeforeAnythingIsHeld) {
   }
   bus.settle(coordinator);
   EXPECT_EQ(coordinator.endpoint().counters().rejectedInvalid, 12000);
-  EXPECT_EQ(coordinator.endpoint().streams(), 2u);
+  EXPECT_EQ(coordinator.endpoint().streams(), 3u);
   EXPECT_LE(coordinator.endpoint().counters().received, received + 1);  // a heartbeat at most
 }
 

@@ -83,7 +83,10 @@ TEST(MapReplica, RealtimeAgesALateDeltaAndALateReplicaSyncsFromAKeyframe) {
   MapReplica late(smallDomain(), A, 0.0025, 0.1, 2, Mode::kRealtime);
   late.addDelta(deltaOf(0, 10, 1.1, 7, 5.0));  // newer than the keyframe: kept
   late.addDelta(deltaOf(1, 0, 0.1, 4, 1.0));   // in the keyframe already: dropped
-  auto tiles = a.keyframe(0, 8);
+  std::vector<pose_t> poses(2);
+  poses[1].agent = 1;
+  poses[1].x = 3.5;
+  auto tiles = a.keyframe(0, 8, poses);
   ASSERT_EQ(tiles.size(), 6u);  // 20×10 in 8×8 tiles: 3 × 2
   tiles[0].utime = 10;
   for (std::size_t i = 0; i < tiles.size(); ++i) {
@@ -92,6 +95,8 @@ TEST(MapReplica, RealtimeAgesALateDeltaAndALateReplicaSyncsFromAKeyframe) {
   }
   ASSERT_TRUE(late.synced());
   EXPECT_EQ(late.tick(), 10);
+  ASSERT_EQ(late.lastKeyframe().poses().size(), 2u);  // the poses of the keyframe's tick
+  EXPECT_EQ(late.lastKeyframe().poses()[1].x, 3.5);
   late.advanceTo(tickOf(11, 1.1, {}));
   a.addDelta(deltaOf(0, 10, 1.1, 7, 5.0));
   a.advanceTo(tickOf(11, 1.1, {}));

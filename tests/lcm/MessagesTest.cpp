@@ -265,7 +265,7 @@ bool fits(Msg& m) {
 map_tile_t cornerTile() {
   map_tile_t m;
   m.sender = kCoordinatorName;
-  m.keyframe = 1;
+  m.keyframe = 10 * 256;  // keyframeNumber(10, 0)
   m.tick = 10;
   m.t = 1.0;
   m.tile_index = 0;
@@ -278,6 +278,11 @@ map_tile_t cornerTile() {
   m.values.assign(10, 1.0);
   m.n_agents = 3;
   m.applied_tick = {9, 9, 9};
+  m.poses.resize(3);
+  for (int i = 0; i < 3; ++i) {
+    m.poses[static_cast<std::size_t>(i)].agent = i;
+    m.poses[static_cast<std::size_t>(i)].path_length = 2.5;
+  }
   return m;
 }
 
@@ -309,6 +314,17 @@ TEST(Messages, AMapTileMustLieInsideTheGridWhateverItsNumbers) {
   m = cornerTile();
   m.cx0 = kMax - 2;
   EXPECT_EQ(deliver(m, kLimits), (std::pair<int, std::int64_t>{0, 1}));  // dropped and counted
+  // The poses it carries (a resumed cov-sim takes them): agent i at index i, finite, a path
+  // length >= 0.
+  m = cornerTile();
+  m.poses[1].agent = 2;
+  EXPECT_FALSE(isValid(m, kLimits));
+  m = cornerTile();
+  m.poses[2].path_length = -1.0;
+  EXPECT_FALSE(isValid(m, kLimits));
+  m = cornerTile();
+  m.poses[0].path_length = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(isValid(m, kLimits));
 }
 
 TEST(Messages, ArraysFitFollowsEveryMessageLayout) {
@@ -338,6 +354,8 @@ TEST(Messages, ArraysFitFollowsEveryMessageLayout) {
   tile.values = {1, 2};
   tile.n_agents = 1;
   tile.applied_tick = {5};
+  tile.poses.resize(1);
+  tile.poses[0].sender = "cov-sim";
   EXPECT_TRUE(fits(tile));
   metrics_t m;
   m.power = "variable";
@@ -508,7 +526,11 @@ TEST(Messages, TicksAndTimesLieInTheReceiversMissionWithTheirTimesTheirTicksTime
   // A keyframe 10⁶ at t ≈ 1.1·10¹¹ (the forged tile an agent synced from).
   map_tile_t k = cornerTile();
   k.keyframe = 1000000;
-  EXPECT_FALSE(isValid(k, kLimits));  // keyframe numbers grow by one per keyframe tick at most
+  EXPECT_FALSE(isValid(k, kLimits));  // a keyframe's number is its tick's: tick·256 + n, n < 256
+  k.keyframe = 11 * 256;
+  EXPECT_FALSE(isValid(k, kLimits));
+  k.keyframe = 10 * 256 + 255;  // the last number of tick 10
+  EXPECT_TRUE(isValid(k, kLimits));
   k = cornerTile();
   k.t = 109951162777.6;
   EXPECT_FALSE(isValid(k, kLimits));

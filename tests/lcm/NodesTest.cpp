@@ -332,12 +332,17 @@ TEST(CoordinatorNode, PublishesObjectivesEveryPeriodAndKeyframesOfTheMapItKeeps)
   for (int i = 0; i < 2; ++i)
     EXPECT_EQ(first.objective_id[static_cast<std::size_t>(i)], first.blob_id[0]);
 
-  // Keyframes at ticks 0 and 20, and the final map at 30: 6 tiles each.
+  // Keyframes at ticks 0 and 20, and the final map at 30: 6 tiles each, numbered from the
+  // tick (tick·256, the first of its tick), each with the poses of its tick.
   ASSERT_EQ(tiles.got.size(), 18u);
   for (std::size_t i = 0; i < tiles.got.size(); ++i) {
-    EXPECT_EQ(tiles.got[i].keyframe, static_cast<std::int64_t>(i / 6)) << i;
-    EXPECT_EQ(tiles.got[i].tick, std::vector<std::int64_t>({0, 20, 30})[i / 6]) << i;
+    const std::int64_t tick = std::vector<std::int64_t>({0, 20, 30})[i / 6];
+    EXPECT_EQ(tiles.got[i].keyframe, tick * 256) << i;
+    EXPECT_EQ(tiles.got[i].tick, tick) << i;
     EXPECT_EQ(tiles.got[i].tile_index, static_cast<std::int32_t>(i % 6)) << i;
+    ASSERT_EQ(tiles.got[i].poses.size(), 2u);
+    EXPECT_EQ(tiles.got[i].poses[1].x, 15.0);
+    EXPECT_EQ(tiles.got[i].poses[1].tick, tick);
   }
   // Cell (3, 2), in tile 0 (8 wide): agent 0's 1.0 of step 0, decayed by e^{A(t − 0.1)}
   // (eq. (1) without action, docs/MODEL.md §4).
@@ -345,6 +350,22 @@ TEST(CoordinatorNode, PublishesObjectivesEveryPeriodAndKeyframesOfTheMapItKeeps)
   EXPECT_EQ(at20.applied_tick[0], 0);
   EXPECT_NEAR(at20.values[2 * 8 + 3], std::exp(sc.A * (2.0 - 0.1)), 1e-12);
   EXPECT_NEAR(coordinator.map().value(3, 2), std::exp(sc.A * (3.0 - 0.1)), 1e-12);
+
+  // Asked for its map (repair_t KEYFRAME, agent -1: a restarted process), it publishes one at
+  // once, the second of tick 30 (30·256 + 1); a request naming an agent is not for it.
+  repair_t ask{};
+  ask.kind = repair_t::KEYFRAME;
+  ask.agent = 1;
+  stage.agent0.publish(net::kRepairChannel, ask);
+  stage.settle(coordinator);
+  EXPECT_EQ(tiles.got.size(), 18u);
+  ask.agent = -1;
+  stage.agent0.publish(net::kRepairChannel, ask);
+  stage.settle(coordinator);
+  ASSERT_EQ(tiles.got.size(), 24u);
+  EXPECT_EQ(tiles.got[18].keyframe, 30 * 256 + 1);
+  EXPECT_EQ(tiles.got[23].tile_index, 5);
+  EXPECT_EQ(tiles.got[18].values, tiles.got[12].values);
 }
 
 /// The link between the team's bus and a robot's own: every message crosses at once both

@@ -35,6 +35,9 @@ class Endpoint {
 
   /// The heartbeat every process sends: who it is, its state and tick, and its counters.
   void publishStatus(const std::string& process, int agent, std::int8_t state, std::int64_t tick);
+  /// Asks for a keyframe now (repair_t KEYFRAME): of agent `agent`'s replica, or of the
+  /// coordinator's map with -1 (docs/ARCHITECTURE.md "Restarts").
+  void requestKeyframe(int agent);
 
   /// This incarnation of the process: µs since the Unix epoch when the Endpoint was made.
   std::int64_t boot() const { return boot_; }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cov/core/CoverageMap.h>
+#include <cov/net/KeyframeAssembly.h>
 #include <cov/net/Messages.h>
 #include <cov/net/NodeOptions.h>
 
@@ -42,12 +43,16 @@ class MapReplica {
   /// Realtime, after the last tick: applies every delta that is due (late arrivals).
   void applyDue();
 
-  /// Adds a keyframe tile; when an unsynced replica completes a keyframe whose first tile was
-  /// published after `notBeforeUtime`, it syncs from it. @return true when it synced now.
+  /// Adds a keyframe tile; when an unsynced replica completes a keyframe whose every tile was
+  /// published after `notBeforeUtime`, it syncs from it. @return true when it synced now
+  /// (lastKeyframe() is the one it synced from).
   bool addTile(const map_tile_t& msg, std::int64_t notBeforeUtime);
+  const KeyframeAssembly& lastKeyframe() const { return kf_; }
 
-  /// The keyframe of the current map, in tiles of side `tileSize` (header fields unset).
-  std::vector<map_tile_t> keyframe(std::int64_t number, int tileSize) const;
+  /// The keyframe of the current map, in tiles of side `tileSize`, each with `poses` (the
+  /// poses of the map's tick; header fields unset).
+  std::vector<map_tile_t> keyframe(std::int64_t number, int tileSize,
+                                   const std::vector<pose_t>& poses) const;
 
   /// The last step of each agent whose delta is in the map (-1: none).
   const std::vector<std::int64_t>& appliedTicks() const { return applied_; }
@@ -84,15 +89,7 @@ class MapReplica {
   std::int64_t lateApplied_{0};
   std::int64_t missing_{0};
   bool loss_{false};
-  // Keyframe being assembled.
-  std::int64_t kfNumber_{-1};
-  std::int64_t kfTick_{0};
-  double kfTime_{0.0};
-  int kfTilesSeen_{0};
-  bool kfUsable_{false};
-  std::vector<double> kfValues_;
-  std::vector<std::int64_t> kfApplied_;
-  std::vector<bool> kfHave_;
+  KeyframeAssembly kf_;  // the keyframe being gathered while unsynced
 };
 
 /// Writes Λ as text: "sizeX sizeY time" then one value per line (%.17g), row-major.

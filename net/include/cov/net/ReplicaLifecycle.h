@@ -11,6 +11,26 @@ namespace cov::net {
 /// to start, so that cov-sim sees the team ready quickly, then at a relaxed pace.
 constexpr double kHeartbeatWaiting = 0.05;
 constexpr double kHeartbeatRunning = 0.5;
+/// A process not heard from (heartbeat, tick or objectives) for this long is gone [s]: six
+/// running heartbeats missed (docs/ARCHITECTURE.md "Restarts").
+constexpr double kGoneAfter = 3.0;
+/// How often a process that waits for a keyframe asks for one again (repair_t KEYFRAME) [s],
+/// and how often a keeper answers such requests at most.
+constexpr double kKeyframeRequestEvery = 0.2;
+constexpr double kKeyframeAnswerEvery = 0.1;
+
+/// When a peer process was last heard from: gone after kGoneAfter without a word. Starts as
+/// just heard, so a process that starts gives its peers kGoneAfter to show up.
+class PeerWatch {
+ public:
+  explicit PeerWatch(double now) : last_(now) {}
+  void heard(double now) { last_ = now; }
+  bool gone(double now) const { return now - last_ > kGoneAfter; }
+  double silentFor(double now) const { return now - last_; }
+
+ private:
+  double last_;
+};
 
 /// The lockstep deadline of one wait (the deltas of a step, the objectives of a tick): the
 /// clock starts the first time a tick is waited for.

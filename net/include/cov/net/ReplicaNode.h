@@ -13,6 +13,7 @@
 #include <deque>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace cov::net {
 
@@ -22,7 +23,10 @@ namespace cov::net {
 /// turn (lockstep: waiting at most the deadline for the previous step's deltas, then going on
 /// without them, counted), says it is alive and ends with the mission (ReplicaLifecycle).
 /// A node subscribes its own channels and does its own work on each tick (onStep).
-/// docs/ARCHITECTURE.md "Processes" and "Time".
+/// Unsynced (started late, or after a loss), it asks for a keyframe (repair_t KEYFRAME, of
+/// keyframeSource()) until it has one; synced, it answers the requests that name it with a
+/// keyframe of its map and the poses of its tick. It says once when cov-sim has gone silent.
+/// docs/ARCHITECTURE.md "Processes", "Time", "Keyframes" and "Restarts".
 class ReplicaNode {
  public:
   virtual ~ReplicaNode() = default;
@@ -63,6 +67,21 @@ class ReplicaNode {
   virtual void onLastTick(const tick_t& m);
   /// The node's own line on stderr at the end.
   virtual void printSummary(bool interrupted) const = 0;
+  /// Whose keyframe to ask for while unsynced (repair_t.agent: -1 the coordinator's); called
+  /// for each request, so a node may turn to another source when one does not answer.
+  virtual int keyframeSource() = 0;
+
+  /// The map is wrong (a loss): forget it and rebuild it from a keyframe published from now on.
+  void desync();
+  /// Publishes the replica as a keyframe (numbered by keyframeNumber) with the poses of its tick.
+  void publishKeyframe();
+  /// Whether the coordinator has not been heard from for kGoneAfter.
+  bool coordinatorGone() const { return coordinatorSeen_.gone(nowSeconds()); }
+  /// The poses of the tick the replica is at (from that tick, or from the keyframe it synced from).
+  const std::vector<pose_t>& poses() const { return poses_; }
+  /// The newest tick seen on the bus (-1: none), its poses' presence included.
+  const tick_t* newestTick() const { return newest_.tick >= 0 ? &newest_ : nullptr; }
+  std::int64_t keyframesPublished() const { return keyframes_; }
 
   /// Works through the queued ticks; called on every message and, while it waits, every poll.
   void process();
@@ -88,11 +107,26 @@ class ReplicaNode {
   void onTick(const tick_t& m);
   void onDelta(const coverage_delta_t& m);
   void onStatus(const status_t& m);
+  void onTile(const map_tile_t& m);
+  void onRepair(const repair_t& m);
   void publishStatus(std::int8_t state);
+  void requestKeyframe(double now);
 
   std::deque<tick_t> ticks_;
   DeadlineWatch deltaWait_;  // for the deltas of the step before a tick
   bool done_{false};
+  std::vector<pose_t> poses_;  // of the replica's tick
+  tick_t newest_;              // the newest tick seen
+  double firstTickTime_{0.0};  // [time units]
+  std::int64_t keyframeNotBefore_;    // [µs] a keyframe older may miss deltas we never saw
+  double lastRequest_{-1e9};          // [s] our last repair_t KEYFRAME
+  double lastAnswer_{-1e9};           // [s] our last keyframe published on request
+  std::int64_t keyframeTick_{-1};     // the tick of our last keyframe
+  int keyframesAtTick_{0};            // our keyframes at that tick
+  std::int64_t keyframes_{0};         // our keyframes
+  PeerWatch simSeen_;
+  PeerWatch coordinatorSeen_;
+  bool simSilentSaid_{false};
 };
 
 }  // namespace cov::net
