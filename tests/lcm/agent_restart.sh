@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # kill -9 of an agent, started again with the same command (realtime, rtf 20, keyframes every
-# 5 time units). The restarted agent asks the coordinator for a keyframe at once (repair_t
-# KEYFRAME, agent -1), syncs within two keyframe periods of its first tick, decides again, and
-# ends with the coordinator's map (to 1e-6: the keyframe's values start a new scale).
+# 20 time units). The restarted agent asks the coordinator for a keyframe at once (repair_t
+# KEYFRAME, agent -1) and syncs within 1 time unit of its first tick (the 20 ms guard, 0.4
+# time units, and a step or two; waiting for the next periodic keyframe would take up to 20),
+# decides again, and ends with the coordinator's map (to 1e-6: the keyframe's values start a
+# new scale).
 #   agent_restart.sh BIN_DIR SCENARIO WORK_DIR
 BIN="$1" SCEN="$2" WORK="$3"
 source "$(dirname "$0")/netns.sh" "covr1-$$"
 source "$(dirname "$0")/hand_team.sh"
 rm -rf "$WORK" && mkdir -p "$WORK"
 TEAM_ARGS=("$SCEN" --seed 5 --set mission.duration=80 --mode realtime --rtf 20
-  --keyframe-every 5 --lcm-url "$COV_URL" --mission r1)
+  --keyframe-every 20 --lcm-url "$COV_URL" --mission r1)
 start_team 6
 wait_for_line "$WORK/sim.log" "cov-sim: .* steps, " 20 || { cat "$WORK/sim.log"; exit 1; }
 sleep 1.0
@@ -26,7 +28,7 @@ grep -q "cov-agent-2: first tick [1-9][0-9]* .*asking for a keyframe" "$WORK/age
 sync=$(grep -oE "cov-agent-2: synced from keyframe .* of cov-coordinator .*, [0-9.e+-]+ time units later\)" "$WORK/agent-2.log") \
   || { echo "agent 2 never synced"; exit 1; }
 lag=$(echo "$sync" | sed -E 's/.*, ([0-9.e+-]+) time units later.*/\1/')
-awk -v lag="$lag" 'BEGIN { printf "synced %.3g time units after its first tick (bound: 2 keyframe periods, 10)\n", lag; exit !(lag <= 10) }'
+awk -v lag="$lag" 'BEGIN { printf "synced %.3g time units after its first tick (bound 1)\n", lag; exit !(lag <= 1) }'
 line=$(grep -E "cov-agent-2: done" "$WORK/agent-2.log")
 decisions=$(echo "$line" | sed -E 's/.*, ([0-9]+) decisions.*/\1/')
 awk -v n="$decisions" 'BEGIN { printf "restarted agent 2: %d decisions\n", n; exit !(n > 100) }'
