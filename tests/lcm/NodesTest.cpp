@@ -226,6 +226,71 @@ TEST(SimNode, StepsOnlyWithEveryLiveAgentsCommandAndTheObjectivesOfAnObjectiveTi
   EXPECT_EQ(metrics.got.back().mean_power, 0.0);
 }
 
+TEST(SimNode, StartedIntoARunningTeamResumesFromTheCoordinatorsKeyframe) {
+  Stage stage;
+  SimNode sim(stage.lcm, twoAgents(), lockstep());
+  Inbox<tick_t> ticks;
+  Inbox<repair_t> requests;
+  ticks.listen(stage.listener, net::kTickChannel);
+  requests.listen(stage.listener, net::kRepairChannel);
+  // The team runs at tick 12 (a restart of cov-sim): no tick 0, a request for a keyframe.
+  stage.coordinator.publishStatus("cov-coordinator", -1, status_t::RUNNING, 12);
+  stage.agent0.publishStatus("cov-agent", 0, status_t::RUNNING, 12);
+  stage.agent1.publishStatus("cov-agent", 1, status_t::RUNNING, 12);
+  stage.settle(sim);
+  EXPECT_TRUE(ticks.got.empty());
+  ASSERT_EQ(requests.got.size(), 1u);
+  EXPECT_EQ(requests.got[0].kind, std::int8_t{repair_t::KEYFRAME});
+  EXPECT_EQ(requests.got[0].agent, -1);  // the coordinator's map
+
+  // The coordinator's keyframe of tick 12 in one tile: Λ = 2 on cell (3, 2); agent 0's delta
+  // of step 11 is in it, agent 1's last is of step 9; agent 0 at (6, 5) moving at (1, 0) after
+  // 3.5 units, agent 1 absent at (15, 5) after 1.
+  map_tile_t tile{};
+  tile.keyframe = 12 * 256;
+  tile.tick = 12;
+  tile.t = 1.2;
+  tile.tile_count = 1;
+  tile.width = 20;
+  tile.height = 10;
+  tile.n = 200;
+  tile.values.assign(200, 0.0);
+  tile.values[2 * 20 + 3] = 2.0;
+  tile.n_agents = 2;
+  tile.applied_tick = {11, 9};
+  tick_t at12 = tickOf(12, {Vec2(6, 5), Vec2(15, 5)}, {}, 30);
+  tile.poses = at12.poses;
+  tile.poses[0].vx = 1.0;
+  tile.poses[0].path_length = 3.5;
+  tile.poses[1].path_length = 1.0;
+  tile.poses[1].present = false;
+  stage.coordinator.publish(net::kMapTileChannel, tile);
+  stage.settle(sim);
+  EXPECT_EQ(sim.resumedAt(), 12);
+  ASSERT_EQ(ticks.got.size(), 1u);
+  const tick_t& again = ticks.got[0];  // tick 12 again, for the team to answer
+  EXPECT_EQ(again.tick, 12);
+  EXPECT_EQ(again.poses[0].x, 6.0);
+  EXPECT_EQ(again.poses[0].vx, 1.0);
+  EXPECT_EQ(again.poses[0].path_length, 3.5);
+  EXPECT_FALSE(again.poses[1].present);
+  EXPECT_EQ(again.contributors, std::vector<int>{0});  // applied_tick 11 = step 12 − 1
+  EXPECT_EQ(sim.map().value(3, 2), 2.0);
+  EXPECT_EQ(sim.map().time(), 1.2);
+
+  // Agent 0's command of tick 12 is all it waits for (agent 1 absent, no objective tick):
+  // (6, 5) + 0.1·(1, 0), 3.5 + 0.1 travelled; zero power deposits nothing, Λ decays.
+  command_t c0 = commandOf(0, 12, Vec2(1, 0), 0.0);
+  stage.agent0.publish(net::kCommandChannel, c0);
+  stage.settle(sim);
+  ASSERT_EQ(sim.tick(), 13);
+  ASSERT_EQ(ticks.got.size(), 2u);
+  EXPECT_DOUBLE_EQ(ticks.got[1].poses[0].x, 6.1);
+  EXPECT_DOUBLE_EQ(ticks.got[1].poses[0].path_length, 3.6);
+  EXPECT_EQ(ticks.got[1].poses[1].path_length, 1.0);
+  EXPECT_NEAR(sim.map().value(3, 2), 2.0 * std::exp(twoAgents().A * 0.1), 1e-12);
+}
+
 TEST(AgentNode, AnswersATickWithItsDeltaThenItsCommandOnceTheObjectivesAndDeltasAreThere) {
   const Scenario sc = twoAgents();
   net::NodeOptions o = lockstep();
