@@ -53,7 +53,7 @@ class AgentNode final : public net::ReplicaNode {
   AgentController controller_;
   std::int64_t decidedTick_{-1};
   std::int64_t objectivesTick_{-1};
-  ObjectiveAssignment assignment_;  // from the coordinator's last objectives, or our own
+  ObjectiveAssignment assignment_;    // from the coordinator's last objectives, or our own
   ObjectiveAssignment coordinators_;  // the coordinator's for objectivesTick_
   bool lateStart_{false};
   std::int64_t resyncs_{0};

@@ -391,8 +391,8 @@ bool meets(std::int32_t x0, std::int32_t w, int size) {
 bool posesValid(const std::vector<pose_t>& poses) {
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const pose_t& p = poses[i];
-    if (p.agent != static_cast<std::int32_t>(i) || !finite(p.x) || !finite(p.y) ||
-        !finite(p.vx) || !finite(p.vy) || !finite(p.path_length) || p.path_length < 0.0)
+    if (p.agent != static_cast<std::int32_t>(i) || !finite(p.x) || !finite(p.y) || !finite(p.vx) ||
+        !finite(p.vy) || !finite(p.path_length) || p.path_length < 0.0)
       return false;
   }
   return true;

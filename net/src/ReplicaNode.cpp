@@ -52,8 +52,8 @@ void ReplicaNode::onTick(const tick_t& m) {
   simSeen_.heard(nowSeconds());
   if (simSilentSaid_) {
     simSilentSaid_ = false;
-    std::fprintf(stderr, "%s: cov-sim is back (tick %lld): carrying on\n",
-                 identity_.sender.c_str(), static_cast<long long>(m.tick));
+    std::fprintf(stderr, "%s: cov-sim is back (tick %lld): carrying on\n", identity_.sender.c_str(),
+                 static_cast<long long>(m.tick));
   }
   newest_ = m;  // same team size every time: no allocation after the first
   if (!life_.isStarted()) {
@@ -177,9 +177,9 @@ void ReplicaNode::poll() {
     requestKeyframe(now);
   if (life_.isStarted() && !life_.ended() && !simSilentSaid_ && simSeen_.gone(now)) {
     simSilentSaid_ = true;
-    std::fprintf(stderr, "%s: cov-sim silent for %.1f s: holding still at tick %lld until it is back\n",
-                 identity_.sender.c_str(), simSeen_.silentFor(now),
-                 static_cast<long long>(replica_.tick()));
+    std::fprintf(
+        stderr, "%s: cov-sim silent for %.1f s: holding still at tick %lld until it is back\n",
+        identity_.sender.c_str(), simSeen_.silentFor(now), static_cast<long long>(replica_.tick()));
   }
   // Lockstep waits (deltas of a step, objectives of a tick) end after the deadline: what has
   // not come by then was lost on the bus, counted.

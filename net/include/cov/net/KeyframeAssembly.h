@@ -1,9 +1,9 @@
 #pragma once
 
 #include <cov/core/Domain.h>
+
 #include <cov/map_tile_t.hpp>
 #include <cov/pose_t.hpp>
-
 #include <cstdint>
 #include <string>
 #include <vector>
