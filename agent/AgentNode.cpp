@@ -93,10 +93,10 @@ bool AgentNode::onStep(const tick_t& m) {
   if (m.tick < decidedTick_) return true;
   if (life_.ended()) return true;  // catching up after the end: nobody waits for a decision
   const bool objectiveTick = static_cast<std::size_t>(m.tick) % periodSteps_ == 0;
-  if (objectiveTick && localTick_ < m.tick) chooseLocally(m);
   if (objectiveTick && objectivesTick_ < m.tick) {
     if (coordinatorGone()) {
       // No coordinator: our own choice, the one it would have made from the same map.
+      chooseLocally(m);
       if (!coordinatorGoneSaid_) {
         coordinatorGoneSaid_ = true;
         std::fprintf(stderr,
@@ -112,6 +112,9 @@ bool AgentNode::onStep(const tick_t& m) {
     }
   }
   decide(m);
+  // With a coordinator, our own choice only keeps our selector's history in step with its
+  // (for when it is gone): after the command, off the pose-to-command latency.
+  if (objectiveTick && localTick_ < m.tick) chooseLocally(m);
   return true;
 }
 
