@@ -127,7 +127,7 @@ void SimNode::resume() {
     present_[k] = p.present;
     if (keyframe_.applied()[k] == tick_ - 1) contributors_.push_back(i);
   }
-  metrics_.start(map_, static_cast<std::size_t>(total_ - tick_) + 1);
+  metrics_.start(map_, 0, MetricsTracker::History::kLast);  // ē integrates from here
   resumedAt_ = tick_;
   std::fprintf(stderr,
                "cov-sim: resumed at tick %lld (t = %.17g) from keyframe %lld of %s, the team at "
