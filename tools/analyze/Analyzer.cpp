@@ -6,6 +6,7 @@
 #include <cov/net/EventLoop.h>
 #include <cov/net/LcmUrl.h>
 #include <cov/net/NodeOptions.h>
+#include <cov/net/ReplicaLifecycle.h>
 #include <cov/process/Spawn.h>
 #include <cov/report/OutputFiles.h>
 #include <cov/report/Plots.h>
@@ -210,10 +211,25 @@ void Analyzer::listen() {
   std::cerr << "cov-analyze: listening on " << url << " (Ctrl-C to stop)\n";
   double endSeen = 0.0;
   firstUtime_ = net::nowUtime();
+  // A mission that stops moving for kGoneAfter (cov-sim gone: docs/ARCHITECTURE.md
+  // "Restarts") is said once, and again when it moves on.
+  net::PeerWatch moving(net::nowSeconds());
+  std::int64_t tick = -1;
+  bool silentSaid = false;
   while (!net::stopRequested()) {
     net::handleFor(bus, 0.05);
+    const double now = net::nowSeconds();
+    if (analysis_.team().tick() != tick) {
+      tick = analysis_.team().tick();
+      moving.heard(now);
+      if (silentSaid) std::cerr << "cov-analyze: the mission moves again (tick " << tick << ")\n";
+      silentSaid = false;
+    } else if (tick >= 0 && !silentSaid && !analysis_.ended() && moving.gone(now)) {
+      silentSaid = true;
+      std::cerr << "cov-analyze: no step for " << net::kGoneAfter << " s (tick " << tick
+                << "): cov-sim silent, waiting\n";
+    }
     if (analysis_.ended()) {
-      const double now = net::nowSeconds();
       if (endSeen == 0.0) endSeen = now;
       if (now - endSeen > 0.5) break;  // late stragglers of the last step
     }
