@@ -4,6 +4,9 @@
 //       bytes) after every N-th
 //   cov_log_edit corrupt FILE CHANNEL N
 //       in place: flips the first byte (the fingerprint) of the N-th event (1-based) of CHANNEL
+//   cov_log_edit length FILE CHANNEL N VALUE
+//       in place: writes VALUE (int32) as the data length of the N-th event of CHANNEL
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -48,24 +51,25 @@ int copy(int argc, char** argv) {
   return 0;
 }
 
-int corrupt(char** argv) {
-  const std::string channel = argv[3];
-  const long nth = std::atol(argv[4]);
-  long offset = -1, seen = 0;
-  {
-    lcm::LogFile in(argv[2], "r");
-    if (!in.good()) return 1;
-    while (const lcm::LogEvent* e = in.readNextEvent()) {
-      if (e->channel == channel && ++seen == nth) {
-        offset = std::ftell(in.getFilePtr()) - e->datalen;
-        break;
-      }
+// The offset of the N-th event of `channel` in `file` (its data, or with `lengthField` its
+// data length's 4 bytes), or -1.
+long eventOffset(const char* file, const std::string& channel, long nth, bool lengthField) {
+  lcm::LogFile in(file, "r");
+  if (!in.good()) return -1;
+  long seen = 0;
+  while (const lcm::LogEvent* e = in.readNextEvent()) {
+    if (e->channel == channel && ++seen == nth) {
+      const long data = std::ftell(in.getFilePtr()) - e->datalen;
+      return lengthField ? data - static_cast<long>(e->channel.size()) - 4 : data;
     }
   }
-  if (offset < 0) {
-    std::cerr << "cov_log_edit: no event " << nth << " on " << channel << "\n";
-    return 1;
-  }
+  std::cerr << "cov_log_edit: no event " << nth << " on " << channel << "\n";
+  return -1;
+}
+
+int corrupt(char** argv) {
+  const long offset = eventOffset(argv[2], argv[3], std::atol(argv[4]), false);
+  if (offset < 0) return 1;
   std::FILE* f = std::fopen(argv[2], "r+b");
   if (!f || std::fseek(f, offset, SEEK_SET) != 0) return 1;
   const int c = std::fgetc(f);
@@ -76,12 +80,27 @@ int corrupt(char** argv) {
   return 0;
 }
 
+int length(char** argv) {
+  const long offset = eventOffset(argv[2], argv[3], std::atol(argv[4]), true);
+  if (offset < 0) return 1;
+  const auto v = static_cast<std::uint32_t>(std::atol(argv[5]));
+  const unsigned char b[4] = {static_cast<unsigned char>(v >> 24),
+                              static_cast<unsigned char>(v >> 16),
+                              static_cast<unsigned char>(v >> 8), static_cast<unsigned char>(v)};
+  std::FILE* f = std::fopen(argv[2], "r+b");
+  if (!f || std::fseek(f, offset, SEEK_SET) != 0 || std::fwrite(b, 1, 4, f) != 4) return 1;
+  std::fclose(f);
+  std::cout << "data length at byte " << offset << " set to " << v << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc >= 4 && std::strcmp(argv[1], "copy") == 0) return copy(argc, argv);
   if (argc == 5 && std::strcmp(argv[1], "corrupt") == 0) return corrupt(argv);
+  if (argc == 6 && std::strcmp(argv[1], "length") == 0) return length(argv);
   std::cerr << "usage: cov_log_edit copy IN OUT [--only CH,...] [--foreign-every N] | "
-               "corrupt FILE CHANNEL N\n";
+               "corrupt FILE CHANNEL N | length FILE CHANNEL N VALUE\n";
   return 2;
 }

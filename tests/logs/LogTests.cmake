@@ -15,10 +15,14 @@ add_test(NAME logs.record
 set_tests_properties(logs.record PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77
                      FIXTURES_SETUP cov_log RUN_SERIAL TRUE
                      LABELS "logs;multiprocess")
-foreach(t analyze_equals_mission cut_log corrupt_message deltas_only replay_live)
+foreach(t analyze_equals_mission cut_log corrupt_message deltas_only replay_live bad_lengths)
   add_test(NAME logs.${t}
            COMMAND ${COV_LOGS_DIR}/${t}.sh ${COV_LOGS_BIN} ${COV_LOGS_SIM1} ${COV_LOGS_WORK})
   set_tests_properties(logs.${t} PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77
                        FIXTURES_REQUIRED cov_log LABELS logs)
 endforeach()
 set_tests_properties(logs.replay_live PROPERTIES LABELS "logs;multiprocess")
+add_test(NAME logs.logger_killed
+         COMMAND ${COV_LOGS_DIR}/logger_killed.sh ${COV_LOGS_BIN} ${COV_LOGS_SIM1} ${COV_LOGS_WORK})
+set_tests_properties(logs.logger_killed PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
+                     LABELS "logs;multiprocess")

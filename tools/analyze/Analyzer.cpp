@@ -260,6 +260,13 @@ void Analyzer::describeSource(double readSeconds) {
     info_["truncated"] = r.trailingBytes() > 0;
     info_["trailing_bytes"] = r.trailingBytes();
     info_["logger_skipped_events"] = r.eventNumberGaps();
+    info_["damaged_events"] = r.damagedEvents();
+    info_["damaged_bytes"] = r.skippedBytes();
+    if (r.damagedEvents() > 0)
+      std::cerr << "cov-analyze: warning: " << r.damagedEvents()
+                << " damaged places in the log (a bad sync word, or lengths that do not fit in "
+                   "the file): skipped "
+                << r.skippedBytes() << " bytes to the next event\n";
     if (r.trailingBytes() > 0)
       std::cerr << "cov-analyze: warning: the log is truncated: it ends " << r.trailingBytes()
                 << " bytes into an event, after the last whole event at byte " << r.goodBytes()

@@ -86,18 +86,20 @@ std::string ChildProcess::describe() const {
   return "ended (status " + std::to_string(status_) + ")";
 }
 
-void stopChildren(std::vector<ChildProcess>& children, double grace) {
+void stopChildren(std::vector<ChildProcess>& children, double grace,
+                  const std::function<bool(const ChildProcess&)>& which) {
+  auto taken = [&](const ChildProcess& c) { return !which || which(c); };
   for (auto& c : children)
-    if (!c.poll()) c.signal(SIGINT);
+    if (taken(c) && !c.poll()) c.signal(SIGINT);
   const double until = net::nowSeconds() + grace;
   for (;;) {
     bool all = true;
-    for (auto& c : children) all = c.poll() && all;
+    for (auto& c : children) all = (!taken(c) || c.poll()) && all;
     if (all || net::nowSeconds() >= until) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   for (auto& c : children)
-    if (!c.poll()) {
+    if (taken(c) && !c.poll()) {
       c.signal(SIGKILL);
       while (!c.poll()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }

@@ -2,6 +2,7 @@
 
 #include <sys/types.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -50,8 +51,10 @@ class ChildProcess {
   bool statusKnown_{true};  //!< false when waitpid found the child already reaped (ECHILD)
 };
 
-/// Stops the running children: SIGINT, then SIGKILL to those still running after `grace` s.
-void stopChildren(std::vector<ChildProcess>& children, double grace);
+/// Stops the running children (those `which` takes, when given): SIGINT, then SIGKILL to those
+/// still running after `grace` s.
+void stopChildren(std::vector<ChildProcess>& children, double grace,
+                  const std::function<bool(const ChildProcess&)>& which = {});
 
 /// The folder holding this executable (/proc/self/exe), where the sibling tools are.
 std::string executableDir();

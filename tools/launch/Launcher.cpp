@@ -1,5 +1,6 @@
 #include "Launcher.h"
 
+#include <cov/analysis/LogReader.h>
 #include <cov/net/Clock.h>
 #include <cov/net/EventLoop.h>
 #include <cov/net/LcmUrl.h>
@@ -20,8 +21,11 @@ namespace cov::launch {
 
 namespace {
 
-// The logger runs ahead of the nodes when the system allows (see startChildren).
+// The logger runs ahead of the nodes when the system allows (see startChildren), and is
+// given at least kLoggerGrace seconds to close its file once the nodes have stopped.
+constexpr const char* kLoggerName = "lcm-logger";
 constexpr int kLoggerNice = -10;
+constexpr double kLoggerGrace = 5.0;
 // --on-exit restart: a child is started again at most once per kRestartGap wall seconds after
 // its last start, and at most kMaxRestarts times (a program that cannot run is not restarted
 // in a loop); after that it is left out, as with continue.
@@ -161,7 +165,7 @@ void Launcher::startChildren() {
   // lockstep burst whenever the busy nodes keep it off the CPU for longer than that.
   if (!o_.logFile.empty())
     children_.emplace_back(
-        "lcm-logger", "lcm-logger",
+        kLoggerName, "lcm-logger",
         std::vector<std::string>{"-f", "--lcm-url=" + net::withReceiveBuffer(o_.node.url),
                                  o_.logFile},
         kLoggerNice);
@@ -196,7 +200,7 @@ bool Launcher::childDied(double now) {
   for (std::size_t i = 0; i < children_.size(); ++i) {
     ChildProcess& c = children_[i];
     const bool isSim = c.name() == net::kSimName;
-    const bool isLogger = c.name() == "lcm-logger";
+    const bool isLogger = c.name() == kLoggerName;
     const OnExit policy = isSim ? o_.onSimExit : isLogger ? OnExit::kContinue : o_.onExit;
     if (c.running() && c.poll()) {
       if (isSim && c.succeeded()) {
@@ -224,6 +228,25 @@ bool Launcher::childDied(double now) {
   return stop;
 }
 
+// The log ends on a whole event: lcm-logger closes its file on SIGINT, but one killed (or a
+// full disk) leaves a partial event at the end, which is cut off here with a warning.
+// Reads the whole log (LogReader: about 10^5 events a second).
+void Launcher::checkLog() const {
+  try {
+    analysis::LogReader r(o_.logFile);
+    while (r.next()) {
+    }
+    if (r.trailingBytes() > 0) {
+      std::filesystem::resize_file(o_.logFile, static_cast<std::uintmax_t>(r.goodBytes()));
+      std::cerr << "cov-launch: warning: the log " << o_.logFile << " ended in a partial event ("
+                << r.trailingBytes() << " bytes): cut after its last whole event, " << r.events()
+                << " events\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "cov-launch: warning: " << e.what() << "\n";
+  }
+}
+
 // processes.csv: each child's deaths during the mission, restarts and last exit.
 void Launcher::writeProcesses() const {
   std::ofstream f(outDir_ + "/processes.csv");
@@ -239,7 +262,7 @@ bool Launcher::teamFinished(double now) {
   if (!simDone_ && !collector_.finished()) return false;
   if (endSeen_ == 0.0) endSeen_ = now;
   bool others = false;
-  for (auto& c : children_) others = others || (c.running() && c.name() != "lcm-logger");
+  for (auto& c : children_) others = others || (c.running() && c.name() != kLoggerName);
   return (simDone_ && !others && collector_.finished()) || now - endSeen_ > 5.0;
 }
 
@@ -277,16 +300,20 @@ int Launcher::waitForTheTeam() {
   }
 }
 
-// Stops the children; a child that failed at the end is a failure (one that died during the
-// mission was handled by --on-exit, in childDied).
+// Stops the children, the nodes first and lcm-logger last, so that the log holds everything
+// they sent and ends on a whole event (checkLog). A child that failed at the end is a failure
+// (one that died during the mission was handled by --on-exit, in childDied).
 int Launcher::collectChildren(int exitCode, bool stopped) {
-  stopChildren(children_, o_.grace);
+  const auto isLogger = [](const ChildProcess& c) { return c.name() == kLoggerName; };
+  stopChildren(children_, o_.grace, [&](const ChildProcess& c) { return !isLogger(c); });
+  stopChildren(children_, std::max(o_.grace, kLoggerGrace), isLogger);
+  if (!o_.logFile.empty()) checkLog();
   std::cerr << "cov-launch: exit codes:";
   deaths_.resize(children_.size(), 0);
   for (std::size_t i = 0; i < children_.size(); ++i) {
     const ChildProcess& c = children_[i];
     std::cerr << " " << c.name() << "=" << c.describe() << ";";
-    if (!stopped && !c.succeeded() && c.name() != "lcm-logger" && deaths_[i] == 0)
+    if (!stopped && !c.succeeded() && c.name() != kLoggerName && deaths_[i] == 0)
       exitCode = exitCode ? exitCode : 1;
   }
   writeProcesses();

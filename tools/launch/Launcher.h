@@ -59,6 +59,7 @@ class Launcher {
   int waitForTheTeam();
   bool childDied(double now);
   void writeProcesses() const;
+  void checkLog() const;
   bool teamFinished(double now);
   void showProgress(double now);
   int collectChildren(int exitCode, bool stopped);
