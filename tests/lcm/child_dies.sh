@@ -24,9 +24,7 @@ kill_agent_2() {
   victim=$(agent_pid 2)
   [ -n "$victim" ] || { echo "$policy: agent 2 not found"; tail "$log"; exit 1; }
   kill -KILL "$victim"
-  rc=0
-  timeout 30 tail --pid="$pid" -f /dev/null || { echo "$policy: cov-launch did not end"; exit 1; }
-  wait "$pid" || rc=$?
+  wait_exit "$pid" 30 || { echo "$policy: cov-launch did not end"; exit 1; }
   grep -E "died|again|exit codes" "$log"
   grep -q "cov-agent-2 died: killed by signal 9" "$log" || { echo "$policy: death not reported"; exit 1; }
   [ "$(ip netns pids "$COV_NS" | wc -l)" -eq 0 ] || { echo "$policy: processes left"; exit 1; }

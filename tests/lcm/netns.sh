@@ -23,12 +23,24 @@ ip netns exec "$COV_NS" ip route add 224.0.0.0/4 dev lo
 in_ns() { ip netns exec "$COV_NS" "$@"; }
 source "$(dirname "${BASH_SOURCE[0]}")/checks.sh"
 
-# agent_pid ID: the pid of the namespace's `cov-agent --id ID`, or nothing.
-agent_pid() {
+# ns_pid PATTERN: the pid of the namespace's processes whose command line (its words joined
+# by spaces) matches PATTERN, or nothing.
+ns_pid() {
   local p
   for p in $(ip netns pids "$COV_NS"); do
-    if tr '\0' ' ' < "/proc/$p/cmdline" 2> /dev/null | grep -q "cov-agent .* --id $1 "; then
+    if tr '\0' ' ' < "/proc/$p/cmdline" 2> /dev/null | grep -q "$1"; then
       echo "$p"
     fi
   done
+}
+
+# agent_pid ID: the pid of the namespace's `cov-agent --id ID`, or nothing.
+agent_pid() { ns_pid "cov-agent .* --id $1 "; }
+
+# wait_exit PID SECONDS: waits for the background job PID to end and sets rc to its exit
+# code; 1 when it still runs after SECONDS.
+wait_exit() {
+  rc=0
+  timeout "$2" tail --pid="$1" -f /dev/null || return 1
+  wait "$1" || rc=$?
 }

@@ -13,15 +13,10 @@ ip netns exec "$COV_NS" "$BIN/cov-launch" "$SCEN" --seed 5 --set mission.duratio
 pid=$!
 wait_for_line "$WORK/launch.log" "cov-launch: t = " 15 || true
 sleep 0.5
-logger=""
-for p in $(ip netns pids "$COV_NS"); do
-  if tr '\0' ' ' < "/proc/$p/cmdline" 2> /dev/null | grep -q "lcm-logger -f "; then logger=$p; fi
-done
+logger=$(ns_pid "lcm-logger -f ")
 [ -n "$logger" ] || { echo "lcm-logger not found"; tail "$WORK/launch.log"; exit 1; }
 kill -KILL "$logger"
-rc=0
-timeout 30 tail --pid="$pid" -f /dev/null || { echo "cov-launch did not end"; exit 1; }
-wait "$pid" || rc=$?
+wait_exit "$pid" 30 || { echo "cov-launch did not end"; exit 1; }
 grep -E "died|partial|exit codes" "$WORK/launch.log"
 [ "$rc" -eq 0 ] || { echo "cov-launch exited $rc"; exit 1; }
 grep -q "lcm-logger died: killed by signal 9" "$WORK/launch.log" || { echo "death not reported"; exit 1; }
