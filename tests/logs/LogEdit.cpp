@@ -1,7 +1,7 @@
 // cov_log_edit: the damaged and filtered logs of the log tests, made with lcm::LogFile.
-//   cov_log_edit copy IN OUT [--only CH1,CH2] [--foreign-every N]
+//   cov_log_edit copy IN OUT [--only CH1,CH2] [--foreign-every N] [--drop CH --drop-every N]
 //       the events of IN (only those channels), a foreign event (channel OTHER_ROBOT, 12
-//       bytes) after every N-th
+//       bytes) after every N-th; without the N-th, 2N-th, ... event of channel CH
 //   cov_log_edit corrupt FILE CHANNEL N
 //       in place: flips the first byte (the fingerprint) of the N-th event (1-based) of CHANNEL
 //   cov_log_edit length FILE CHANNEL N VALUE
@@ -20,7 +20,8 @@ namespace {
 
 int copy(int argc, char** argv) {
   std::set<std::string> only;
-  long foreignEvery = 0;
+  long foreignEvery = 0, dropEvery = 0, seenDrop = 0;
+  std::string drop;
   for (int i = 4; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--only") == 0) {
       std::stringstream ss(argv[i + 1]);
@@ -28,6 +29,10 @@ int copy(int argc, char** argv) {
       while (std::getline(ss, c, ',')) only.insert(c);
     } else if (std::strcmp(argv[i], "--foreign-every") == 0) {
       foreignEvery = std::atol(argv[i + 1]);
+    } else if (std::strcmp(argv[i], "--drop") == 0) {
+      drop = argv[i + 1];
+    } else if (std::strcmp(argv[i], "--drop-every") == 0) {
+      dropEvery = std::atol(argv[i + 1]);
     }
   }
   lcm::LogFile in(argv[2], "r"), out(argv[3], "w");
@@ -36,6 +41,7 @@ int copy(int argc, char** argv) {
   char foreign[12] = "not-ours...";
   while (const lcm::LogEvent* e = in.readNextEvent()) {
     if (!only.empty() && only.count(e->channel) == 0) continue;
+    if (dropEvery > 0 && e->channel == drop && ++seenDrop % dropEvery == 0) continue;
     lcm::LogEvent copy = *e;
     if (out.writeEvent(&copy) != 0) return 1;
     if (foreignEvery > 0 && ++n % foreignEvery == 0) {
@@ -100,7 +106,8 @@ int main(int argc, char** argv) {
   if (argc >= 4 && std::strcmp(argv[1], "copy") == 0) return copy(argc, argv);
   if (argc == 5 && std::strcmp(argv[1], "corrupt") == 0) return corrupt(argv);
   if (argc == 6 && std::strcmp(argv[1], "length") == 0) return length(argv);
-  std::cerr << "usage: cov_log_edit copy IN OUT [--only CH,...] [--foreign-every N] | "
+  std::cerr << "usage: cov_log_edit copy IN OUT [--only CH,...] [--foreign-every N] "
+               "[--drop CH --drop-every N] | "
                "corrupt FILE CHANNEL N | length FILE CHANNEL N VALUE\n";
   return 2;
 }

@@ -15,7 +15,8 @@ add_test(NAME logs.record
 set_tests_properties(logs.record PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77
                      FIXTURES_SETUP cov_log RUN_SERIAL TRUE
                      LABELS "logs;multiprocess")
-foreach(t analyze_equals_mission cut_log corrupt_message deltas_only replay_live bad_lengths)
+foreach(t analyze_equals_mission cut_log corrupt_message deltas_only replay_live bad_lengths
+          lost_metrics)
   add_test(NAME logs.${t}
            COMMAND ${COV_LOGS_DIR}/${t}.sh ${COV_LOGS_BIN} ${COV_LOGS_SIM1} ${COV_LOGS_WORK})
   set_tests_properties(logs.${t} PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77

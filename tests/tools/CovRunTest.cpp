@@ -100,6 +100,15 @@ TEST(CovRun, ScenarioErrorsNameFileSectionKeyAndValue) {
   o = run("/nonexistent/sim.ini --quiet");
   EXPECT_EQ(o.code, 1);
   EXPECT_NE(errorLine(o.out).find("/nonexistent/sim.ini"), std::string::npos) << o.out;
+  // 10^11 steps (fewer than the scenario's 2^40) of a series kept in memory, 136 bytes a step
+  // on 2 jobs (two copies of 48-byte samples per job, five doubles of one setting): 13.6 TB,
+  // refused before the run instead of std::bad_alloc.
+  o = run(scenario("paper-sim1.ini") + " --set mission.duration=1e10 --jobs 2 --quiet");
+  EXPECT_EQ(o.code, 1);
+  const std::string series = errorLine(o.out);
+  for (const char* part : {"paper-sim1.ini", "[mission] duration", "100000000001 steps",
+                           "136 bytes a step", "MemAvailable", "must be <="})
+    EXPECT_NE(series.find(part), std::string::npos) << part << " in: " << series;
 }
 
 TEST(CovRun, TwoSeedRunWritesWhatItClaims) {

@@ -136,6 +136,13 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
   const std::shared_ptr<const Domain> domain = scenario.buildDomain();
   const std::size_t nSeeds = options.seeds.size();
   const std::size_t nJobs = settings.size() * nSeeds;
+  // Each running job keeps its Mission's samples and their copy in its RunResult; each
+  // setting's accumulator five curves of doubles.
+  const double jobsAtOnce = static_cast<double>(
+      std::min<std::size_t>(static_cast<std::size_t>(std::max(1, options.jobs)), nJobs));
+  scenario.checkSeriesFits(2.0 * sizeof(MetricsSample) * jobsAtOnce +
+                               5.0 * sizeof(double) * static_cast<double>(settings.size()),
+                           "the series of every step");
   const bool memq = options.transport == "memq";
   if (!memq && options.transport != "library")
     throw std::invalid_argument("unknown transport \"" + options.transport +

@@ -349,6 +349,18 @@ std::size_t Scenario::steps() const {
   return static_cast<std::size_t>(std::llround(duration / dt));
 }
 
+void Scenario::checkSeriesFits(double bytesPerStep, const std::string& what) const {
+  const std::optional<double> available = availableMemory();
+  const double need = (static_cast<double>(steps()) + 1.0) * bytesPerStep;
+  if (!available || need <= *available) return;
+  throw ScenarioError(file + ": [mission] duration = \"" + shortestText(duration) + "\": " + what +
+                      " of " + shortestText(static_cast<double>(steps()) + 1) +
+                      " steps need about " + gigabytes(need) + " (" + shortestText(bytesPerStep) +
+                      " bytes a step), more than the " + gigabytes(*available) +
+                      " available (/proc/meminfo MemAvailable): must be <= " +
+                      shortestText(dt * std::floor(*available / bytesPerStep - 1.0)));
+}
+
 std::shared_ptr<Domain> Scenario::buildDomain() const {
   const auto wrap = [&](const std::string& what, auto&& f) {
     try {

@@ -74,6 +74,10 @@ struct Scenario {
 
   int agentCount() const;     //!< the sum of the classes' size()
   std::size_t steps() const;  //!< round(duration / dt)
+  /// A program that keeps `bytesPerStep` for every step (cov-run's series) checks that its
+  /// steps() + 1 of them fit in the machine's available memory (/proc/meminfo MemAvailable).
+  /// @throw ScenarioError naming [mission] duration and the limit
+  void checkSeriesFits(double bytesPerStep, const std::string& what) const;
 
   /// The Domain with its mask, Λ* and Φ maps loaded. @throw ScenarioError on a bad PNG.
   std::shared_ptr<Domain> buildDomain() const;
