@@ -142,7 +142,7 @@ bool SimNode::waitsForObjectives(double now) const {
   // Only from a coordinator that is there: one known gone (no heartbeat for kGoneAfter) would
   // cost the deadline on every objective tick.
   return static_cast<std::size_t>(tick_) % periodSteps_ == 0 && objectivesTick_ < tick_ &&
-         !coordinatorSeen_.gone(now);
+         objectivesGivenUp_ < tick_ && !coordinatorSeen_.gone(now);
 }
 
 // A metrics sample asked for again is published again, with a new header, when it is
@@ -180,11 +180,16 @@ void SimNode::onCommand(const command_t& m) {
 
 bool SimNode::lockstepReady() const {
   if (waitsForObjectives(net::nowSeconds())) return false;
+  bool anyPresent = false, anyAnswer = false;
   for (int i = 0; i < agents_; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (present_[k] && commands_[k].tick != tick_) return false;
+    anyPresent = anyPresent || present_[k];
+    anyAnswer = anyAnswer || commands_[k].tick == tick_;
   }
-  return true;
+  // Every agent absent: wait for one to answer (at most the deadline), or lockstep would run
+  // ahead of the whole team and no agent could answer a tick in time to rejoin.
+  return anyPresent || anyAnswer;
 }
 
 void SimNode::start() {
@@ -247,7 +252,18 @@ void SimNode::poll() {
     return;
   }
   if (options_.mode == net::Mode::kLockstep) {
-    if (now - tickSent_ > options_.deadline) {
+    if (now - waitFrom_ > options_.deadline) {
+      if (waitsForObjectives(now)) {
+        // The objectives' deadline first. The agents wait as long for the same objectives
+        // (from when they got the tick), then decide: they get a deadline of their own after
+        // it, instead of all being found absent together.
+        std::fprintf(stderr, "cov-sim: warning: no objectives for tick %lld\n",
+                     static_cast<long long>(tick_));
+        objectivesGivenUp_ = tick_;
+        waitFrom_ = now;
+        if (lockstepReady()) step();
+        return;
+      }
       // The deadline: whoever has not answered is absent for this step (held still).
       for (int i = 0; i < agents_; ++i) {
         const auto k = static_cast<std::size_t>(i);
@@ -258,9 +274,6 @@ void SimNode::poll() {
                        static_cast<long long>(tick_));
         }
       }
-      if (waitsForObjectives(now))
-        std::fprintf(stderr, "cov-sim: warning: no objectives for tick %lld\n",
-                     static_cast<long long>(tick_));
       step();
     }
     return;
@@ -344,6 +357,7 @@ void SimNode::publishTick() {
   m.contributors = contributors_;
   m.n_contributors = static_cast<std::int32_t>(contributors_.size());
   tickSent_ = net::nowSeconds();
+  waitFrom_ = tickSent_;
   endpoint_.stamp(net::kTickChannel, m);
   for (auto& p : m.poses) {  // each pose carries its tick's header (pose_t.lcm)
     p.utime = m.utime;

@@ -4,7 +4,11 @@
 # and choose their objectives on their own maps; the restarted coordinator asks an agent for
 # its map (repair_t KEYFRAME naming it), syncs within two keyframe periods of its first tick,
 # publishes objectives again (the agents say so) and ends with a map near the truth (not
-# empty: rms 23.5 from the truth before) and equal to the agents' (to 1e-6).
+# empty: rms 23.5 from the truth before) and equal to the agents' (to 1e-6). Then the same
+# in lockstep, the coordinator started again at once: cov-sim gives up on the objectives the
+# dead coordinator owed, then gives the agents their own deadline (none is marked absent:
+# before, all six were, and cov-sim ran ahead of the whole team to the end, ê 42 against 9),
+# and every map ends equal to cov-sim's to 1e-9.
 #   coordinator_restart.sh BIN_DIR SCENARIO WORK_DIR
 BIN="$1" SCEN="$2" WORK="$3"
 source "$(dirname "$0")/netns.sh" "covr2-$$"
@@ -41,4 +45,23 @@ done
 compare_maps 1e-6 "$WORK/map-agent-0.txt" "$WORK/map-coordinator.txt" "$WORK/map-agent-5.txt"
 rms=$(map_rms "$WORK/map-sim.txt" "$WORK/map-coordinator.txt")
 awk -v r="$rms" 'BEGIN { printf "coordinator map rms from the truth %.4g (bound 1)\n", r; exit !(r < 1) }'
+
+WORK="$WORK/lockstep" && mkdir -p "$WORK"
+TEAM_ARGS=("$SCEN" --seed 3 --set mission.duration=300 --mode lockstep --lcm-url "$COV_URL"
+  --mission r2l)
+start_team 6
+wait_for_line "$WORK/sim.log" "cov-sim: .* steps, " 20 || { cat "$WORK/sim.log"; exit 1; }
+sleep 0.5
+kill -KILL "$(node_pid coordinator)"
+start_coordinator
+wait_node sim 60 || { echo "lockstep: cov-sim did not end"; tail "$WORK"/*.log; exit 1; }
+for n in coordinator agent-0 agent-1 agent-2 agent-3 agent-4 agent-5; do
+  wait_node "$n" 10 || { echo "lockstep: $n did not end"; tail "$WORK/$n.log"; exit 1; }
+done
+cat "$WORK/sim.log" "$WORK/coordinator.log"
+grep -q "cov-sim: done at tick 3000/3000, .* absent events 0," "$WORK/sim.log" \
+  || { echo "lockstep: agents were marked absent"; exit 1; }
+grep -q "cov-coordinator: synced from keyframe .* of cov-agent-" "$WORK/coordinator.log" \
+  || { echo "lockstep: the coordinator never synced from an agent"; exit 1; }
+compare_maps 1e-9 "$WORK/map-sim.txt" "$WORK/map-coordinator.txt" "$WORK/map-agent-0.txt"
 echo "PASS"
