@@ -118,10 +118,10 @@ class SimNode {
   Phase phase_{Phase::kWaiting};
   std::int64_t tick_{0};
   double created_{0.0};
-  double tickSent_{0.0};    // steady time tick_ was published
-  double waitFrom_{0.0};    // lockstep: when the wait for tick_'s answers began [s, steady]
+  double tickSent_{0.0};  // steady time tick_ was published
+  double waitFrom_{0.0};  // lockstep: when the wait for tick_'s answers began [s, steady]
   std::int64_t objectivesGivenUp_{-1};  // lockstep: the tick whose objectives ran out of time
-  double nextStepAt_{0.0};  // realtime
+  double nextStepAt_{0.0};              // realtime
   double runStart_{0.0};
   double runEnd_{0.0};
   double lastHeartbeat_{-1e9};
