@@ -163,6 +163,19 @@ TEST(RunCollector, AsksForTheTicksItLacksAndInterpolatesThoseThatNeverCome) {
   pump(bus.lcm);
   EXPECT_EQ(bus.requests.got.size(), 1u);
 
+  // Tick 3 from a sender that is not cov-sim is not taken.
+  Endpoint other(bus.lcm, kMission, net::kCoordinatorName, kQueue);
+  metrics_t forged{};
+  MetricsSample zero;
+  net::toMessage(zero, std::nullopt, forged);
+  forged.tick = 3;
+  forged.total_ticks = 30;
+  forged.n_agents = 2;
+  forged.path_length = {0.0, 0.0};
+  forged.present = {1, 1};
+  other.publish(net::kMetricsChannel, forged);
+  pump(bus.lcm);
+  EXPECT_EQ(c.samples(), 27);
   bus.send(7);  // the answer for tick 7; a second copy is a duplicate
   bus.send(7);
   EXPECT_EQ(c.samples(), 28);

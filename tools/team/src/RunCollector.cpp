@@ -20,7 +20,6 @@ RunCollector::RunCollector(lcm::LCM& lcm, const Scenario& scenario, const std::s
                            int queueCapacity)
     : endpoint_(lcm, mission, net::kLaunchName, queueCapacity),
       total_(static_cast<std::int64_t>(scenario.steps())),
-      agents_(scenario.agentCount()),
       spool_(std::tmpfile(), &std::fclose) {
   if (!spool_) throw std::runtime_error("RunCollector: cannot make a spool file for the metrics");
   const auto domain = scenario.buildDomain();
@@ -34,7 +33,8 @@ RunCollector::RunCollector(lcm::LCM& lcm, const Scenario& scenario, const std::s
 RunCollector::~RunCollector() = default;
 
 void RunCollector::onMetrics(const metrics_t& m) {
-  if (m.total_ticks != total_ || m.tick <= committed_ || window_.count(m.tick)) return;
+  // Validated (net::isValid: cov-sim's, of this mission's length); a tick held is a copy.
+  if (m.tick <= committed_ || window_.count(m.tick)) return;
   ++received_;
   if (m.tick < newest_) ++recovered_;
   window_.emplace(m.tick, m);
@@ -49,13 +49,9 @@ void RunCollector::onMetrics(const metrics_t& m) {
   advance(newest_ - kWindow - 1);  // the window: at most kWindow ticks after a missing one
 }
 
-// A team process's heartbeat; any other sender name is not kept (a flood of names cannot grow
-// the map).
-void RunCollector::onStatus(const status_t& m) {
-  bool team = m.sender == net::kSimName || m.sender == net::kCoordinatorName;
-  for (int i = 0; i < agents_ && !team; ++i) team = m.sender == net::agentName(i);
-  if (team) statuses_[m.sender] = m;
-}
+// A team process's heartbeat (net::isValid takes the team's names alone: a flood of names
+// cannot grow the map).
+void RunCollector::onStatus(const status_t& m) { statuses_[m.sender] = m; }
 
 void RunCollector::commit(const MetricsSample& s, const std::optional<BoxStats>& box) {
   Spooled r;

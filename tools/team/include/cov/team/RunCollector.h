@@ -80,7 +80,6 @@ class RunCollector {
 
   net::Endpoint endpoint_;
   std::int64_t total_;
-  int agents_;
   std::map<std::int64_t, metrics_t> window_;  // received, not yet committed (≤ kWindow)
   std::int64_t committed_{-1};                // the last tick in the spool
   std::int64_t newest_{-1};                   // the newest tick received
