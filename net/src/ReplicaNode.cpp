@@ -59,6 +59,7 @@ void ReplicaNode::onTick(const tick_t& m) {
   if (!life_.isStarted()) {
     life_.started();
     firstTickTime_ = m.t;
+    keyframeFromTick_ = m.tick;
     onFirstTick(m);
   }
   window_.reached(m.tick, nowSeconds());
@@ -89,7 +90,9 @@ void ReplicaNode::onStatus(const status_t& m) {
 void ReplicaNode::onTile(const map_tile_t& m) {
   if (m.sender == kCoordinatorName) coordinatorSeen_.heard(nowSeconds());
   // Keyframes published before we listened may miss deltas we never saw: wait for a newer one.
-  if (!replica_.addTile(m, keyframeNotBefore_)) return;
+  // So may a keyframe of a tick before the first we saw (or the one we lost at): the deltas
+  // of the steps between were sent before we listened (or lost), and are not in its map.
+  if (m.tick < keyframeFromTick_ || !replica_.addTile(m, keyframeNotBefore_)) return;
   const KeyframeAssembly& kf = replica_.lastKeyframe();
   poses_ = kf.poses();
   std::fprintf(stderr,
@@ -126,6 +129,7 @@ void ReplicaNode::publishKeyframe() {
 void ReplicaNode::desync() {
   replica_.desync();
   keyframeNotBefore_ = nowUtime() + kKeyframeGuard;
+  keyframeFromTick_ = newest_.tick;
 }
 
 void ReplicaNode::requestKeyframe(double now) {

@@ -291,6 +291,51 @@ TEST(SimNode, StartedIntoARunningTeamResumesFromTheCoordinatorsKeyframe) {
   EXPECT_NEAR(sim.map().value(3, 2), 2.0 * std::exp(twoAgents().A * 0.1), 1e-12);
 }
 
+TEST(AgentNode, ALateAgentAsksForAKeyframeAndTakesNoneOfATickBeforeItsFirst) {
+  const Scenario sc = twoAgents();
+  Stage stage;
+  net::NodeOptions o = lockstep();
+  o.agentId = 0;
+  AgentNode agent(stage.lcm, sc, o);
+  Inbox<repair_t> requests;
+  requests.listen(stage.listener, net::kRepairChannel);
+  tick_t t12 = tickOf(12, {Vec2(5, 5), Vec2(15, 5)}, {0, 1}, 30);
+  stage.sim.publish(net::kTickChannel, t12);
+  stage.settle(agent);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));  // past its 20 ms guard
+  stage.settle(agent);
+  ASSERT_EQ(requests.got.size(), 1u);  // at once, not at the next periodic keyframe
+  EXPECT_EQ(requests.got[0].kind, std::int8_t{repair_t::KEYFRAME});
+  EXPECT_EQ(requests.got[0].agent, -1);
+
+  // A whole keyframe of tick 11, before the first tick it saw: the deltas of step 11 were sent
+  // before it listened and are in no map it could build; refused. Then one of tick 12.
+  map_tile_t tile{};
+  tile.tick = 11;
+  tile.keyframe = 11 * 256;
+  tile.t = 1.1;
+  tile.tile_count = 1;
+  tile.width = 20;
+  tile.height = 10;
+  tile.n = 200;
+  tile.values.assign(200, 3.0);
+  tile.n_agents = 2;
+  tile.applied_tick = {10, 10};
+  tile.poses = tickOf(11, {Vec2(5, 5), Vec2(15, 5)}, {}, 30).poses;
+  stage.coordinator.publish(net::kMapTileChannel, tile);
+  stage.settle(agent);
+  EXPECT_EQ(agent.map().value(3, 3), 0.0);
+  tile.tick = 12;
+  tile.keyframe = 12 * 256;
+  tile.t = 1.2;
+  tile.applied_tick = {11, 11};
+  tile.poses = t12.poses;
+  stage.coordinator.publish(net::kMapTileChannel, tile);
+  stage.settle(agent);
+  EXPECT_EQ(agent.map().value(3, 3), 3.0);
+  EXPECT_EQ(agent.map().time(), 1.2);
+}
+
 TEST(AgentNode, AnswersATickWithItsDeltaThenItsCommandOnceTheObjectivesAndDeltasAreThere) {
   const Scenario sc = twoAgents();
   net::NodeOptions o = lockstep();

@@ -115,15 +115,16 @@ class ReplicaNode {
   std::deque<tick_t> ticks_;
   DeadlineWatch deltaWait_;  // for the deltas of the step before a tick
   bool done_{false};
-  std::vector<pose_t> poses_;       // of the replica's tick
-  tick_t newest_;                   // the newest tick seen
-  double firstTickTime_{0.0};       // [time units]
-  std::int64_t keyframeNotBefore_;  // [µs] a keyframe older may miss deltas we never saw
-  double lastRequest_{-1e9};        // [s] our last repair_t KEYFRAME
-  double lastAnswer_{-1e9};         // [s] our last keyframe published on request
-  std::int64_t keyframeTick_{-1};   // the tick of our last keyframe
-  int keyframesAtTick_{0};          // our keyframes at that tick
-  std::int64_t keyframes_{0};       // our keyframes
+  std::vector<pose_t> poses_;         // of the replica's tick
+  tick_t newest_;                     // the newest tick seen
+  double firstTickTime_{0.0};         // [time units]
+  std::int64_t keyframeNotBefore_;    // [µs] a keyframe older may miss deltas we never saw
+  std::int64_t keyframeFromTick_{0};  // nor may one of an earlier tick
+  double lastRequest_{-1e9};          // [s] our last repair_t KEYFRAME
+  double lastAnswer_{-1e9};           // [s] our last keyframe published on request
+  std::int64_t keyframeTick_{-1};     // the tick of our last keyframe
+  int keyframesAtTick_{0};            // our keyframes at that tick
+  std::int64_t keyframes_{0};         // our keyframes
   PeerWatch simSeen_;
   PeerWatch coordinatorSeen_;
   bool simSilentSaid_{false};
