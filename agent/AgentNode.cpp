@@ -18,7 +18,8 @@ AgentNode::AgentNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOpt
       controller_(makeAgentController(scenario, options.agentId, options.power)),
       selector_(makeObjectiveSelector(scenario.objectives)),
       localAssignments_(static_cast<std::size_t>(scenario.agentCount())),
-      positions_(static_cast<std::size_t>(scenario.agentCount()), Vec2(0, 0)) {
+      positions_(static_cast<std::size_t>(scenario.agentCount()), Vec2(0, 0)),
+      sent_(1, net::repairWindowSteps(scenario.dt)) {
   endpoint_.subscribe<objectives_t>(net::kObjectivesChannel, &AgentNode::onObjectives, this,
                                     inWindow<objectives_t>());
 }
@@ -129,12 +130,33 @@ void AgentNode::decide(const tick_t& m) {
   replica_.addDeposit(id_, m.tick, dep);
   // The delta before the command: once cov-sim counts us as a contributor of this step (on
   // the command), our delta is already on its way to every map copy.
-  net::toMessage(dep, id_, m.tick, deltaMsg_);
+  net::toMessage(dep, id_, m.tick, deltaMsg_, lastDeltaSent_);
   endpoint_.publish(net::kDeltaChannel, deltaMsg_);
+  lastDeltaSent_ = m.tick;
+  sent_.put(0, m.tick, deltaMsg_, net::nowSeconds());
 
   net::toMessage(d, assignment_, id_, m.tick, m.t, commandMsg_);
   commandMsg_.tick_utime = m.utime;
   endpoint_.publish(net::kCommandChannel, commandMsg_);
+}
+
+void AgentNode::onRepeatedTick(const tick_t& m) {
+  // cov-sim lacks an answer of this tick (our command, or another's): send ours again. Not
+  // the delta: a replica that lacks it asks for it (docs/ARCHITECTURE.md "Repair").
+  if (m.tick != decidedTick_) return;
+  commandMsg_.tick_utime = m.utime;
+  endpoint_.publish(net::kCommandChannel, commandMsg_);
+  ++repair_.answers;
+}
+
+void AgentNode::answerRepair(const repair_t& m) {
+  if (m.kind != repair_t::DELTA || m.agent != id_) return;
+  const double now = net::nowSeconds();
+  for (std::int64_t k : m.ticks)
+    if (auto* s = sent_.find(0, k); s && net::answerNow(*s, now)) {
+      endpoint_.publish(net::kDeltaChannel, s->msg);
+      ++repair_.answers;
+    }
 }
 
 void AgentNode::printSummary(bool interrupted) const {

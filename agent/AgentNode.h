@@ -43,6 +43,8 @@ class AgentNode final : public net::ReplicaNode {
   bool onStep(const tick_t& m) override;
   void printSummary(bool interrupted) const override;
   int keyframeSource() override { return -1; }  // the coordinator's map
+  void onRepeatedTick(const tick_t& m) override;
+  void answerRepair(const repair_t& m) override;
   void decide(const tick_t& m);
   void chooseLocally(const tick_t& m);
   void compareLocal();
@@ -72,6 +74,7 @@ class AgentNode final : public net::ReplicaNode {
   std::int64_t localAgreed_{0};
   std::int64_t localUsed_{0};
   bool coordinatorGoneSaid_{false};
+  net::MessageRing<coverage_delta_t> sent_;  // its own recent deltas, to answer repairs
 };
 
 }  // namespace cov

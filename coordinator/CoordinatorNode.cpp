@@ -2,6 +2,7 @@
 
 #include <cov/mission/Team.h>
 #include <cov/net/Channels.h>
+#include <cov/net/Clock.h>
 #include <cov/net/ProcessNames.h>
 
 #include <cstdio>
@@ -15,7 +16,9 @@ CoordinatorNode::CoordinatorNode(lcm::LCM& lcm, const Scenario& scenario,
       keyframeSteps_(stepsOf(options.keyframeEvery, scenario.dt)),
       selector_(makeObjectiveSelector(scenario.objectives)),
       assignments_(static_cast<std::size_t>(scenario.agentCount())),
-      positions_(static_cast<std::size_t>(scenario.agentCount()), Vec2(0, 0)) {}
+      positions_(static_cast<std::size_t>(scenario.agentCount()), Vec2(0, 0)),
+      heard_(scenario.agentCount(), net::repairWindowSteps(scenario.dt)),
+      lastHeard_(static_cast<std::size_t>(scenario.agentCount()), -1e9) {}
 
 void CoordinatorNode::onFirstTick(const tick_t& m) {
   firstTick_ = m.tick;
@@ -76,6 +79,41 @@ void CoordinatorNode::publishObjectives(const tick_t& m) {
 void CoordinatorNode::publishPeriodicKeyframe() {
   lastKeyframeTick_ = replica_.tick();
   publishKeyframe();
+}
+
+void CoordinatorNode::onRepeatedTick(const tick_t& m) {
+  // cov-sim (or an agent) lacks our objectives of this tick: send them again.
+  if (m.tick != objectivesTick_ || m.tick != objectivesMsg_.tick) return;
+  endpoint_.publish(net::kObjectivesChannel, objectivesMsg_);
+  ++repair_.answers;
+}
+
+void CoordinatorNode::onDeltaHeard(const coverage_delta_t& m) {
+  const double now = net::nowSeconds();
+  lastHeard_[static_cast<std::size_t>(m.agent)] = now;
+  if (auto* s = heard_.find(m.agent, m.tick)) {
+    s->sentAt = now;  // a copy just went out (an answer): no need for ours
+    return;
+  }
+  heard_.put(m.agent, m.tick, m, now);
+}
+
+void CoordinatorNode::answerRepair(const repair_t& m) {
+  // The owner answers first; we answer a repeated request (its answer was lost) or for an
+  // owner we have not heard lately (docs/ARCHITECTURE.md "Repair").
+  if (m.kind != repair_t::DELTA) return;
+  const double now = net::nowSeconds();
+  const bool silent = now - lastHeard_[static_cast<std::size_t>(m.agent)] > net::kOwnerSilent;
+  for (std::int64_t k : m.ticks) {
+    auto* s = heard_.find(m.agent, k);
+    if (!s) continue;
+    const bool repeated = s->askedAt > 0.0 && now - s->askedAt >= net::kRepeatedRequest;
+    if (s->askedAt < 0.0) s->askedAt = now;
+    if ((repeated || silent) && net::answerNow(*s, now)) {
+      endpoint_.publish(net::kDeltaChannel, s->msg);
+      ++repair_.answers;
+    }
+  }
 }
 
 void CoordinatorNode::printSummary(bool interrupted) const {

@@ -28,6 +28,9 @@ class CoordinatorNode final : public net::ReplicaNode {
   void onLastTick(const tick_t& m) override;
   void printSummary(bool interrupted) const override;
   int keyframeSource() override;
+  void onRepeatedTick(const tick_t& m) override;
+  void onDeltaHeard(const coverage_delta_t& m) override;
+  void answerRepair(const repair_t& m) override;
   void publishObjectives(const tick_t& m);
   void publishPeriodicKeyframe();
 
@@ -42,6 +45,8 @@ class CoordinatorNode final : public net::ReplicaNode {
   std::int64_t firstTick_{-1};
   int askedAgent_{-1};  // the last agent asked for its map
   objectives_t objectivesMsg_;
+  net::MessageRing<coverage_delta_t> heard_;  // every agent's recent deltas, to answer repairs
+  std::vector<double> lastHeard_;             // [s, steady] each agent's last delta
 };
 
 }  // namespace cov

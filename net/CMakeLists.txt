@@ -5,7 +5,7 @@
 add_library(cov_net STATIC
   src/Counters.cpp src/Endpoint.cpp src/EventLoop.cpp src/KeyframeAssembly.cpp src/LcmUrl.cpp
   src/MapReplica.cpp
-  src/Messages.cpp src/NodeOptions.cpp src/ReplicaNode.cpp)
+  src/Messages.cpp src/NodeOptions.cpp src/Repair.cpp src/ReplicaNode.cpp)
 add_library(cov::net ALIAS cov_net)
 cov_target_settings(cov_net)
 target_include_directories(cov_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -44,7 +44,8 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
       powerName_(teamPowerName(scenario, options.power)),
       seed_(options.seed.value_or(scenario.seed)),
       coordinatorSeen_(net::nowSeconds()),
-      keyframe_(map_.domain()) {
+      keyframe_(map_.domain()),
+      sentTicks_(1, net::repairWindowSteps(scenario.dt)) {
   if (agents_ <= 0) throw std::invalid_argument("cov-sim: the team has no agent");
   limits_ = net::messageLimits(scenario_, map_.domain());
   const std::vector<int> classes = teamClasses(scenario_);
@@ -146,8 +147,18 @@ bool SimNode::waitsForObjectives(double now) const {
 }
 
 // A metrics sample asked for again is published again, with a new header, when it is
-// still in the ring (docs/ARCHITECTURE.md "The truth report"); others are not answered.
+// still in the ring (docs/ARCHITECTURE.md "The truth report"); a tick asked for, when it is in
+// the ring of ticks (docs/ARCHITECTURE.md "Repair").
 void SimNode::onRepair(const repair_t& m) {
+  if (m.kind == repair_t::TICK && phase_ != Phase::kWaiting) {
+    const double now = net::nowSeconds();
+    for (std::int64_t k : m.ticks)
+      if (auto* s = sentTicks_.find(0, k); s && net::answerNow(*s, now)) {
+        sendTick(s->msg);
+        ++repair_.answers;
+      }
+    return;
+  }
   if (m.kind != repair_t::METRICS) return;
   for (const std::int64_t k : m.ticks) {
     if (k < 0 || k > tick_ || metricsRing_.empty()) continue;
@@ -160,6 +171,7 @@ void SimNode::onRepair(const repair_t& m) {
 
 void SimNode::onObjectives(const objectives_t& m) {
   coordinatorSeen_.heard(net::nowSeconds());
+  if (m.tick == objectivesTick_ && options_.mode == net::Mode::kLockstep) ++repair_.duplicates;
   if (m.tick < objectivesTick_) return;
   objectivesTick_ = m.tick;
   objectiveCount_ = m.n_blobs;
@@ -170,20 +182,43 @@ void SimNode::onCommand(const command_t& m) {
   Held& h = commands_[static_cast<std::size_t>(m.agent)];
   if (m.tick < h.tick) return;  // older than the one held
   const double now = net::nowSeconds();
+  if (m.tick == h.tick) {
+    ++repair_.duplicates;  // sent again on a re-sent tick: we have it
+    return;
+  }
   if (phase_ == Phase::kRunning && m.tick == tick_) latencies_.add(now - tickSent_);
   h.have = true;
   h.tick = m.tick;
   net::fromMessage(m, h.decision);
   h.wall = now;
-  if (options_.mode == net::Mode::kLockstep && phase_ == Phase::kRunning && lockstepReady()) step();
+  if (phase_ != Phase::kRunning) return;
+  if (options_.mode == net::Mode::kLockstep) {
+    if (lockstepReady()) step();
+  } else if (resend_.active() && everyCommandIn()) {
+    noteAnswered(now);
+    resend_.stop();
+  }
 }
 
-bool SimNode::lockstepReady() const {
-  if (waitsForObjectives(net::nowSeconds())) return false;
-  bool anyPresent = false, anyAnswer = false;
+bool SimNode::everyCommandIn() const {
   for (int i = 0; i < agents_; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (present_[k] && commands_[k].tick != tick_) return false;
+  }
+  return true;
+}
+
+void SimNode::noteAnswered(double now) {
+  if (resent_) return;  // only ticks answered without loss
+  const double took = now - tickSent_;
+  answerTime_ = answerTime_ < 0.0 ? took : 0.9 * answerTime_ + 0.1 * took;
+}
+
+bool SimNode::lockstepReady() const {
+  if (waitsForObjectives(net::nowSeconds()) || !everyCommandIn()) return false;
+  bool anyPresent = false, anyAnswer = false;
+  for (int i = 0; i < agents_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
     anyPresent = anyPresent || present_[k];
     anyAnswer = anyAnswer || commands_[k].tick == tick_;
   }
@@ -211,13 +246,34 @@ void SimNode::start() {
 
 double SimNode::idleFor() const {
   if (phase_ == Phase::kRunning && options_.mode == net::Mode::kRealtime)
-    return std::max(0.0, nextStepAt_ - net::nowSeconds());
+    return std::min(std::max(0.0, nextStepAt_ - net::nowSeconds()),
+                    resend_.waitFor(net::nowSeconds()));
+  const double now = net::nowSeconds();
+  if (phase_ == Phase::kDone)
+    return std::min(resend_.waitFor(now), std::max(0.0, runEnd_ + lingerFor() - now));
+  if (phase_ != Phase::kWaiting) return std::min(0.05, resend_.waitFor(now));
   return phase_ == Phase::kWaiting ? 0.01 : 0.05;
+}
+
+bool SimNode::done() const {
+  return phase_ == Phase::kDone && net::nowSeconds() - runEnd_ >= lingerFor();
+}
+
+double SimNode::lingerFor() const {
+  // Half the others' (they linger `drain` from when they see the end, later than ours): the
+  // team's processes end after cov-sim, as cov-launch expects.
+  return 0.5 * options_.drain;
 }
 
 void SimNode::poll() {
   const double now = net::nowSeconds();
-  if (phase_ == Phase::kDone) return;
+  if (phase_ == Phase::kDone) {
+    // The last tick may be lost too: sent again a few times while we linger to answer
+    // repair requests (docs/ARCHITECTURE.md "Repair").
+    if (resend_.due(now))
+      if (auto* s = sentTicks_.find(0, tick_)) sendTick(s->msg);
+    return;
+  }
   const double beat = phase_ == Phase::kWaiting ? net::kHeartbeatWaiting : net::kHeartbeatRunning;
   if (now - lastHeartbeat_ >= beat)
     publishStatus(phase_ == Phase::kWaiting ? status_t::STARTING : status_t::RUNNING);
@@ -250,6 +306,17 @@ void SimNode::poll() {
       start();
     }
     return;
+  }
+  // An answer of the tick is missing (the tick, a command or, lockstep, the objectives were
+  // lost): send the tick again; whoever answered it answers again (docs/ARCHITECTURE.md
+  // "Repair"). Realtime too, so that the step is taken with the command of this tick.
+  if (resend_.due(now)) {
+    if (auto* s = sentTicks_.find(0, tick_)) {
+      s->sentAt = now;
+      sendTick(s->msg);
+      resent_ = true;
+      ++repair_.resends;
+    }
   }
   if (options_.mode == net::Mode::kLockstep) {
     if (now - waitFrom_ > options_.deadline) {
@@ -324,6 +391,7 @@ void SimNode::step() {
     positions_[k] += velocity_[k] * dt_;  // ṗ = u (holonomic)
     pathLengths_[k] += velocity_[k].norm() * dt_;
   }
+  if (lockstep) noteAnswered(net::nowSeconds());
   ++tick_;
   metrics_.record(map_, powerSum / static_cast<double>(agents_), objectiveCount_);
   publishMetrics();
@@ -358,6 +426,16 @@ void SimNode::publishTick() {
   m.n_contributors = static_cast<std::int32_t>(contributors_.size());
   tickSent_ = net::nowSeconds();
   waitFrom_ = tickSent_;
+  sendTick(m);
+  sentTicks_.put(0, m.tick, m, tickSent_);
+  resent_ = false;
+  if (options_.mode == net::Mode::kLockstep || tick_ < total_)
+    resend_.start(tickSent_, resendAfter());
+  else
+    resend_.stop();
+}
+
+void SimNode::sendTick(tick_t& m) {
   endpoint_.stamp(net::kTickChannel, m);
   for (auto& p : m.poses) {  // each pose carries its tick's header (pose_t.lcm)
     p.utime = m.utime;
@@ -365,6 +443,15 @@ void SimNode::publishTick() {
     p.boot = m.boot;
   }
   endpoint_.send(net::kTickChannel, m);
+}
+
+double SimNode::resendAfter() const {
+  // 1.5 times the usual answer time, within [0.3 ms, 20 ms]: soon after an answer is overdue,
+  // rarely for one that is merely slow (an objective tick runs Algorithm 1). Realtime: within
+  // a quarter of a step, so that the answer comes before the step is taken.
+  const double cap = options_.mode == net::Mode::kRealtime ? 0.25 * dt_ / options_.rtf : 2e-2;
+  if (answerTime_ < 0.0) return cap;
+  return std::clamp(1.5 * answerTime_, std::min(3e-4, cap), cap);
 }
 
 void SimNode::publishMetrics() {
@@ -409,6 +496,7 @@ void SimNode::finish(bool interrupted) {
                static_cast<long long>(absentEvents_), static_cast<long long>(staleCommands_),
                static_cast<long long>(metricsRepaired_), med * 1e6, p99 * 1e6,
                static_cast<unsigned long long>(latencies_.seen()));
+  std::fprintf(stderr, "cov-sim: repair: %s\n", repair_.line().c_str());
   std::fprintf(stderr, "cov-sim: counters: %s\n", endpoint_.counters().line().c_str());
 }
 

@@ -8,6 +8,7 @@
 #include <cov/net/KeyframeAssembly.h>
 #include <cov/net/Messages.h>
 #include <cov/net/NodeOptions.h>
+#include <cov/net/Repair.h>
 #include <cov/net/ReplicaLifecycle.h>
 #include <cov/scenario/Scenario.h>
 
@@ -33,7 +34,8 @@ class SimNode {
 
   /// Time-driven work: start handshake, deadlines, realtime steps, heartbeats. Call often.
   void poll();
-  bool done() const { return phase_ == Phase::kDone; }
+  /// The mission is over and the linger to answer repairs (lingerFor()) has passed.
+  bool done() const;
   /// Seconds until poll() has work (for the process loop's wait).
   double idleFor() const;
   /// Publishes the final status and prints the counters and speed to stderr.
@@ -54,6 +56,7 @@ class SimNode {
   static constexpr std::size_t kMetricsRing = 1024;
   /// The tick it resumed from (a restart into a running team), or -1.
   std::int64_t resumedAt() const { return resumedAt_; }
+  const net::RepairCounters& repair() const { return repair_; }
 
  private:
   enum class Phase { kWaiting, kRunning, kDone };
@@ -67,8 +70,19 @@ class SimNode {
   bool waitsForObjectives(double now) const;
   void start();
   bool lockstepReady() const;
+  /// How long cov-sim stays after its last step to answer repairs [s].
+  double lingerFor() const;
+  /// Every agent expected in this step has sent its command of this tick.
+  bool everyCommandIn() const;
+  /// The tick was answered (by every command, and in lockstep the objectives): its answer
+  /// time goes into the moving mean when nothing of it was lost.
+  void noteAnswered(double now);
   void step();
   void publishTick();
+  /// Stamps a tick (and its poses, pose_t.lcm) and sends it.
+  void sendTick(tick_t& m);
+  /// Lockstep: the first resend of a tick is due this long after it went out [s].
+  double resendAfter() const;
   void publishMetrics();
   void publishStatus(std::int8_t state);
 
@@ -132,6 +146,13 @@ class SimNode {
   metrics_t metricsMsg_;
   std::vector<metrics_t> metricsRing_;  // the metrics of tick k at k % kMetricsRing
   std::int64_t metricsRepaired_{0};
+  // docs/ARCHITECTURE.md "Repair": the recent ticks, answered on request; the current one
+  // sent again while an answer of it is missing.
+  net::MessageRing<tick_t> sentTicks_;
+  net::Backoff resend_;
+  bool resent_{false};       // the current tick was sent again
+  double answerTime_{-1.0};  // [s] a moving mean of a tick's answer time without loss
+  net::RepairCounters repair_;
 };
 
 }  // namespace cov

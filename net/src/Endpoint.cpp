@@ -16,12 +16,13 @@ Endpoint::~Endpoint() {
 }
 
 void Endpoint::publishStatus(const std::string& process, int agent, std::int8_t state,
-                             std::int64_t tick) {
+                             std::int64_t tick, std::int64_t lastDelta) {
   status_t s;
   s.process = process;
   s.agent = agent;
   s.state = state;
   s.tick = tick;
+  s.last_delta = lastDelta;
   s.received = counters_.received;
   s.dropped = counters_.dropped;
   s.rejected = counters_.rejected();

@@ -12,6 +12,10 @@ MapReplica::MapReplica(std::shared_ptr<const Domain> domain, double A, double B,
       dt_(dt),
       agents_(agents),
       mode_(mode),
+      window_(repairWindowSteps(dt)),
+      held_(static_cast<std::size_t>(agents) * window_),
+      newest_(static_cast<std::size_t>(agents), -1),
+      base_(static_cast<std::size_t>(agents), -1),
       applied_(static_cast<std::size_t>(agents), -1),
       kf_(map_.domain()) {}
 
@@ -21,30 +25,119 @@ void MapReplica::startEmpty() {
   // Deltas that came before the first tick are of this mission's step 0 at the earliest.
 }
 
-void MapReplica::addDeposit(int agent, std::int64_t tick, const CoveragePatch& patch) {
-  if (synced() && tick < tick_) {  // its step is already in the map
-    if (mode_ == Mode::kLockstep) {
-      ++lateDiscarded_;
-      return;
-    }
-    if (tick <= applied_[static_cast<std::size_t>(agent)]) return;  // a duplicate
-    ++lateApplied_;
-    apply(agent, tick, patch);
-    return;
+MapReplica::Held* MapReplica::admit(int agent, std::int64_t step) {
+  const auto a = static_cast<std::size_t>(agent);
+  Held& h = slot(agent, step);
+  const bool wasMissing = h.step == step && h.state == Held::kMissing;
+  if (h.step == step && !wasMissing) {  // a copy of one held or applied
+    ++duplicates_;
+    return nullptr;
   }
-  pending_[tick][agent] = patch;
+  // Older than the ring reaches (its slot may have held it), in the keyframe the map was
+  // built from, or (lockstep) a step already in the map: not part of it.
+  if (step <= newest_[a] - static_cast<std::int64_t>(window_) || step <= base_[a] ||
+      (mode_ == Mode::kLockstep && synced() && step < tick_)) {
+    ++lateDiscarded_;
+    return nullptr;
+  }
+  if (wasMissing) {
+    --missingCount_;
+    ++repaired_;
+  } else if (h.state == Held::kPending || h.state == Held::kMissing) {
+    // The slot's older step never came to be applied: lost to this copy of the map (unsynced,
+    // the keyframe it waits for is newer, and holds it).
+    if (h.state == Held::kPending) --pendingCount_;
+    if (h.state == Held::kMissing) --missingCount_;
+    if (synced()) {
+      ++missing_;
+      loss_ = true;
+    }
+  }
+  h.step = step;
+  h.state = Held::kEmpty;
+  newest_[a] = std::max(newest_[a], step);
+  return &h;
 }
 
-void MapReplica::addDelta(const coverage_delta_t& msg) {
-  CoveragePatch p;
-  fromMessage(msg, p);
-  addDeposit(msg.agent, msg.tick, p);
+void MapReplica::place(int agent, Held& h) {
+  if (synced() && h.step < tick_) {  // realtime, its step already in the map: aged
+    ++lateApplied_;
+    applyHeld(agent, h);
+    return;
+  }
+  h.state = Held::kPending;
+  ++pendingCount_;
+}
+
+void MapReplica::addDeposit(int agent, std::int64_t tick, const CoveragePatch& patch) {
+  Held* h = admit(agent, tick);
+  if (!h) return;
+  h->patch = patch;  // copy-assign: keeps the slot's capacity
+  place(agent, *h);
+}
+
+void MapReplica::addDelta(const coverage_delta_t& msg, double now) {
+  if (mode_ == Mode::kRealtime && msg.prev_tick >= 0) expect(msg.agent, msg.prev_tick, now);
+  Held* h = admit(msg.agent, msg.tick);
+  if (!h) return;
+  fromMessage(msg, h->patch);
+  place(msg.agent, *h);
+}
+
+void MapReplica::expect(int agent, std::int64_t step, double now) {
+  const auto a = static_cast<std::size_t>(agent);
+  if (!synced() || step < 0 || step <= base_[a]) return;  // a keyframe will hold it
+  Held& h = slot(agent, step);
+  if (h.step == step) return;  // held, applied, or already missing
+  if (step <= newest_[a] - static_cast<std::int64_t>(window_) || h.state == Held::kPending ||
+      h.state == Held::kMissing) {
+    // Beyond the ring, or its slot still taken by an older step: it cannot be waited for.
+    ++missing_;
+    loss_ = true;
+    return;
+  }
+  h.step = step;
+  h.state = Held::kMissing;
+  h.since = now;
+  ++missingCount_;
+  ++missingMarked_;
+}
+
+void MapReplica::giveUpAll() {
+  for (std::size_t i = 0; i < held_.size() && missingCount_ > 0; ++i)
+    if (held_[i].state == Held::kMissing) giveUp(static_cast<int>(i / window_), held_[i].step);
+}
+
+void MapReplica::giveUp(int agent, std::int64_t step) {
+  Held& h = slot(agent, step);
+  if (h.step != step || h.state != Held::kMissing) return;
+  h.state = Held::kEmpty;
+  h.step = -1;  // should it come after all, it is taken (aged) like any late delta
+  --missingCount_;
+  ++missing_;
+  loss_ = true;
 }
 
 void MapReplica::apply(int agent, std::int64_t tick, const CoveragePatch& p) {
   map_.applyPatch(p);
   auto& a = applied_[static_cast<std::size_t>(agent)];
   a = std::max(a, tick);
+}
+
+void MapReplica::applyHeld(int agent, Held& h) {
+  apply(agent, h.step, h.patch);
+  h.state = Held::kDone;
+}
+
+void MapReplica::dropPendingUpTo(std::int64_t step) {
+  // agents × window slots: a few thousand compares, once per tick with deposits pending.
+  for (Held& h : held_) {
+    if (pendingCount_ == 0) return;
+    if (h.state == Held::kPending && h.step <= step) {
+      h.state = Held::kDone;  // a copy that comes later is a duplicate
+      --pendingCount_;
+    }
+  }
 }
 
 void MapReplica::stepDecay() {
@@ -59,22 +152,24 @@ bool MapReplica::advanceTo(const tick_t& m, bool force) {
   if (mode_ == Mode::kLockstep && m.tick == tick_ + 1) {
     // The deposits of step tick_ of every contributor, applied in increasing agent id after
     // the decay: the floating-point operations of Mission::step, in its order.
-    auto it = pending_.find(tick_);
+    const std::int64_t step = tick_;
     int absent = 0;
-    for (int c : m.contributors)
-      if (it == pending_.end() || it->second.count(c) == 0) ++absent;
+    for (int c : m.contributors) {
+      const Held& h = slot(c, step);
+      if (h.step != step || h.state != Held::kPending) ++absent;
+    }
     if (absent > 0 && !force) return false;
     missing_ += absent;
     loss_ = loss_ || absent > 0;
-    const std::int64_t step = tick_;
     stepDecay();
-    if (it != pending_.end()) {
-      for (int c : m.contributors) {
-        auto jt = it->second.find(c);
-        if (jt != it->second.end()) apply(c, step, jt->second);
+    for (int c : m.contributors) {
+      Held& h = slot(c, step);
+      if (h.step == step && h.state == Held::kPending) {
+        --pendingCount_;
+        applyHeld(c, h);
       }
     }
-    pending_.erase(pending_.begin(), pending_.upper_bound(step));
+    dropPendingUpTo(step);  // the non-contributors' deposits are not in the truth
     return true;
   }
   // Realtime (or a lockstep tick missed on the bus): decay to the tick, add what is due.
@@ -84,18 +179,39 @@ bool MapReplica::advanceTo(const tick_t& m, bool force) {
   return true;
 }
 
+std::size_t MapReplica::missingContributors(const tick_t& m, std::vector<int>& out) const {
+  out.clear();
+  if (!synced() || m.tick != tick_ + 1) return 0;
+  for (int c : m.contributors) {
+    const Held& h = slot(c, tick_);
+    if (h.step != tick_ || h.state != Held::kPending) out.push_back(c);
+  }
+  return out.size();
+}
+
 void MapReplica::applyDue() {
   if (!synced()) return;
   // A deposit of step j is part of Λ from t_{j+1}: due once the map is at tick j + 1.
-  auto end = pending_.lower_bound(tick_);
-  for (auto it = pending_.begin(); it != end; ++it)
-    for (const auto& [agent, p] : it->second) apply(agent, it->first, p);
-  pending_.erase(pending_.begin(), end);
+  // agents × window slots visited, only while deposits are pending.
+  for (std::size_t i = 0; i < held_.size() && pendingCount_ > 0; ++i) {
+    Held& h = held_[i];
+    if (h.state == Held::kPending && h.step < tick_) {
+      --pendingCount_;
+      applyHeld(static_cast<int>(i / window_), h);
+    }
+  }
 }
 
 void MapReplica::desync() {
   tick_ = -1;
   kf_.reset();
+  // The keyframe it rebuilds from holds whatever was missing.
+  for (Held& h : held_)
+    if (h.state == Held::kMissing) {
+      h.state = Held::kEmpty;
+      h.step = -1;
+    }
+  missingCount_ = 0;
 }
 
 bool MapReplica::addTile(const map_tile_t& msg, std::int64_t notBeforeUtime) {
@@ -103,16 +219,14 @@ bool MapReplica::addTile(const map_tile_t& msg, std::int64_t notBeforeUtime) {
   map_.setValues(kf_.values(), kf_.time());
   tick_ = kf_.tick();
   applied_ = kf_.applied();
+  base_ = kf_.applied();
   // Keep only the deposits the keyframe does not hold.
-  for (auto it = pending_.begin(); it != pending_.end();) {
-    auto& byAgent = it->second;
-    for (auto jt = byAgent.begin(); jt != byAgent.end();) {
-      if (it->first <= applied_[static_cast<std::size_t>(jt->first)])
-        jt = byAgent.erase(jt);
-      else
-        ++jt;
+  for (std::size_t i = 0; i < held_.size(); ++i) {
+    Held& h = held_[i];
+    if (h.state == Held::kPending && h.step <= base_[i / window_]) {
+      h.state = Held::kDone;
+      --pendingCount_;
     }
-    it = byAgent.empty() ? pending_.erase(it) : std::next(it);
   }
   if (mode_ == Mode::kRealtime) applyDue();
   return true;

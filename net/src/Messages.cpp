@@ -8,9 +8,11 @@
 
 namespace cov::net {
 
-void toMessage(const CoveragePatch& patch, int agent, std::int64_t tick, coverage_delta_t& out) {
+void toMessage(const CoveragePatch& patch, int agent, std::int64_t tick, coverage_delta_t& out,
+               std::int64_t prevTick) {
   out.agent = agent;
   out.tick = tick;
+  out.prev_tick = prevTick;
   out.stamp = patch.stamp;
   out.cx0 = patch.cx0;
   out.cy0 = patch.cy0;
@@ -256,8 +258,8 @@ bool arraysFit(const status_t*, const void* data, int size) {
   Reader r(data, size);
   r.skip(8);
   r.header();
-  r.str();                 // process
-  r.skip(4 + 1 + 8 + 24);  // agent, state, tick, the counters
+  r.str();                     // process
+  r.skip(4 + 1 + 8 + 8 + 24);  // agent, state, tick, last_delta, the counters
   return r.ok();
 }
 
@@ -265,7 +267,7 @@ bool arraysFit(const coverage_delta_t*, const void* data, int size) {
   Reader r(data, size);
   r.skip(8);
   r.header();
-  r.skip(4 + 8 + 8 + 16);  // agent, tick, stamp, cx0, cy0, width, height
+  r.skip(4 + 8 + 8 + 8 + 16);  // agent, tick, prev_tick, stamp, cx0, cy0, width, height
   r.array(r.i32(), 8);
   return r.ok();
 }
@@ -428,9 +430,9 @@ bool isValid(const coverage_delta_t& m, const MessageLimits& l) {
   // An empty patch (a footprint off the grid) or a rectangle that meets the grid.
   const bool rectOk =
       m.n == 0 || (meets(m.cx0, m.width, l.sizeX) && meets(m.cy0, m.height, l.sizeY));
-  return agentOk(m.agent, l) && senderOk && stepOk(m.tick, l) &&
-         isTimeOf(m.stamp, static_cast<double>(m.tick + 1) * l.dt, l.dt) && m.width >= 0 &&
-         m.height >= 0 && m.width <= l.maxPatchSide && m.height <= l.maxPatchSide &&
+  return agentOk(m.agent, l) && senderOk && stepOk(m.tick, l) && m.prev_tick >= -1 &&
+         m.prev_tick < m.tick && isTimeOf(m.stamp, static_cast<double>(m.tick + 1) * l.dt, l.dt) &&
+         m.width >= 0 && m.height >= 0 && m.width <= l.maxPatchSide && m.height <= l.maxPatchSide &&
          static_cast<std::int64_t>(m.n) == static_cast<std::int64_t>(m.width) * m.height &&
          rectOk && allFinite(m.increments);
 }
@@ -489,8 +491,10 @@ bool isValid(const status_t& m, const MessageLimits& l) {
                          ? m.process == kAgentProcess && m.agent == agent
                          : isTeamName(m.sender, l.agents) && m.process == m.sender && m.agent == -1;
   // tick: the last step handled, -1 before a map (an unsynced replica).
+  // last_delta: an agent's last delta step, -1 for none and for the others.
   return whoOk && m.state >= status_t::STARTING && m.state <= status_t::STOPPED && m.tick >= -1 &&
-         m.tick <= l.totalTicks;
+         m.tick <= l.totalTicks && m.last_delta >= -1 && m.last_delta < l.totalTicks &&
+         (agent >= 0 || m.last_delta == -1);
 }
 
 bool isValid(const repair_t& m, const MessageLimits& l) {

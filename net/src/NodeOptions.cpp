@@ -33,7 +33,8 @@ const std::string& nodeOptionsHelp() {
       "  --keyframe-every T  coordinator keyframes [time units] (10)\n"
       "  --tile N            keyframe tile side [cells] (64)\n"
       "  --sample-every T    Λ quantiles in metrics_t [time units] (5)\n"
-      "  --drain S           realtime: wall seconds to wait for late deltas at the end (0.3)\n"
+      "  --drain S           wall seconds to wait at the end for late deltas (realtime) and\n"
+      "                      to answer the repair requests of the others (0.3)\n"
       "  --queue N           messages per subscription before LCM drops (" +
       std::to_string(kDefaultQueueCapacity) +
       ")\n"

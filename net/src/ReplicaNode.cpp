@@ -3,6 +3,7 @@
 #include <cov/net/ProcessNames.h>
 #include <cov/net/ReplicaNode.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace cov::net {
@@ -42,11 +43,18 @@ ReplicaNode::ReplicaNode(lcm::LCM& lcm, const Scenario& scenario, const NodeOpti
   endpoint_.subscribe<map_tile_t>(kMapTileChannel, &ReplicaNode::onTile, this,
                                   inWindow<map_tile_t>());
   endpoint_.subscribe<repair_t>(kRepairChannel, &ReplicaNode::onRepair, this, limits_);
+  request_.mission = options_.mission;
 }
 
 bool ReplicaNode::onLoss(const tick_t&) { return false; }
 
 void ReplicaNode::onLastTick(const tick_t&) {}
+
+void ReplicaNode::onRepeatedTick(const tick_t&) {}
+
+void ReplicaNode::onDeltaHeard(const coverage_delta_t&) {}
+
+void ReplicaNode::answerRepair(const repair_t&) {}
 
 void ReplicaNode::onTick(const tick_t& m) {
   simSeen_.heard(nowSeconds());
@@ -63,13 +71,31 @@ void ReplicaNode::onTick(const tick_t& m) {
     onFirstTick(m);
   }
   window_.reached(m.tick, nowSeconds());
-  ticks_.push_back(m);
+  // docs/ARCHITECTURE.md "Repair": a tick comes again when cov-sim sends it again (an answer
+  // of it was lost) or on a request; one missed on the bus fills its place in the queue.
+  const auto at = std::lower_bound(ticks_.begin(), ticks_.end(), m.tick,
+                                   [](const tick_t& q, std::int64_t k) { return q.tick < k; });
+  const bool queued = at != ticks_.end() && at->tick == m.tick;
+  if (queued || (m.tick <= newestTick_ && replica_.synced() && m.tick <= replica_.tick())) {
+    ++repair_.duplicates;
+    onRepeatedTick(m);
+    if (queued) process();
+    return;
+  }
+  if (m.tick < newestTick_) ++repair_.repaired;  // a tick asked for, or sent again
+  newestTick_ = std::max(newestTick_, m.tick);
+  ticks_.insert(at, m);
   process();
 }
 
 void ReplicaNode::onDelta(const coverage_delta_t& m) {
   if (m.agent == identity_.agent) return;  // its own deposit is added locally
-  replica_.addDelta(m);
+  onDeltaHeard(m);
+  const double now = nowSeconds();
+  const std::int64_t marked = replica_.missingMarked();
+  replica_.addDelta(m, now);
+  if (replica_.missingMarked() != marked) missingAsk_.stop();  // a new loss: ask soon
+  if (replica_.missingCount() > 0) askMissing(now);
   if (life_.ended())
     replica_.applyDue();
   else
@@ -79,12 +105,20 @@ void ReplicaNode::onDelta(const coverage_delta_t& m) {
 void ReplicaNode::onStatus(const status_t& m) {
   const double now = nowSeconds();
   if (m.sender == kCoordinatorName) coordinatorSeen_.heard(now);
+  // Realtime: a peer's last delta, lost with nothing after it to tell (a tail loss).
+  if (options_.mode == Mode::kRealtime && m.process == kAgentProcess && m.agent >= 0 &&
+      m.agent != identity_.agent && m.last_delta >= 0) {
+    const std::int64_t marked = replica_.missingMarked();
+    replica_.expect(m.agent, m.last_delta, now);
+    if (replica_.missingMarked() != marked) missingAsk_.stop();  // a new loss: ask soon
+    if (replica_.missingCount() > 0) askMissing(now);
+  }
   // A user's stop ends the mission; cov-sim's DONE only near this replica's own end (a
   // replica still catching up), never mid-mission (docs/ARCHITECTURE.md "The end").
   if (m.sender != kSimName) return;
   simSeen_.heard(now);
   const bool nearEnd = window_.position() >= limits_.totalTicks - kTicksAhead;
-  if (m.state == status_t::STOPPED || (m.state == status_t::DONE && nearEnd)) life_.end(now);
+  if (m.state == status_t::STOPPED || (m.state == status_t::DONE && nearEnd)) endMission(now);
 }
 
 void ReplicaNode::onTile(const map_tile_t& m) {
@@ -104,6 +138,10 @@ void ReplicaNode::onTile(const map_tile_t& m) {
 }
 
 void ReplicaNode::onRepair(const repair_t& m) {
+  if (m.kind == repair_t::TICK || m.kind == repair_t::DELTA) {
+    if (m.sender != identity_.sender) answerRepair(m);
+    return;
+  }
   // A process that lacks a map asks for ours (docs/ARCHITECTURE.md "Restarts"): answered at
   // most every kKeyframeAnswerEvery, so that a burst of requests costs one keyframe.
   if (m.kind != repair_t::KEYFRAME || m.agent != identity_.agent || !replica_.synced()) return;
@@ -137,7 +175,58 @@ void ReplicaNode::requestKeyframe(double now) {
   endpoint_.requestKeyframe(keyframeSource());
 }
 
+void ReplicaNode::endMission(double now) {
+  if (life_.ended()) return;
+  life_.end(now);
+  publishStatus(status_t::RUNNING);
+}
+
+RepairCounters ReplicaNode::repair() const {
+  RepairCounters r = repair_;
+  r.repaired += replica_.repaired();
+  r.duplicates += replica_.duplicates();
+  return r;
+}
+
+void ReplicaNode::askMissing(double now) {
+  if (replica_.missingCount() == 0) {
+    missingAsk_.stop();
+    return;
+  }
+  if (!missingAsk_.active()) missingAsk_.start(now, kRepairGrace);
+  if (!missingAsk_.due(now)) return;
+  // One request per owner with its missing steps (the coordinator answers a repeat).
+  givenUp_.clear();
+  int agent = -1;
+  request_.ticks.clear();
+  replica_.forEachMissing([&](int a, std::int64_t step, double since) {
+    if (now - since > options_.deadline) {
+      givenUp_.emplace_back(a, step);
+      return;
+    }
+    if (a != agent) {
+      if (!request_.ticks.empty()) sendRequest(agent);
+      agent = a;
+    }
+    if (request_.ticks.size() < static_cast<std::size_t>(kMaxRepairTicks))
+      request_.ticks.push_back(step);
+  });
+  if (!request_.ticks.empty()) sendRequest(agent);
+  for (const auto& [a, step] : givenUp_) replica_.giveUp(a, step);
+  if (replica_.missingCount() == 0) missingAsk_.stop();
+}
+
+void ReplicaNode::sendRequest(int agent) {
+  request_.kind = repair_t::DELTA;
+  request_.agent = agent;
+  request_.n = static_cast<std::int32_t>(request_.ticks.size());
+  endpoint_.publish(kRepairChannel, request_);
+  request_.ticks.clear();
+  ++repair_.requests;
+}
+
 void ReplicaNode::process() {
+  const bool lockstep = options_.mode == Mode::kLockstep;
   while (!ticks_.empty()) {
     if (!replica_.synced()) {
       // Keep the newest ticks for when the keyframe comes: the node goes on from its tick.
@@ -149,11 +238,32 @@ void ReplicaNode::process() {
       ticks_.pop_front();  // before the keyframe the replica synced from, or stale
       continue;
     }
-    // Lockstep: wait for the previous step's deltas, at most the deadline (then the delta
-    // was lost on the bus: go on without it, counted).
-    if (!replica_.advanceTo(
-            m, life_.forcingEnd() || deltaWait_.expired(m.tick, nowSeconds(), options_.deadline)))
+    const double now = nowSeconds();
+    // Lockstep: a tick missed on the bus is asked for, until the deadline; past it the gap is
+    // taken as a loss (MapReplica::advanceTo). A gap wider than cov-sim's ring of ticks (we
+    // were absent) cannot be filled: at once.
+    if (lockstep && m.tick > replica_.tick() + 1 && !life_.forcingEnd() &&
+        m.tick - replica_.tick() <= static_cast<std::int64_t>(repairWindowSteps(scenario_.dt)) &&
+        !tickWait_.expired(replica_.tick() + 1, now, options_.deadline)) {
+      askTicks(m, now);
       return;
+    }
+    tickAsk_.stop();
+    // Lockstep: wait for the previous step's deltas, asking their owners for those missing,
+    // at most the deadline (then they were lost for good: go on without them, counted).
+    const std::int64_t missingBefore = replica_.missingDeltas();
+    if (!replica_.advanceTo(
+            m, life_.forcingEnd() || deltaWait_.expired(m.tick, now, options_.deadline))) {
+      askDeltas(m, now);
+      return;
+    }
+    if (deltaAskTick_ == m.tick) {
+      repair_.repaired +=
+          static_cast<std::int64_t>(deltaAsked_) - (replica_.missingDeltas() - missingBefore);
+      deltaAskTick_ = -1;
+      deltaAsked_ = 0;
+    }
+    deltaAsk_.stop();
     poses_ = m.poses;
     if (replica_.takeLoss() && onLoss(m)) {
       ticks_.pop_front();
@@ -162,7 +272,7 @@ void ReplicaNode::process() {
     if (m.tick >= limits_.totalTicks) {  // the receiver's own scenario ends the mission
       onLastTick(m);
       ticks_.clear();
-      life_.end(nowSeconds());
+      endMission(nowSeconds());
       return;
     }
     if (!onStep(m)) return;
@@ -170,9 +280,48 @@ void ReplicaNode::process() {
   }
 }
 
+void ReplicaNode::askDeltas(const tick_t& m, double now) {
+  if (deltaAskTick_ != m.tick) {
+    deltaAskTick_ = m.tick;
+    deltaAsked_ = 0;
+    deltaAsk_.start(now, kRepairGrace);
+  }
+  if (!deltaAsk_.due(now)) return;
+  // One request per owner: it answers from its ring (the coordinator too, on a repeat).
+  replica_.missingContributors(m, missing_);
+  deltaAsked_ = std::max(deltaAsked_, missing_.size());
+  for (int agent : missing_) sendRequest(repair_t::DELTA, agent, replica_.tick(), replica_.tick());
+}
+
+void ReplicaNode::askTicks(const tick_t& m, double now) {
+  const std::int64_t first = replica_.tick() + 1;
+  if (tickAskFirst_ != first) {
+    tickAskFirst_ = first;
+    tickAsk_.start(now, kRepairGrace);
+  }
+  if (tickAsk_.due(now))
+    sendRequest(repair_t::TICK, -1, first, std::min(m.tick - 1, first + kMaxRepairTicks - 1));
+}
+
+void ReplicaNode::sendRequest(std::int8_t kind, int agent, std::int64_t first, std::int64_t last) {
+  request_.kind = kind;
+  request_.agent = agent;
+  request_.ticks.clear();
+  for (std::int64_t k = first; k <= last; ++k) request_.ticks.push_back(k);
+  request_.n = static_cast<std::int32_t>(request_.ticks.size());
+  endpoint_.publish(kRepairChannel, request_);
+  ++repair_.requests;
+}
+
+double ReplicaNode::idleFor() const {
+  const double now = nowSeconds();
+  return std::min({0.05, deltaAsk_.waitFor(now), tickAsk_.waitFor(now), missingAsk_.waitFor(now)});
+}
+
 void ReplicaNode::poll() {
   const double now = nowSeconds();
   if (!ticks_.empty() && !life_.ended()) process();  // a wait may have run out
+  askMissing(now);
   if (life_.heartbeatDue(now))
     publishStatus(life_.isStarted() ? status_t::RUNNING : status_t::READY);
   // Unsynced: ask for a keyframe once the guard has passed, and again until one comes.
@@ -189,12 +338,15 @@ void ReplicaNode::poll() {
   // not come by then was lost on the bus, counted.
   const bool atEnd = replica_.tick() >= static_cast<std::int64_t>(scenario_.steps());
   if (life_.finish(
-          now, atEnd, [this] { process(); }, [this] { replica_.applyDue(); }))
+          now, atEnd, [this] { process(); }, [this] { replica_.applyDue(); })) {
+    replica_.giveUpAll();  // what the drain did not bring is lost to this copy, counted
     done_ = true;
+  }
 }
 
 void ReplicaNode::publishStatus(std::int8_t state) {
-  endpoint_.publishStatus(identity_.process, identity_.agent, state, replica_.tick());
+  endpoint_.publishStatus(identity_.process, identity_.agent, state, replica_.tick(),
+                          lastDeltaSent_);
   life_.heartbeatSent(nowSeconds());
 }
 
@@ -202,6 +354,7 @@ void ReplicaNode::finish(bool interrupted) {
   publishStatus(interrupted ? status_t::STOPPED : status_t::DONE);
   if (!options_.dumpMap.empty()) writeMapFile(options_.dumpMap, replica_.map());
   printSummary(interrupted);
+  std::fprintf(stderr, "%s: repair: %s\n", identity_.sender.c_str(), repair().line().c_str());
   std::fprintf(stderr, "%s: counters: %s\n", identity_.sender.c_str(),
                endpoint_.counters().line().c_str());
 }

@@ -38,6 +38,7 @@ coverage_delta_t delta(int agent, std::int64_t tick, int cx, int cy, double valu
   coverage_delta_t m;
   m.agent = agent;
   m.tick = tick;
+  m.prev_tick = -1;
   m.stamp = static_cast<double>(tick + 1);  // t_k + dt
   m.cx0 = cx;
   m.cy0 = cy;

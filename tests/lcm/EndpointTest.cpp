@@ -26,6 +26,7 @@ coverage_delta_t delta(int w, int h) {
   coverage_delta_t d{};
   d.agent = 0;
   d.tick = 0;
+  d.prev_tick = -1;
   d.stamp = 0.1;
   d.width = w;
   d.height = h;

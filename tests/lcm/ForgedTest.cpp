@@ -115,6 +115,7 @@ objectives_t objectivesAt(std::int64_t k, int id) {
 
 status_t statusOf(const char* process, int agent, std::int8_t state, std::int64_t tick) {
   status_t s{};
+  s.last_delta = -1;
   s.process = process;
   s.agent = agent;
   s.state = state;
@@ -182,9 +183,25 @@ TEST(Forged, ACoordinatorTakesNoTickBeyondItsWindow) {
   tick_t far = tickAt(3 + net::kTicksAhead + 1);
   bus.sim.publish(net::kTickChannel, far);
   tick_t edge = tickAt(3 + net::kTicksAhead);  // inside the window: a tick after a loss
+  Inbox<repair_t> requests;
+  bus.listener.subscribe<repair_t>(net::kRepairChannel, &Inbox<repair_t>::on, &requests);
   bus.sim.publish(net::kTickChannel, edge);
   bus.settle(coordinator);
   EXPECT_EQ(coordinator.endpoint().counters().rejectedInvalid, 1);
+  // Taken: the coordinator asks for the ticks it missed before it (docs/ARCHITECTURE.md
+  // "Repair"), and moves to it once they come.
+  std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  bus.settle(coordinator);
+  ASSERT_FALSE(requests.got.empty());
+  EXPECT_EQ(requests.got[0].kind, static_cast<std::int8_t>(repair_t::TICK));
+  ASSERT_EQ(requests.got[0].n, net::kTicksAhead - 1);
+  EXPECT_EQ(requests.got[0].ticks.front(), 4);
+  EXPECT_EQ(requests.got[0].ticks.back(), 2 + net::kTicksAhead);
+  for (std::int64_t k = 4; k < 3 + net::kTicksAhead; ++k) {
+    tick_t t = tickAt(k);
+    bus.sim.publish(net::kTickChannel, t);
+  }
+  bus.settle(coordinator);
   EXPECT_EQ(coordinator.map().time(), static_cast<double>(3 + net::kTicksAhead) * 0.1);
   EXPECT_FALSE(coordinator.done());
 }
@@ -325,6 +342,7 @@ TEST(Forged, FarFutureDeltasAndUnknownSendersAreRefusedBeforeAnythingIsHeld) {
   const std::int64_t received = coordinator.endpoint().counters().received;
   ASSERT_EQ(coordinator.endpoint().streams(), 3u);
   coverage_delta_t d{};
+  d.prev_tick = -1;
   d.agent = 0;
   d.width = d.height = d.n = 1;
   d.cx0 = d.cy0 = 3;

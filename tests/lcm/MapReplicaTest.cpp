@@ -19,6 +19,7 @@ coverage_delta_t deltaOf(int agent, std::int64_t tick, double stamp, int cx, dou
   coverage_delta_t d;
   d.agent = agent;
   d.tick = tick;
+  d.prev_tick = -1;
   d.stamp = stamp;
   d.cx0 = cx;
   d.cy0 = 2;
@@ -102,6 +103,82 @@ TEST(MapReplica, RealtimeAgesALateDeltaAndALateReplicaSyncsFromAKeyframe) {
   a.advanceTo(tickOf(11, 1.1, {}));
   for (int cx = 0; cx < 20; ++cx)
     EXPECT_NEAR(late.map().value(cx, 2), a.map().value(cx, 2), 1e-12) << cx;
+}
+
+coverage_delta_t chained(int agent, std::int64_t tick, std::int64_t prev, int cx, double v) {
+  coverage_delta_t d = deltaOf(agent, tick, 0.1 * static_cast<double>(tick + 1), cx, v);
+  d.prev_tick = prev;
+  return d;
+}
+
+TEST(MapReplica, RealtimeKnowsWhatItMissedAndAppliesTheRepairedDeltaAgedOnceOnly) {
+  const double A = -0.005;
+  MapReplica onTime(smallDomain(), A, 0.0025, 0.1, 2, Mode::kRealtime);
+  MapReplica lossy(smallDomain(), A, 0.0025, 0.1, 2, Mode::kRealtime);
+  for (MapReplica* r : {&onTime, &lossy}) {
+    r->startEmpty();
+    r->advanceTo(tickOf(0, 0.0, {}));
+  }
+  // Agent 1 deposits over steps 0, 1 and 3 (it skipped step 2), each naming the one before.
+  const coverage_delta_t d0 = chained(1, 0, -1, 3, 1.0), d1 = chained(1, 1, 0, 4, 2.0),
+                         d3 = chained(1, 3, 1, 5, 4.0);
+  onTime.addDelta(d0, 0.0);
+  onTime.addDelta(d1, 0.0);
+  onTime.addDelta(d3, 0.0);
+  lossy.addDelta(d0, 0.0);
+  lossy.addDelta(d3, 7.0);  // d1 lost: d3 names it
+  EXPECT_EQ(lossy.missingCount(), 1u);
+  std::vector<std::pair<int, std::int64_t>> missing;
+  lossy.forEachMissing([&](int a, std::int64_t step, double since) {
+    missing.emplace_back(a, step);
+    EXPECT_EQ(since, 7.0);
+  });
+  EXPECT_EQ(missing, (std::vector<std::pair<int, std::int64_t>>{{1, 1}}));
+  for (int k = 1; k <= 12; ++k) {
+    onTime.advanceTo(tickOf(k, 0.1 * k, {}));
+    lossy.advanceTo(tickOf(k, 0.1 * k, {}));
+  }
+  EXPECT_EQ(lossy.map().value(4, 2), 0.0);
+  // The repair: step 1 arrives 11 steps late, after step 3 was applied, and lands aged
+  // e^{A (t - 0.2)} as if on time (today's rule, a delta at or below the last applied step of
+  // its agent is a duplicate, would drop it).
+  lossy.addDelta(d1, 8.0);
+  EXPECT_EQ(lossy.missingCount(), 0u);
+  EXPECT_EQ(lossy.repaired(), 1);
+  EXPECT_EQ(lossy.lateApplied(), 1);
+  EXPECT_NEAR(lossy.map().value(4, 2), 2.0 * std::exp(A * (1.2 - 0.2)), 1e-12);
+  for (int cx = 0; cx < 20; ++cx)
+    EXPECT_NEAR(lossy.map().value(cx, 2), onTime.map().value(cx, 2), 1e-12) << cx;
+  // Copies (a second answer, the coordinator's) change nothing.
+  lossy.addDelta(d1, 9.0);
+  lossy.addDelta(d3, 9.0);
+  lossy.addDelta(d0, 9.0);
+  EXPECT_EQ(lossy.duplicates(), 3);
+  EXPECT_NEAR(lossy.map().value(4, 2), 2.0 * std::exp(A * (1.2 - 0.2)), 1e-12);
+  EXPECT_FALSE(lossy.takeLoss());
+
+  // A tail loss, told by a status (agent 1's last delta is step 9): missing until given up,
+  // which is a loss for the caller to repair from a keyframe.
+  lossy.expect(1, 9, 10.0);
+  lossy.expect(1, 3, 10.0);  // held: nothing missing
+  EXPECT_EQ(lossy.missingCount(), 1u);
+  lossy.giveUp(1, 9);
+  EXPECT_EQ(lossy.missingCount(), 0u);
+  EXPECT_EQ(lossy.missingDeltas(), 1);
+  EXPECT_TRUE(lossy.takeLoss());
+}
+
+TEST(MapReplica, LockstepIgnoresACopyOfADeltaItHolds) {
+  MapReplica r(smallDomain(), -0.005, 0.0025, 0.1, 2, Mode::kLockstep);
+  r.startEmpty();
+  EXPECT_TRUE(r.advanceTo(tickOf(0, 0.0, {})));
+  r.addDelta(deltaOf(1, 0, 0.1, 3, 2.0));
+  r.addDelta(deltaOf(1, 0, 0.1, 3, 2.0));  // the owner's answer and the lost one's copy
+  EXPECT_TRUE(r.advanceTo(tickOf(1, 0.1, {1})));
+  r.addDelta(deltaOf(1, 0, 0.1, 3, 2.0));  // the coordinator's, after the step
+  EXPECT_EQ(r.duplicates(), 2);
+  EXPECT_EQ(r.lateDiscarded(), 0);
+  EXPECT_DOUBLE_EQ(r.map().value(3, 2), 2.0);
 }
 
 }  // namespace

@@ -64,6 +64,7 @@ TEST(Messages, ADepositRoundTripsThroughItsDelta) {
   p.height = 3;
   p.increments = {0.5, 1.0, 0.0, 2.0, 0.125, 3.0};
   coverage_delta_t msg{};
+  msg.prev_tick = -1;
   toMessage(p, 2, 12, msg);
   msg.sender = agentName(2);
   const coverage_delta_t got = overTheWire(msg);
@@ -499,6 +500,7 @@ TEST(Messages, TicksAndTimesLieInTheReceiversMissionWithTheirTimesTheirTicksTime
 
   // A delta's stamp is the end of its step, (tick + 1)·dt; the last tick has no step.
   coverage_delta_t d{};
+  d.prev_tick = -1;
   d.sender = agentName(1);
   d.agent = 1;
   d.tick = 999;
@@ -593,6 +595,8 @@ TEST(Messages, EachMessageComesFromTheRolesThatPublishIt) {
   EXPECT_TRUE(isValid(c, kLimits));
 
   coverage_delta_t d{};
+
+  d.prev_tick = -1;
   d.agent = 2;
   d.tick = 4;
   d.stamp = 0.5;
@@ -610,6 +614,8 @@ TEST(Messages, EachMessageComesFromTheRolesThatPublishIt) {
   EXPECT_FALSE(isValid(k, kLimits));
 
   status_t st{};
+
+  st.last_delta = -1;
   st.sender = kSimName;
   st.process = kSimName;
   st.agent = -1;
@@ -641,6 +647,7 @@ TEST(Messages, EachMessageComesFromTheRolesThatPublishIt) {
 // A delta's rectangle meets the grid (sums in 64 bits), its sides within the widest footprint.
 TEST(Messages, ADeltaMeetsTheGridWithSidesOfAFootprint) {
   coverage_delta_t d{};
+  d.prev_tick = -1;
   d.sender = agentName(0);
   d.agent = 0;
   d.tick = 0;

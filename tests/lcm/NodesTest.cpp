@@ -11,6 +11,7 @@
 #include <cov/net/ProcessNames.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -479,14 +480,23 @@ TEST(CoordinatorNode, PublishesObjectivesEveryPeriodAndKeyframesOfTheMapItKeeps)
 }
 
 /// The link between the team's bus and a robot's own: every message crosses at once both
-/// ways, except the deltas `drop` picks on their way to the robot (a lossy radio to one robot).
+/// ways, except those `drop` picks (a lossy radio to one robot): it is given the channel, the
+/// bytes and whether they go to the robot.
 class LossyLink {
  public:
-  LossyLink(lcm::LCM& team, lcm::LCM& robot, std::function<bool(const coverage_delta_t&)> drop)
+  using Drop = std::function<bool(const std::string&, const lcm::ReceiveBuffer*, bool)>;
+  LossyLink(lcm::LCM& team, lcm::LCM& robot, Drop drop)
       : team_(team), robot_(robot), drop_(std::move(drop)) {
     team_.subscribe(".*", &LossyLink::fromTeam, this)->setQueueCapacity(kQueue);
     robot_.subscribe(".*", &LossyLink::fromRobot, this)->setQueueCapacity(kQueue);
   }
+  /// The deltas `drop` picks on their way to the robot.
+  LossyLink(lcm::LCM& team, lcm::LCM& robot, std::function<bool(const coverage_delta_t&)> drop)
+      : LossyLink(team, robot, [drop](const std::string& ch, const lcm::ReceiveBuffer* b, bool in) {
+          coverage_delta_t d;
+          return in && ch == net::kDeltaChannel &&
+                 d.decode(b->data, 0, static_cast<int>(b->data_size)) > 0 && drop(d);
+        }) {}
   /// Dispatches what the robot was sent, which sends the team what the robot answers.
   void flush() {
     while (robot_.handleTimeout(0) > 0) {
@@ -508,12 +518,9 @@ class LossyLink {
   void fromTeam(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
     std::string bytes = bytesOf(rbuf);
     if (isEcho(toTeam_, bytes)) return;
-    if (channel == net::kDeltaChannel) {
-      coverage_delta_t d;
-      if (d.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0 && drop_(d)) {
-        ++dropped_;
-        return;
-      }
+    if (drop_(channel, rbuf, true)) {
+      ++dropped_;
+      return;
     }
     robot_.publish(channel, rbuf->data, rbuf->data_size);
     toRobot_.push_back(std::move(bytes));
@@ -522,18 +529,40 @@ class LossyLink {
   void fromRobot(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
     std::string bytes = bytesOf(rbuf);
     if (isEcho(toRobot_, bytes)) return;
+    if (drop_(channel, rbuf, false)) {
+      ++dropped_;
+      return;
+    }
     team_.publish(channel, rbuf->data, rbuf->data_size);
     toTeam_.push_back(std::move(bytes));
   }
 
   lcm::LCM& team_;
   lcm::LCM& robot_;
-  std::function<bool(const coverage_delta_t&)> drop_;
+  Drop drop_;
   std::deque<std::string> toTeam_, toRobot_;
   int dropped_{0};
 };
 
-TEST(AgentNode, RebuildsItsMapFromAKeyframeAfterALostDeltaAndEndsWithTheTrueMap) {
+/// A drop of the first message on `channel` in direction `toRobot` whose decoded form `pick`
+/// chooses; every later copy (a repair) crosses.
+template <class Msg>
+LossyLink::Drop dropFirst(const char* channel, bool toRobot, std::function<bool(const Msg&)> pick) {
+  auto done = std::make_shared<bool>(false);
+  return [=](const std::string& ch, const lcm::ReceiveBuffer* b, bool in) {
+    if (*done || in != toRobot || ch != channel) return false;
+    Msg m;
+    if (m.decode(b->data, 0, static_cast<int>(b->data_size)) <= 0 || !pick(m)) return false;
+    *done = true;
+    return true;
+  };
+}
+
+LossyLink::Drop nothing() {
+  return [](const std::string&, const lcm::ReceiveBuffer*, bool) { return false; };
+}
+
+TEST(AgentNode, RebuildsItsMapFromAKeyframeAfterADeltaLostForGoodAndEndsWithTheTrueMap) {
   // Three agents on 40 × 20, 200 steps, keyframes every 50.
   const Scenario sc = team({Vec2(8, 10), Vec2(20, 10), Vec2(32, 10)}, 40, 20, 20.0);
   net::NodeOptions o = lockstep();
@@ -542,7 +571,8 @@ TEST(AgentNode, RebuildsItsMapFromAKeyframeAfterALostDeltaAndEndsWithTheTrueMap)
   o.tileSize = 16;
   lcm::LCM teamBus("memq://"), robotBus("memq://");
   SimNode sim(teamBus, sc, o);
-  // Agent 1's deposit of step 20 never reaches agent 0 (the coordinator has it).
+  // Agent 1's deposit of step 20 never reaches agent 0 (the coordinator has it), nor does any
+  // copy of it sent again on agent 0's requests (docs/ARCHITECTURE.md "Repair").
   LossyLink link(teamBus, robotBus,
                  [](const coverage_delta_t& d) { return d.agent == 1 && d.tick == 20; });
   CoordinatorNode coordinator(teamBus, sc, o);
@@ -574,8 +604,11 @@ TEST(AgentNode, RebuildsItsMapFromAKeyframeAfterALostDeltaAndEndsWithTheTrueMap)
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
 
-  EXPECT_EQ(link.dropped(), 1);
-  EXPECT_EQ(robot.endpoint().counters().dropped, 1);  // the gap in agent 1's delta stream
+  // The first copy, then the owner's answers and the coordinator's (to a repeated request).
+  EXPECT_GE(link.dropped(), 3);
+  EXPECT_GE(robot.repair().requests, 2);
+  EXPECT_EQ(robot.repair().repaired, 0);
+  EXPECT_GE(robot.endpoint().counters().dropped, 1);  // gaps in the delta streams
   EXPECT_EQ(robot.resyncs(), 1);
   for (const auto& a : others) EXPECT_EQ(a->resyncs(), 0);
   // It decided until the loss (ticks 0..20) and again once rebuilt, not while it waited.
@@ -592,6 +625,212 @@ TEST(AgentNode, RebuildsItsMapFromAKeyframeAfterALostDeltaAndEndsWithTheTrueMap)
   EXPECT_LE(worst, 1e-9);
   EXPECT_LE(coordinatorWorst, 1e-9);
   EXPECT_GT(truth.value(20, 10), 0.0);  // the team did cover something
+}
+
+/// What a lockstep team run gives: cov-sim's series and true map, every replica's map, and
+/// the repair counters of the nodes behind the links.
+struct TeamRun {
+  std::vector<MetricsSample> series;  // cov-sim's metrics_t of each tick, the first copy
+  std::vector<double> truth;
+  std::vector<std::vector<double>> replicas;  // the coordinator's, then agents 0, 1, 2
+  net::RepairCounters sim, coordinator, robot, agent1;
+  std::int64_t robotResyncs{0};
+  std::int64_t robotMissing{0}, coordinatorMissing{0};
+  std::int64_t robotDecisions{0};
+  int dropped{0};
+  int robotDropped{0}, coordinatorDropped{0};
+};
+
+std::vector<double> valuesOf(const CoverageMap& m) {
+  std::vector<double> v(m.domain().cellCount());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = m.value(i);
+  return v;
+}
+
+/// Three agents on 40 × 20, 100 steps, lockstep; agent 0 (the robot) and the coordinator each
+/// on a bus of its own behind a link that drops what `robotDrop` / `coordinatorDrop` pick. No
+/// deadline runs out in a run that repairs its losses (5 s; a repair takes milliseconds).
+/// Realtime: a step every 2 ms (rtf 50), the deadline 2 s, the drain 0.3 s.
+TeamRun runTeam(LossyLink::Drop robotDrop, LossyLink::Drop coordinatorDrop,
+                net::Mode mode = net::Mode::kLockstep) {
+  const Scenario sc = team({Vec2(8, 10), Vec2(20, 10), Vec2(32, 10)}, 40, 20, 10.0);
+  net::NodeOptions o = lockstep();
+  o.mode = mode;
+  o.rtf = 50.0;
+  o.deadline = mode == net::Mode::kLockstep ? 5.0 : 2.0;
+  o.keyframeEvery = 5.0;
+  o.tileSize = 16;
+  lcm::LCM teamBus("memq://"), robotBus("memq://"), coordinatorBus("memq://");
+  SimNode sim(teamBus, sc, o);
+  LossyLink robotLink(teamBus, robotBus, std::move(robotDrop));
+  LossyLink coordinatorLink(teamBus, coordinatorBus, std::move(coordinatorDrop));
+  CoordinatorNode coordinator(coordinatorBus, sc, o);
+  Endpoint listener(teamBus, kMission, "test", kQueue);
+  Inbox<metrics_t> metrics;
+  metrics.listen(listener, net::kMetricsChannel);
+  std::vector<std::unique_ptr<AgentNode>> agents;
+  for (int i = 0; i < 3; ++i) {
+    o.agentId = i;
+    agents.push_back(std::make_unique<AgentNode>(i == 0 ? robotBus : teamBus, sc, o));
+  }
+  const auto allDone = [&] {
+    bool done = sim.done() && coordinator.done();
+    for (const auto& a : agents) done = done && a->done();
+    return done;
+  };
+  const double start = net::nowSeconds();
+  while (!allDone()) {
+    for (int i = 0; i < 10 && teamBus.handleTimeout(0) > 0; ++i) {
+    }
+    robotLink.flush();
+    coordinatorLink.flush();
+    sim.poll();
+    coordinator.poll();
+    for (auto& a : agents) a->poll();
+    robotLink.flush();
+    coordinatorLink.flush();
+    if (net::nowSeconds() - start > 30.0) {
+      ADD_FAILURE() << "stalled at tick " << sim.tick();
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  TeamRun r;
+  for (const metrics_t& m : metrics.got)
+    if (m.tick == static_cast<std::int64_t>(r.series.size())) {
+      r.series.emplace_back();
+      net::fromMessage(m, r.series.back());
+    }
+  r.truth = valuesOf(sim.map());
+  r.replicas.push_back(valuesOf(coordinator.map()));
+  for (const auto& a : agents) r.replicas.push_back(valuesOf(a->map()));
+  r.sim = sim.repair();
+  r.coordinator = coordinator.repair();
+  r.robot = agents[0]->repair();
+  r.agent1 = agents[1]->repair();
+  r.robotResyncs = agents[0]->resyncs();
+  r.robotMissing = agents[0]->missingDeltas();
+  r.coordinatorMissing = coordinator.missingDeltas();
+  r.robotDecisions = agents[0]->decisions();
+  r.robotDropped = robotLink.dropped();
+  r.coordinatorDropped = coordinatorLink.dropped();
+  r.dropped = r.robotDropped + r.coordinatorDropped;
+  return r;
+}
+
+/// The run equals the lossless one bit for bit: cov-sim's every sample and its true map, and
+/// every replica ends equal to the true map.
+void expectSameRun(const TeamRun& lossy, const TeamRun& lossless) {
+  ASSERT_EQ(lossy.series.size(), 101u);
+  ASSERT_EQ(lossless.series.size(), 101u);
+  for (std::size_t k = 0; k < lossy.series.size(); ++k) {
+    const MetricsSample &a = lossy.series[k], &b = lossless.series[k];
+    EXPECT_EQ(a.time, b.time) << k;
+    EXPECT_EQ(a.error, b.error) << k;
+    EXPECT_EQ(a.rmsError, b.rmsError) << k;
+    EXPECT_EQ(a.meanPower, b.meanPower) << k;
+    EXPECT_EQ(a.objectives, b.objectives) << k;
+  }
+  EXPECT_EQ(lossy.truth, lossless.truth);
+  for (std::size_t i = 0; i < lossy.replicas.size(); ++i)
+    EXPECT_EQ(lossy.replicas[i], lossy.truth) << "replica " << i;
+  EXPECT_EQ(lossy.robotResyncs, 0);
+  EXPECT_EQ(lossy.robotDecisions, 100);
+  EXPECT_GT(lossless.truth[10 * 40 + 20], 0.0);  // the team did cover something
+}
+
+const TeamRun& losslessRun() {
+  static const TeamRun r = runTeam(nothing(), nothing());
+  return r;
+}
+
+TEST(Repair, ALostDeltaIsAskedForAgainAndEveryMapEndsExactlyEqual) {
+  const TeamRun& clean = losslessRun();
+  EXPECT_EQ(clean.dropped, 0);
+  EXPECT_EQ(clean.robot.requests, 0);
+  // Agent 1's deposit of step 20 is lost on its way to agent 0: it asks agent 1 for it.
+  const TeamRun lossy = runTeam(dropFirst<coverage_delta_t>(net::kDeltaChannel, true,
+                                                            [](const coverage_delta_t& d) {
+                                                              return d.agent == 1 && d.tick == 20;
+                                                            }),
+                                nothing());
+  EXPECT_EQ(lossy.dropped, 1);
+  EXPECT_GE(lossy.robot.requests, 1);
+  EXPECT_EQ(lossy.robot.repaired, 1);
+  EXPECT_GE(lossy.agent1.answers, 1);  // the owner answers from its ring
+  expectSameRun(lossy, clean);
+}
+
+LossyLink::Drop anyOf(std::vector<LossyLink::Drop> drops) {
+  return [drops](const std::string& ch, const lcm::ReceiveBuffer* b, bool in) {
+    for (const auto& d : drops)
+      if (d(ch, b, in)) return true;
+    return false;
+  };
+}
+
+TEST(Repair, ALostTickCommandOrObjectivesAreSentAgainAndTheRunEqualsTheLosslessOne) {
+  const TeamRun& clean = losslessRun();
+  const auto tickNo = [](std::int64_t k) { return [k](const tick_t& t) { return t.tick == k; }; };
+  const auto objectivesNo = [](std::int64_t k) {
+    return [k](const objectives_t& o) { return o.tick == k; };
+  };
+  const TeamRun lossy = runTeam(
+      anyOf({// Tick 30 never reaches agent 0: cov-sim, short of its command, sends it again.
+             dropFirst<tick_t>(net::kTickChannel, true, tickNo(30)),
+             // Agent 0's command of tick 40 is lost: the tick sent again, it sends it again.
+             dropFirst<command_t>(net::kCommandChannel, false,
+                                  [](const command_t& c) { return c.tick == 40; }),
+             // The objectives of tick 50 never reach agent 0: it waits, cov-sim sends the
+             // tick again, the coordinator its objectives.
+             dropFirst<objectives_t>(net::kObjectivesChannel, true, objectivesNo(50))}),
+      anyOf({// Tick 33 (no objectives) never reaches the coordinator: cov-sim steps on, and
+             // the coordinator, seeing tick 34, asks for 33.
+             dropFirst<tick_t>(net::kTickChannel, true, tickNo(33)),
+             // The coordinator's objectives of tick 60 are lost on their way to the team.
+             dropFirst<objectives_t>(net::kObjectivesChannel, false, objectivesNo(60))}));
+  EXPECT_EQ(lossy.dropped, 5);
+  EXPECT_GE(lossy.sim.resends, 3);  // ticks 30, 40, 50 and 60
+  EXPECT_GE(lossy.sim.answers, 1);  // tick 33, asked for
+  EXPECT_GE(lossy.coordinator.requests, 1);
+  EXPECT_GE(lossy.coordinator.repaired, 1);
+  EXPECT_GE(lossy.coordinator.answers, 2);  // its objectives of 50 and of 60 sent again
+  EXPECT_GE(lossy.robot.answers, 1);        // its command of 40 sent again
+  expectSameRun(lossy, clean);
+}
+
+TEST(Repair, RealtimeLostDeltasAreFoundByTheirSuccessorOrTheStatusAndEveryMapConverges) {
+  // Agent 1's deltas of steps 20 to 29 and from 90 on (the tail: only agent 1's status at the
+  // end tells of its last one) are lost on their way to agent 0, agent 2's from step 50 to 59
+  // on their way to the coordinator; every copy sent again crosses.
+  const auto firstCopies = [](int agent, std::int64_t from, std::int64_t to) {
+    auto seen = std::make_shared<std::vector<std::int64_t>>();
+    return [=](const std::string& ch, const lcm::ReceiveBuffer* b, bool in) {
+      coverage_delta_t d;
+      if (!in || ch != net::kDeltaChannel ||
+          d.decode(b->data, 0, static_cast<int>(b->data_size)) <= 0 || d.agent != agent ||
+          d.tick < from || d.tick > to ||
+          std::find(seen->begin(), seen->end(), d.tick) != seen->end())
+        return false;
+      seen->push_back(d.tick);
+      return true;
+    };
+  };
+  const TeamRun r = runTeam(anyOf({firstCopies(1, 20, 29), firstCopies(1, 90, 1000)}),
+                            firstCopies(2, 50, 59), net::Mode::kRealtime);
+  // Up to 10 + 10 and 10: an agent that fell behind skips a step, and sends no delta for it.
+  EXPECT_GE(r.robotDropped, 12);
+  EXPECT_GE(r.coordinatorDropped, 5);
+  EXPECT_GE(r.robot.requests, 2);
+  EXPECT_EQ(r.robot.repaired, r.robotDropped);  // every one found, asked for and taken
+  EXPECT_EQ(r.coordinator.repaired, r.coordinatorDropped);
+  EXPECT_EQ(r.robotMissing, 0);
+  EXPECT_EQ(r.coordinatorMissing, 0);
+  EXPECT_EQ(r.robotResyncs, 0);
+  // Every replica holds the same deltas: equal to rounding (1e-9·Λ*, Λ* = 50).
+  for (std::size_t i = 1; i < r.replicas.size(); ++i)
+    for (std::size_t c = 0; c < r.replicas[0].size(); ++c)
+      ASSERT_NEAR(r.replicas[i][c], r.replicas[0][c], 5e-8) << "replica " << i << " cell " << c;
 }
 
 }  // namespace

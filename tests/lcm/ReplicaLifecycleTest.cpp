@@ -50,7 +50,9 @@ TEST(ReplicaLifecycle, LockstepEndsAtTheLastTickOrForcesAPassAfterTheDeadline) {
     EXPECT_FALSE(finishAt(life, 50.0, true, p));  // the mission has not ended
     life.end(50.0);
     EXPECT_TRUE(life.ended());
-    EXPECT_TRUE(finishAt(life, 50.0, true, p));  // last tick applied: done, no pass
+    // Last tick applied: done once it has lingered `drain` for repair requests, no pass.
+    EXPECT_FALSE(finishAt(life, 50.2, true, p));
+    EXPECT_TRUE(finishAt(life, 50.31, true, p));
     EXPECT_EQ(p.forced + p.due, 0);
   }
   ReplicaLifecycle life(o);

@@ -23,6 +23,7 @@ MemqTeam::MemqTeam(const Scenario& scenario, std::uint64_t seed,
   o.quiet = true;
   o.queueCapacity = 1 << 20;
   o.deadline = 60.0;  // nothing is late in one thread; a stall is a bug, reported below
+  o.drain = 0.0;      // nor lost: no lingering at the end for repair requests
 
   collector_ = std::make_unique<RunCollector>(lcm_, scenario, o.mission, o.queueCapacity);
   sim_ = std::make_unique<SimNode>(lcm_, scenario, o);

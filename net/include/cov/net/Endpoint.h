@@ -33,8 +33,10 @@ class Endpoint {
   /// Sender streams held (SequenceTracker): bounded by the team's names.
   std::size_t streams() const { return tracker_.streams(); }
 
-  /// The heartbeat every process sends: who it is, its state and tick, and its counters.
-  void publishStatus(const std::string& process, int agent, std::int8_t state, std::int64_t tick);
+  /// The heartbeat every process sends: who it is, its state and tick, and its counters;
+  /// an agent's last delta step (status_t.last_delta).
+  void publishStatus(const std::string& process, int agent, std::int8_t state, std::int64_t tick,
+                     std::int64_t lastDelta = -1);
   /// Asks for a keyframe now (repair_t KEYFRAME): of agent `agent`'s replica, or of the
   /// coordinator's map with -1 (docs/ARCHITECTURE.md "Restarts").
   void requestKeyframe(int agent);

@@ -4,9 +4,9 @@
 #include <cov/net/KeyframeAssembly.h>
 #include <cov/net/Messages.h>
 #include <cov/net/NodeOptions.h>
+#include <cov/net/Repair.h>
 
 #include <cstdint>
-#include <map>
 #include <memory>
 #include <vector>
 
@@ -20,6 +20,11 @@ namespace cov::net {
 /// Realtime: the map moves to each tick as it comes and adds whatever deltas are due, a late
 /// one aged by its stamp (CoverageMap::applyPatch).
 /// A replica that starts after tick 0 rebuilds itself from a keyframe, then the newer deltas.
+///
+/// The deltas are held in a ring per agent of repairWindowSteps(dt) slots (slot step % size,
+/// docs/ARCHITECTURE.md "Repair"): those waiting to be applied, those applied (so that a copy
+/// is told from a late repaired delta) and those known to be missing (asked for). A warm ring
+/// allocates nothing: a delta is copied into its slot's patch.
 class MapReplica {
  public:
   MapReplica(std::shared_ptr<const Domain> domain, double A, double B, double dt, int agents,
@@ -31,8 +36,9 @@ class MapReplica {
   std::int64_t tick() const { return tick_; }  //!< the step index of the map's time; -1 unsynced
   const CoverageMap& map() const { return map_; }
 
-  /// Buffers a delta (or, realtime and due, applies it at once).
-  void addDelta(const coverage_delta_t& msg);
+  /// Buffers a delta (or, realtime and due, applies it at once). Realtime: the sender's
+  /// previous delta (`prev_tick`) is expected; missing, it is marked so (expect()).
+  void addDelta(const coverage_delta_t& msg, double now = 0.0);
   /// The same for one's own deposit (it is not waited for from the bus).
   void addDeposit(int agent, std::int64_t tick, const CoveragePatch& patch);
 
@@ -40,6 +46,31 @@ class MapReplica {
   /// `force` (lockstep): go on without the deltas that have not come (lost on the bus; the
   /// caller decides when to give up waiting), counting them in missingDeltas().
   bool advanceTo(const tick_t& m, bool force = false);
+  /// Lockstep, m being the next tick: the contributors of m whose delta of the map's step has
+  /// not come (into `out`, cleared first; no allocation once warm). @return how many.
+  std::size_t missingContributors(const tick_t& m, std::vector<int>& out) const;
+
+  /// Realtime: agent's delta of `step` exists (a later delta's prev_tick, a status' last
+  /// delta); unless held, applied, or older than what the map was built from, it is marked
+  /// missing since `now`. A missing slot that a newer step needs is a loss (takeLoss).
+  void expect(int agent, std::int64_t step, double now);
+  /// Deltas marked missing now, and ever (a new mark changes the latter).
+  std::size_t missingCount() const { return missingCount_; }
+  std::int64_t missingMarked() const { return missingMarked_; }
+  /// Calls f(agent, step, since) for each missing delta, in agent order (agents × window
+  /// slots visited: call it only when missingCount() > 0).
+  template <class F>
+  void forEachMissing(F f) const {
+    for (std::size_t i = 0; i < held_.size() && missingCount_ > 0; ++i)
+      if (held_[i].state == Held::kMissing)
+        f(static_cast<int>(i / window_), held_[i].step, held_[i].since);
+  }
+  /// Gives up a missing delta (lost for good): counted in missingDeltas(), a loss.
+  void giveUp(int agent, std::int64_t step);
+  /// Gives up every missing delta (the end of the mission).
+  void giveUpAll();
+  /// Missing deltas that came (repaired).
+  std::int64_t repaired() const { return repaired_; }
   /// Realtime, after the last tick: applies every delta that is due (late arrivals).
   void applyDue();
 
@@ -62,6 +93,9 @@ class MapReplica {
   std::int64_t lateApplied() const { return lateApplied_; }
   /// Deltas a forced advance went on without.
   std::int64_t missingDeltas() const { return missing_; }
+  /// Copies of a delta already held or applied (a repair answered twice, a re-sent tick's
+  /// re-sent delta), ignored.
+  std::int64_t duplicates() const { return duplicates_; }
   /// Whether the map has missed something since the last call (a forced advance without a
   /// delta, or lockstep ticks that never came): the copy differs from the truth until it is
   /// rebuilt. Clears the flag.
@@ -75,19 +109,51 @@ class MapReplica {
   void desync();
 
  private:
+  struct Held {
+    enum State { kEmpty, kPending, kDone, kMissing };
+    State state{kEmpty};
+    std::int64_t step{-1};
+    double since{0.0};  // kMissing: when it was found missing [s]
+    CoveragePatch patch;
+  };
+  Held& slot(int agent, std::int64_t step) {
+    return held_[static_cast<std::size_t>(agent) * window_ +
+                 static_cast<std::size_t>(step) % window_];
+  }
+  const Held& slot(int agent, std::int64_t step) const {
+    return held_[static_cast<std::size_t>(agent) * window_ +
+                 static_cast<std::size_t>(step) % window_];
+  }
+  /// The slot `step` of `agent` is to be written into, or nullptr for a copy of one held
+  /// (counted duplicate) or one not to be applied (counted lateDiscarded); an older step
+  /// still pending or missing in the slot it takes over is a loss.
+  Held* admit(int agent, std::int64_t step);
+  /// The written slot: applied when its step is already in the map (realtime), else pending.
+  void place(int agent, Held& h);
   void stepDecay();
   void apply(int agent, std::int64_t tick, const CoveragePatch& p);
+  void applyHeld(int agent, Held& h);
+  /// Lockstep: the deposits of steps <= `step` still pending are not part of the truth.
+  void dropPendingUpTo(std::int64_t step);
 
   CoverageMap map_;
   double dt_;
   int agents_;
   Mode mode_;
   std::int64_t tick_{-1};
-  std::map<std::int64_t, std::map<int, CoveragePatch>> pending_;  // tick -> agent -> deposit
+  std::size_t window_;
+  std::vector<Held> held_;            // agents × window_, slot step % window_
+  std::vector<std::int64_t> newest_;  // the newest step taken of each agent
+  std::vector<std::int64_t> base_;    // steps <= base_ are in the map it was built from
+  std::size_t pendingCount_{0};
+  std::size_t missingCount_{0};
+  std::int64_t missingMarked_{0};
+  std::int64_t repaired_{0};
   std::vector<std::int64_t> applied_;
   std::int64_t lateDiscarded_{0};
   std::int64_t lateApplied_{0};
   std::int64_t missing_{0};
+  std::int64_t duplicates_{0};
   bool loss_{false};
   KeyframeAssembly kf_;  // the keyframe being gathered while unsynced
 };

@@ -23,8 +23,10 @@
 
 namespace cov::net {
 
-/// A deposit as a delta message (header fields are the Endpoint's).
-void toMessage(const CoveragePatch& patch, int agent, std::int64_t tick, coverage_delta_t& out);
+/// A deposit as a delta message (header fields are the Endpoint's); `prevTick`: the step of
+/// the agent's previous delta, -1 for none.
+void toMessage(const CoveragePatch& patch, int agent, std::int64_t tick, coverage_delta_t& out,
+               std::int64_t prevTick = -1);
 /// The patch of a delta message (already validated).
 void fromMessage(const coverage_delta_t& msg, CoveragePatch& out);
 

@@ -37,7 +37,8 @@ struct NodeOptions {
   double keyframeEvery{10.0};         //!< --keyframe-every: between keyframes [time units]
   int tileSize{64};                   //!< --tile: keyframe tiles are tile×tile cells
   double sampleEvery{5.0};            //!< --sample-every: Λ quantiles in metrics_t [time units]
-  double drain{0.3};                  //!< --drain: realtime, wall s to wait for late deltas
+  double drain{
+      0.3};  //!< --drain: wall s to wait for late deltas, and to answer repairs, at the end
   int queueCapacity{kDefaultQueueCapacity};  //!< --queue: per subscription
   int agentId{-1};                           //!< --id (cov-agent)
   std::vector<int> lateAgents;               //!< --late-agent ID (cov-sim: do not wait for it)

@@ -76,15 +76,17 @@ class ReplicaLifecycle {
   }
   void heartbeatSent(double now) { lastHeartbeat_ = now; }
 
-  /// Lockstep ends with the last tick applied; a process still catching up gets the deadline
-  /// to do so, then makes a last pass (`forcedPass`, with forcingEnd() true) without what is
-  /// missing. Realtime waits `drain` for late deltas. Both then apply what is due (`applyDue`).
+  /// Lockstep ends with the last tick applied, `drain` seconds later (it lingers to answer
+  /// the repair requests of those still missing something, docs/ARCHITECTURE.md "Repair"); a
+  /// process still catching up gets the deadline to do so, then makes a last pass
+  /// (`forcedPass`, with forcingEnd() true) without what is missing. Realtime waits `drain`
+  /// for late deltas. Both then apply what is due (`applyDue`).
   /// @return whether the process is done
   template <class ForcedPass, class ApplyDue>
   bool finish(double now, bool lastTickApplied, ForcedPass forcedPass, ApplyDue applyDue) {
     if (!ended_) return false;
     const bool lockstep = options_.mode == Mode::kLockstep;
-    if (lockstep && lastTickApplied) return true;
+    if (lockstep && lastTickApplied) return now - endedAt_ >= options_.drain;
     const double allowance =
         lockstep ? std::max(options_.drain, options_.deadline) : options_.drain;
     if (now - endedAt_ < allowance) return false;

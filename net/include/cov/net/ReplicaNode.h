@@ -5,6 +5,7 @@
 #include <cov/net/MapReplica.h>
 #include <cov/net/Messages.h>
 #include <cov/net/NodeOptions.h>
+#include <cov/net/Repair.h>
 #include <cov/net/ReplicaLifecycle.h>
 #include <cov/net/TickWindow.h>
 #include <cov/scenario/Scenario.h>
@@ -36,14 +37,18 @@ class ReplicaNode {
   /// Time-driven work: waits that ran out, the heartbeat, the end of the mission. Call often.
   void poll();
   bool done() const { return done_; }
-  /// Seconds until poll() has work (for the process loop's wait).
-  double idleFor() const { return 0.05; }
+  /// Seconds until poll() has work (for the process loop's wait): a repair request due.
+  double idleFor() const;
   /// Publishes the final status, writes the map when asked, prints the node's figures and
   /// its counters to stderr.
   void finish(bool interrupted);
 
   const CoverageMap& map() const { return replica_.map(); }
   const Endpoint& endpoint() const { return endpoint_; }
+  /// What the node counted of the repair, with its map's duplicates and repaired deltas.
+  RepairCounters repair() const;
+  /// Deltas its map went on without (MapReplica::missingDeltas).
+  std::int64_t missingDeltas() const { return replica_.missingDeltas(); }
 
  protected:
   /// Who the node is on the bus.
@@ -70,6 +75,14 @@ class ReplicaNode {
   /// Whose keyframe to ask for while unsynced (repair_t.agent: -1 the coordinator's); called
   /// for each request, so a node may turn to another source when one does not answer.
   virtual int keyframeSource() = 0;
+  /// A tick this node has already queued or passed came again (cov-sim sent it again for want
+  /// of an answer): the node sends again what it answered it with, if it did.
+  virtual void onRepeatedTick(const tick_t& m);
+  /// A delta from the bus (not one's own), before the replica takes it.
+  virtual void onDeltaHeard(const coverage_delta_t& m);
+  /// A repair request for a tick or a delta (docs/ARCHITECTURE.md "Repair"), not our own:
+  /// the node answers what it holds.
+  virtual void answerRepair(const repair_t& m);
 
   /// The map is wrong (a loss): forget it and rebuild it from a keyframe published from now on.
   void desync();
@@ -96,6 +109,8 @@ class ReplicaNode {
   MapReplica replica_;
   ReplicaLifecycle life_{options_};  // heartbeat and end of the mission
   TickWindow window_;                // the newest tick taken from cov-sim
+  RepairCounters repair_;
+  std::int64_t lastDeltaSent_{-1};  // an agent: the step of its last delta (status_t.last_delta)
 
   /// A subscription's check: isValid, and the message's tick inside window_.
   template <class Msg>
@@ -111,9 +126,31 @@ class ReplicaNode {
   void onRepair(const repair_t& m);
   void publishStatus(std::int8_t state);
   void requestKeyframe(double now);
+  /// Lockstep: asks the owners for the deltas that tick m waits for (when due).
+  void askDeltas(const tick_t& m, double now);
+  /// Lockstep: asks cov-sim for the ticks between the map's and m.
+  void askTicks(const tick_t& m, double now);
+  void sendRequest(std::int8_t kind, int agent, std::int64_t first, std::int64_t last);
+  /// Realtime: asks the owners for the deltas the map knows it misses (when due); gives up
+  /// those missing for longer than the deadline.
+  void askMissing(double now);
+  void sendRequest(int agent);  // a DELTA request of the steps in request_.ticks
+  /// The mission is over: says so at once, with the last delta, for a peer's tail repair.
+  void endMission(double now);
 
-  std::deque<tick_t> ticks_;
+  std::deque<tick_t> ticks_;  // in increasing tick, each once
+  std::int64_t newestTick_{-1};
   DeadlineWatch deltaWait_;  // for the deltas of the step before a tick
+  DeadlineWatch tickWait_;   // for a tick missed on the bus
+  Backoff deltaAsk_;
+  std::int64_t deltaAskTick_{-1};  // the tick whose deltas deltaAsk_ asks for
+  std::size_t deltaAsked_{0};      // how many were asked for (then repaired, or given up)
+  Backoff tickAsk_;
+  std::int64_t tickAskFirst_{-1};  // the first missing tick tickAsk_ asks for
+  std::vector<int> missing_;       // reused
+  repair_t request_;               // reused
+  Backoff missingAsk_;
+  std::vector<std::pair<int, std::int64_t>> givenUp_;  // reused
   bool done_{false};
   std::vector<pose_t> poses_;         // of the replica's tick
   tick_t newest_;                     // the newest tick seen
