@@ -27,8 +27,9 @@ add_test(NAME lcm.multiprocess.lockstep_equals_inprocess
 set_tests_properties(lcm.multiprocess.lockstep_equals_inprocess PROPERTIES TIMEOUT 120
                      SKIP_RETURN_CODE 77 LABELS "lcm;multiprocess")
 foreach(t realtime_completes late_agent other_mission sigint_stops_children child_dies
-          absent_agent_recovers hosts_lockstep hosts_realtime lossy_truth_report agent_restart
-          coordinator_restart sim_restart launch_restarts lossy_lockstep lossy_realtime)
+          absent_agent_recovers hosts_lockstep hosts_realtime hosts_lockstep_loss hosts_partition
+          lossy_truth_report agent_restart coordinator_restart sim_restart launch_restarts
+          lossy_lockstep lossy_realtime)
   add_test(NAME lcm.multiprocess.${t}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${COV_LCM_BIN} ${COV_SIM1}
                    ${COV_LCM_WORK}/${t})
@@ -40,6 +41,7 @@ endforeach()
 # bounds (late_agent failed once beside the unit tests under ctest -j2).
 set_tests_properties(lcm.multiprocess.absent_agent_recovers lcm.multiprocess.realtime_completes
                      lcm.multiprocess.late_agent lcm.multiprocess.hosts_realtime
+                     lcm.multiprocess.hosts_partition
                      lcm.multiprocess.lossy_truth_report
                      lcm.multiprocess.agent_restart lcm.multiprocess.coordinator_restart
                      lcm.multiprocess.sim_restart lcm.multiprocess.launch_restarts
