@@ -9,7 +9,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libopencv-dev libgtest-dev libbenchmark-dev
   libmrpt-containers-dev libmrpt-config-dev
-  liblcm-dev liblcm-bin libglib2.0-dev
+  liblcm-dev liblcm-bin libglib2.0-dev libsodium-dev
   gnuplot-nox nlohmann-json3-dev
   iproute2 nftables
   "$@"

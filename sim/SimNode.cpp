@@ -34,7 +34,7 @@ class CommandedPower final : public PowerLaw {
 SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions& options)
     : scenario_(scenario),
       options_(options),
-      endpoint_(lcm, options.mission, net::kSimName, options.queueCapacity),
+      endpoint_(lcm, options.mission, net::kSimName, options.queueCapacity, options.key),
       agents_(scenario.agentCount()),
       dt_(scenario.dt),
       total_(static_cast<std::int64_t>(scenario.steps())),

@@ -9,35 +9,44 @@ std::string Counters::line() const {
   std::ostringstream os;
   os << "received " << received << " dropped " << dropped << " rejected " << rejected()
      << " (decode " << rejectedDecode << " invalid " << rejectedInvalid << " mission "
-     << rejectedMission << ") reordered " << reordered << " publish_failures " << publishFailures;
+     << rejectedMission << " unsigned " << rejectedUnsigned << " forged " << rejectedForged
+     << " replayed " << rejectedReplayed << ") reordered " << reordered << " publish_failures "
+     << publishFailures;
   return os.str();
 }
 
-void SequenceTracker::record(const std::string& channel, const std::string& sender,
-                             std::int64_t boot, std::int64_t seq, Counters& c) {
+SequenceTracker::Seen SequenceTracker::record(const std::string& channel, const std::string& sender,
+                                              std::int64_t boot, std::int64_t seq, Counters& c) {
   key_.assign(channel);
   key_ += '\n';
   key_ += sender;
   auto it = streams_.find(key_);
   if (it == streams_.end()) {
-    streams_.emplace(key_, Stream{boot, seq});
-    return;
+    streams_.emplace(key_, Stream{boot, seq, 1});
+    return Seen::kNew;
   }
   Stream& s = it->second;
   if (boot > s.boot) {  // the sender started again: a new stream, nothing lost
-    s = Stream{boot, seq};
-    return;
+    s = Stream{boot, seq, 1};
+    return Seen::kNew;
   }
-  if (boot == s.boot && seq > s.last) {
+  if (boot < s.boot) return Seen::kOldBoot;
+  if (seq > s.last) {
     // A forged seq near 2^63 makes a gap as large: the count stops at the largest int64.
     const std::int64_t gap = seq - s.last - 1;
     c.dropped = gap > std::numeric_limits<std::int64_t>::max() - c.dropped
                     ? std::numeric_limits<std::int64_t>::max()
                     : c.dropped + gap;
+    s.seen = gap + 1 < kReplayWindow ? (s.seen << (gap + 1)) | 1u : 1u;
     s.last = seq;
-  } else {
-    ++c.reordered;  // late, a duplicate, or a message of the sender's previous incarnation
+    return Seen::kNew;
   }
+  const std::int64_t behind = s.last - seq;
+  if (behind >= kReplayWindow) return Seen::kTooOld;
+  const std::uint64_t bit = std::uint64_t{1} << behind;
+  if (s.seen & bit) return Seen::kDuplicate;
+  s.seen |= bit;
+  return Seen::kLate;
 }
 
 }  // namespace cov::net

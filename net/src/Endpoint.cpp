@@ -3,11 +3,13 @@
 
 namespace cov::net {
 
-Endpoint::Endpoint(lcm::LCM& lcm, std::string mission, std::string sender, int queueCapacity)
+Endpoint::Endpoint(lcm::LCM& lcm, std::string mission, std::string sender, int queueCapacity,
+                   std::shared_ptr<const TeamKey> key)
     : lcm_(lcm),
       mission_(std::move(mission)),
       sender_(std::move(sender)),
       queueCapacity_(queueCapacity),
+      key_(std::move(key)),
       boot_(nowUtime()) {}
 
 Endpoint::~Endpoint() {
@@ -26,6 +28,9 @@ void Endpoint::publishStatus(const std::string& process, int agent, std::int8_t 
   s.received = counters_.received;
   s.dropped = counters_.dropped;
   s.rejected = counters_.rejected();
+  s.rejected_unsigned = counters_.rejectedUnsigned;
+  s.rejected_forged = counters_.rejectedForged;
+  s.rejected_replayed = counters_.rejectedReplayed;
   publish(kStatusChannel, s);
 }
 

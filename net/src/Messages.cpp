@@ -259,7 +259,7 @@ bool arraysFit(const status_t*, const void* data, int size) {
   r.skip(8);
   r.header();
   r.str();                     // process
-  r.skip(4 + 1 + 8 + 8 + 24);  // agent, state, tick, last_delta, the counters
+  r.skip(4 + 1 + 8 + 8 + 48);  // agent, state, tick, last_delta, the counters
   return r.ok();
 }
 

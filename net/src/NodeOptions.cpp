@@ -40,7 +40,10 @@ const std::string& nodeOptionsHelp() {
       ")\n"
       "  --late-agent I      cov-sim: start without waiting for agent I (repeatable)\n"
       "  --dump-map FILE     write the final map as text\n"
-      "  --quiet             cov-sim: no start-up line; cov-agent: no late-start note\n";
+      "  --quiet             cov-sim: no start-up line; cov-agent: no late-start note\n"
+      "  --key-file FILE     the team's key (64 hex digits): seal every message, take only\n"
+      "                      sealed ones (default: $" +
+      std::string(kKeyFileVariable) + ", else none: anyone on the network can publish)\n";
   return help;
 }
 
@@ -103,6 +106,8 @@ NodeOptions parseNodeOptions(int argc, char** argv, bool needsId) {
       o.dumpMap = value();
     else if (a == "--quiet")
       o.quiet = true;
+    else if (a == "--key-file")
+      o.keyFile = value();
     else if (!a.empty() && a[0] == '-')
       throw UsageError("unknown option " + a);
     else if (o.scenarioPath.empty())
@@ -115,6 +120,8 @@ NodeOptions parseNodeOptions(int argc, char** argv, bool needsId) {
   if (!needsId && o.agentId >= 0) throw UsageError("--id is for cov-agent only");
   if (o.mission.empty()) throw UsageError("--mission must not be empty");
   o.url = resolveLcmUrl(url);
+  o.keyFile = resolveKeyFile(o.keyFile);
+  if (!o.keyFile.empty()) o.key = TeamKey::load(o.keyFile);
   return o;
 }
 
@@ -129,6 +136,7 @@ std::vector<std::string> nodeArguments(const NodeOptions& o) {
                      std::to_string(o.tileSize), "--sample-every", fmt(o.sampleEvery), "--drain",
                      fmt(o.drain), "--queue", std::to_string(o.queueCapacity)});
   if (o.quiet) a.push_back("--quiet");
+  if (!o.keyFile.empty()) a.insert(a.end(), {"--key-file", o.keyFile});
   return a;
 }
 

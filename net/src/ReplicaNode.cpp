@@ -23,7 +23,7 @@ ReplicaNode::ReplicaNode(lcm::LCM& lcm, const Scenario& scenario, const NodeOpti
     : scenario_(scenario),
       options_(options),
       identity_(std::move(identity)),
-      endpoint_(lcm, options.mission, identity_.sender, options.queueCapacity),
+      endpoint_(lcm, options.mission, identity_.sender, options.queueCapacity, options.key),
       replica_(scenario.buildDomain(), scenario.A, scenario.B, scenario.dt, scenario.agentCount(),
                options.mode),
       window_(TickWindow::of(options, scenario.dt)),

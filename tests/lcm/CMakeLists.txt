@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # In-process, no network: the LCM boundary on memq://, the node classes and the memq
 # mission. A test file of this folder is listed here by hand.
-add_executable(cov_lcm_tests EndpointTest.cpp ForgedTest.cpp MapReplicaTest.cpp MemqMissionTest.cpp
+add_executable(cov_lcm_tests AuthTest.cpp EndpointTest.cpp ForgedTest.cpp MapReplicaTest.cpp MemqMissionTest.cpp
                              MessagesTest.cpp NodesTest.cpp ReplicaLifecycleTest.cpp
                              TruthReportTest.cpp)
 cov_target_settings(cov_lcm_tests)
@@ -15,6 +15,11 @@ gtest_discover_tests(cov_lcm_tests TEST_PREFIX "lcm." DISCOVERY_TIMEOUT 60 PROPE
 add_executable(cov_lcm_reference ReferenceSeries.cpp)
 cov_target_settings(cov_lcm_reference)
 target_link_libraries(cov_lcm_reference PRIVATE cov::cov)
+
+# An attacker without the key on a keyed bus (keyed_bus.sh): replays, strips, flips.
+add_executable(cov_lcm_forger Forger.cpp)
+cov_target_settings(cov_lcm_forger)
+target_link_libraries(cov_lcm_forger PRIVATE cov::net)
 
 # Multi-process tests: each creates its own network namespace (root and iproute2 needed) and
 # deletes it on exit. They share the binaries' folder: the targets below are all in bin/.
@@ -29,7 +34,7 @@ set_tests_properties(lcm.multiprocess.lockstep_equals_inprocess PROPERTIES TIMEO
 foreach(t realtime_completes late_agent other_mission sigint_stops_children child_dies
           absent_agent_recovers hosts_lockstep hosts_realtime hosts_lockstep_loss hosts_partition
           lossy_truth_report agent_restart coordinator_restart sim_restart launch_restarts
-          lossy_lockstep lossy_realtime hosts_lossy_realtime)
+          lossy_lockstep lossy_realtime hosts_lossy_realtime keyed_bus)
   add_test(NAME lcm.multiprocess.${t}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${COV_LCM_BIN} ${COV_SIM1}
                    ${COV_LCM_WORK}/${t})

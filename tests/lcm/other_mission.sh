@@ -22,7 +22,7 @@ for m in alpha:11 beta:12; do
   "$BIN/cov_lcm_reference" "$SCEN" --seed "$seed" --set mission.duration=30 > "$WORK/$name-reference.csv"
   compare_columns "$WORK/$name-reference.csv" "$WORK/$name/metrics.csv" 1e-9 t rms_error mean_power objectives
   grep "cov-sim: counters" "$WORK/$name.log"
-  rejected=$(grep "cov-sim: counters" "$WORK/$name.log" | sed -E 's/.* mission ([0-9]+)\).*/\1/')
+  rejected=$(grep "cov-sim: counters" "$WORK/$name.log" | sed -E 's/.* mission ([0-9]+)[ )].*/\1/')
   [ "$rejected" -gt 0 ] || { echo "$name: cov-sim counted no message of the other mission"; exit 1; }
   agents=$(grep -E "cov-agent-[0-9]+: counters.* mission [1-9]" "$WORK/$name.log" | wc -l)
   [ "$agents" -eq 6 ] || { echo "$name: only $agents agents counted the other mission"; exit 1; }

@@ -17,7 +17,7 @@ same_summary "$MISSION/summary.json" "$OUT/team/summary.json"
 # Every sample of cov-sim's metrics, at full precision, as cov-launch wrote them.
 cmp "$MISSION/metrics.csv" "$OUT/metrics.csv"
 # channels.csv: our seven channels, nothing lost or refused.
-awk -F, 'NR > 1 && $2 != "foreign" { n++; if ($7 + $9 + $10 + $11 != 0) bad++ }
+awk -F, 'NR > 1 && $2 != "foreign" { n++; if ($7 + $9 + $10 + $11 + $12 + $13 + $14 != 0) bad++ }
          END { exit !(n == 7 && bad == 0) }' "$OUT/channels.csv"
 grep -q '^COV_DELTA,coverage_delta_t,6000,' "$OUT/channels.csv"
 png "$OUT/fig2.png" "$OUT/team/fig2.png" "$OUT"/maps/frame-000{0,1,2,3,4}.png

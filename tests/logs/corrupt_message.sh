@@ -13,7 +13,7 @@ cat "$OUT/out"
 # One decode failure on COV_STATUS. The corrupted message's sequence number cannot be read,
 # so its sender's stream shows a gap of 1 as well, unless it was that sender's first message
 # (which of the recorded status messages is the 5th varies between recordings).
-grep -qE '^COV_STATUS,status_t,[0-9]*,[^,]*,[0-9]*,[0-9]*,[01],0,1,0,0$' "$OUT/a/channels.csv"
+grep -qE '^COV_STATUS,status_t,[0-9]*,[^,]*,[0-9]*,[0-9]*,[01],0,1,0,0,0,0,0$' "$OUT/a/channels.csv"
 awk -F, 'NR > 1 && $1 != "COV_STATUS" && $2 != "foreign" && $9 != 0 { exit 1 }' "$OUT/a/channels.csv"
 foreign=$(awk -F, '$1 == "OTHER_ROBOT" { print $3 }' "$OUT/a/channels.csv")
 [ "$foreign" -ge 10 ] && grep -q "^OTHER_ROBOT,foreign," "$OUT/a/channels.csv"

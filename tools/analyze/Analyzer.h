@@ -21,6 +21,7 @@ struct AnalyzeOptions {
   std::string url;       //!< --lcm-url (with --live)
   std::string scenario;  //!< --scenario, or scenario.ini beside the log
   std::string mission;   //!< --mission (empty: the first seen)
+  std::string keyFile;   //!< --key-file, else $COV_KEY_FILE: only sealed messages are taken
   std::string out;       //!< --out, or <log without .lcm>-analysis
   double from{-std::numeric_limits<double>::infinity()};  //!< --from [time units]
   double to{std::numeric_limits<double>::infinity()};     //!< --to [time units]

@@ -22,6 +22,8 @@ constexpr const char* kUsage =
     "  --scenario FILE  the mission's scenario (geometry, A, B, Λ*, Φ, dt: not in the messages);\n"
     "                   default: scenario.ini beside the log (cov-launch --out writes it)\n"
     "  --mission ID     the mission to follow (default: the first seen)\n"
+    "  --key-file FILE  the team's key: only sealed messages are taken, the others counted\n"
+    "                   (default: $COV_KEY_FILE, else none)\n"
     "  --out DIR        output folder (default: <log without .lcm>-analysis/)\n"
     "  --from T --to T  the time window of the reports and frames [time units]\n"
     "  --every N        a map frame every N steps (default: 50 frames over the mission)\n"

@@ -123,7 +123,8 @@ Launcher::Launcher(LaunchOptions options)
       agents_(scenario_.agentCount()),
       outDir_(prepareOutputs(o_.outDir, scenario_)),
       lcm_(o_.node.url),
-      collector_(opened(lcm_, o_.node.url), scenario_, o_.node.mission, o_.node.queueCapacity) {
+      collector_(opened(lcm_, o_.node.url), scenario_, o_.node.mission, o_.node.queueCapacity,
+                 o_.node.key) {
   net::installStopHandlers();
   bin_ = executableDir();
   common_ = net::nodeArguments(o_.node);
@@ -321,7 +322,8 @@ int Launcher::collectChildren(int exitCode, bool stopped) {
   for (const auto& [name, s] : collector_.statuses())
     std::cerr << "cov-launch: last status of " << name << ": state " << int(s.state) << " tick "
               << s.tick << " received " << s.received << " dropped " << s.dropped << " rejected "
-              << s.rejected << "\n";
+              << s.rejected << " (unsigned " << s.rejected_unsigned << " forged "
+              << s.rejected_forged << " replayed " << s.rejected_replayed << ")\n";
   return exitCode;
 }
 

@@ -37,13 +37,14 @@ constexpr const char* kUsage =
     "  --scenario FILE  the mission's scenario (the domain is in no message)\n"
     "  --lcm-url URL    the bus (default: $LCM_DEFAULT_URL, then LCM's default)\n"
     "  --mission ID     the mission to show (default: the first seen)\n"
+    "  --key-file FILE  the team's key: only sealed messages are shown (default: $COV_KEY_FILE)\n"
     "  --headless       no window: PNG frames DIR/frame-NNNN.png (needs --out)\n"
     "  --rate HZ        frames per wall second (default 5)\n"
     "  --max-frames N   stop after N frames (default: at the mission's end or Ctrl-C)\n"
     "  --width PX       image width it aims for (default 640)\n";
 
 struct Options {
-  std::string scenario, url, mission, out;
+  std::string scenario, url, mission, out, keyFile;
   std::vector<int> agents;
   bool headless{false};
   double rate{5.0};
@@ -63,6 +64,8 @@ Options parse(int argc, char** argv) {
       o.url = value();
     else if (a == "--mission")
       o.mission = value();
+    else if (a == "--key-file")
+      o.keyFile = value();
     else if (a == "--out")
       o.out = value();
     else if (a == "--headless")
@@ -81,6 +84,7 @@ Options parse(int argc, char** argv) {
   }
   if (o.scenario.empty()) throw UsageError("--scenario is needed (the domain is in no message)");
   if (o.headless && o.out.empty()) throw UsageError("--headless needs --out DIR");
+  o.keyFile = cov::net::resolveKeyFile(o.keyFile);
   return o;
 }
 
@@ -96,7 +100,8 @@ int run(int argc, char** argv) {
   const double target = cov::report::pictureTarget(scenario);
   if (!o.out.empty()) std::filesystem::create_directories(o.out);
 
-  cov::analysis::MissionAnalysis analysis(scenario, o.mission, 5.0);
+  cov::analysis::MissionAnalysis analysis(
+      scenario, o.mission, 5.0, o.keyFile.empty() ? nullptr : cov::net::TeamKey::load(o.keyFile));
   cov::view::MapRenderer renderer(target, o.width);
   const std::string url = cov::net::resolveLcmUrl(o.url);
   lcm::LCM bus(url);

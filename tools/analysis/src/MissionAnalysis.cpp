@@ -66,8 +66,9 @@ std::optional<std::string> peekMission(std::int64_t hash, const void* data, int 
 
 }  // namespace
 
-MissionAnalysis::MissionAnalysis(const Scenario& scenario, std::string mission, double sampleEvery)
-    : scenario_(scenario), memq_("memq://"), team_(scenario, sampleEvery) {
+MissionAnalysis::MissionAnalysis(const Scenario& scenario, std::string mission, double sampleEvery,
+                                 std::shared_ptr<const net::TeamKey> key)
+    : scenario_(scenario), key_(std::move(key)), memq_("memq://"), team_(scenario, sampleEvery) {
   if (!memq_.good()) throw std::runtime_error("MissionAnalysis: cannot open memq://");
   const auto domain = scenario.buildDomain();
   limits_ = net::messageLimits(scenario, *domain);
@@ -88,7 +89,7 @@ MissionAnalysis::~MissionAnalysis() = default;
 template <class Msg>
 void MissionAnalysis::follow(const char* channel, void (MissionAnalysis::*handler)(const Msg&)) {
   Channel& c = *channels_.at(channel);
-  c.endpoint = std::make_unique<net::Endpoint>(memq_, mission_, kAnalyzerName, 16);
+  c.endpoint = std::make_unique<net::Endpoint>(memq_, mission_, kAnalyzerName, 16, key_);
   const net::MessageLimits* l = &limits_;
   c.endpoint->subscribe<Msg>(channel, handler, this,
                              [l](const Msg& m) { return net::isValid(m, *l); });
@@ -96,7 +97,7 @@ void MissionAnalysis::follow(const char* channel, void (MissionAnalysis::*handle
 
 void MissionAnalysis::start(const std::string& mission) {
   mission_ = mission;
-  collector_ = std::make_unique<team::RunCollector>(memq_, scenario_, mission, 16);
+  collector_ = std::make_unique<team::RunCollector>(memq_, scenario_, mission, 16, key_);
   follow<tick_t>(net::kTickChannel, &MissionAnalysis::onTick);
   follow<command_t>(net::kCommandChannel, &MissionAnalysis::onCommand);
   follow<coverage_delta_t>(net::kDeltaChannel, &MissionAnalysis::onDelta);
@@ -168,17 +169,18 @@ void writeChannelsCsv(const std::string& path, const std::vector<ChannelRow>& ro
   if (!f) throw std::runtime_error("cannot write '" + path + "'");
   std::fputs(
       "channel,type,messages,rate_hz,bytes,accepted,seq_gaps,reordered,decode_failures,"
-      "invalid,other_mission\n",
+      "invalid,other_mission,unsigned,forged,replayed\n",
       f);
   for (const ChannelRow& r : rows) {
     const net::Counters& c = r.counters;
-    std::fprintf(f, "%s,%s,%lld,%.6g,%lld,%lld,%lld,%lld,%lld,%lld,%lld\n", r.channel.c_str(),
-                 r.type.c_str(), static_cast<long long>(r.messages), r.rateHz,
-                 static_cast<long long>(r.bytes), static_cast<long long>(c.received),
-                 static_cast<long long>(c.dropped), static_cast<long long>(c.reordered),
-                 static_cast<long long>(c.rejectedDecode),
-                 static_cast<long long>(c.rejectedInvalid),
-                 static_cast<long long>(c.rejectedMission));
+    std::fprintf(
+        f, "%s,%s,%lld,%.6g,%lld,%lld,%lld,%lld,%lld,%lld,%lld,%lld,%lld,%lld\n", r.channel.c_str(),
+        r.type.c_str(), static_cast<long long>(r.messages), r.rateHz,
+        static_cast<long long>(r.bytes), static_cast<long long>(c.received),
+        static_cast<long long>(c.dropped), static_cast<long long>(c.reordered),
+        static_cast<long long>(c.rejectedDecode), static_cast<long long>(c.rejectedInvalid),
+        static_cast<long long>(c.rejectedMission), static_cast<long long>(c.rejectedUnsigned),
+        static_cast<long long>(c.rejectedForged), static_cast<long long>(c.rejectedReplayed));
   }
   if (std::fclose(f) != 0) throw std::runtime_error("error writing '" + path + "'");
 }

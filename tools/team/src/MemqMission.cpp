@@ -9,7 +9,8 @@
 namespace cov::team {
 
 MemqTeam::MemqTeam(const Scenario& scenario, std::uint64_t seed,
-                   const std::optional<PowerParams>& power, double sampleEvery)
+                   const std::optional<PowerParams>& power, double sampleEvery,
+                   std::shared_ptr<const net::TeamKey> key)
     : lcm_("memq://") {
   if (!lcm_.good()) throw std::runtime_error("MemqTeam: cannot open memq://");
   net::NodeOptions& o = options_;
@@ -22,10 +23,11 @@ MemqTeam::MemqTeam(const Scenario& scenario, std::uint64_t seed,
   o.sampleEvery = sampleEvery;
   o.quiet = true;
   o.queueCapacity = 1 << 20;
+  o.key = std::move(key);
   o.deadline = 60.0;  // nothing is late in one thread; a stall is a bug, reported below
   o.drain = 0.0;      // nor lost: no lingering at the end for repair requests
 
-  collector_ = std::make_unique<RunCollector>(lcm_, scenario, o.mission, o.queueCapacity);
+  collector_ = std::make_unique<RunCollector>(lcm_, scenario, o.mission, o.queueCapacity, o.key);
   sim_ = std::make_unique<SimNode>(lcm_, scenario, o);
   coordinator_ = std::make_unique<CoordinatorNode>(lcm_, scenario, o);
   net::NodeOptions agent = o;

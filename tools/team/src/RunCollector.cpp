@@ -17,8 +17,8 @@ struct RunCollector::Spooled {
 };
 
 RunCollector::RunCollector(lcm::LCM& lcm, const Scenario& scenario, const std::string& mission,
-                           int queueCapacity)
-    : endpoint_(lcm, mission, net::kLaunchName, queueCapacity),
+                           int queueCapacity, std::shared_ptr<const net::TeamKey> key)
+    : endpoint_(lcm, mission, net::kLaunchName, queueCapacity, std::move(key)),
       total_(static_cast<std::int64_t>(scenario.steps())),
       spool_(std::tmpfile(), &std::fclose) {
   if (!spool_) throw std::runtime_error("RunCollector: cannot make a spool file for the metrics");

@@ -3,6 +3,7 @@
 #include <cov/net/Clock.h>
 #include <cov/net/Counters.h>
 #include <cov/net/Messages.h>
+#include <cov/net/TeamKey.h>
 
 #include <exception>
 #include <functional>
@@ -17,11 +18,19 @@ namespace cov::net {
 /// One process's side of the bus, the LCM boundary in one place: it stamps what it publishes
 /// (utime, mission, sender, a sequence number per channel) and it decodes what it receives
 /// with validation, so that a malformed message or another mission's is counted and never
-/// reaches a handler, and never crashes the process.
+/// reaches a handler, and never crashes the process. With the team's key it seals what it
+/// publishes and takes only sealed messages it has not seen (docs/ARCHITECTURE.md
+/// "Authentication").
 class Endpoint {
  public:
+  /// A boot this far past the receiver's clock is refused with a key [µs]: the team's clocks
+  /// agree better than that (docs/ARCHITECTURE.md "Authentication").
+  static constexpr std::int64_t kBootAhead = 60'000'000;
+
   /// @param queueCapacity messages each subscription holds (LCM's default, 30, drops bursts)
-  Endpoint(lcm::LCM& lcm, std::string mission, std::string sender, int queueCapacity);
+  /// @param key the team's key, or none (nothing sealed, nothing checked)
+  Endpoint(lcm::LCM& lcm, std::string mission, std::string sender, int queueCapacity,
+           std::shared_ptr<const TeamKey> key = nullptr);
   ~Endpoint();
   Endpoint(const Endpoint&) = delete;
   Endpoint& operator=(const Endpoint&) = delete;
@@ -54,10 +63,19 @@ class Endpoint {
     msg.seq = nextSeq_[channel]++;
     msg.boot = boot_;
   }
-  /// Publishes `msg` as it is (stamped by stamp()); a failure is counted.
+  /// Publishes `msg` as it is (stamped by stamp()), sealed with the key when there is one; a
+  /// failure is counted. The buffer is reused: no allocation once it has grown.
   template <class Msg>
   void send(const char* channel, const Msg& msg) {
-    if (lcm_.publish(channel, &msg) != 0) ++counters_.publishFailures;
+    const int size = msg.getEncodedSize();
+    sendBuf_.resize(static_cast<std::size_t>(size) + (key_ ? kSealBytes : 0));
+    if (msg.encode(sendBuf_.data(), 0, size) != size) {
+      ++counters_.publishFailures;
+      return;
+    }
+    if (key_) key_->seal(channel, sendBuf_.data(), static_cast<std::size_t>(size));
+    if (lcm_.publish(channel, sendBuf_.data(), static_cast<unsigned>(sendBuf_.size())) != 0)
+      ++counters_.publishFailures;
   }
   /// stamp(), then send(): what every message but one with stamped parts needs.
   template <class Msg>
@@ -103,17 +121,27 @@ class Endpoint {
 
     void onRaw(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
       Counters& c = endpoint->counters_;
+      const TeamKey* key = endpoint->key_.get();
+      int size = static_cast<int>(rbuf->data_size);
+      if (key) {  // the seal first: nothing unsealed reaches the decoder
+        const auto* bytes = static_cast<const std::uint8_t*>(rbuf->data);
+        const TeamKey::Check k = key->check(channel, bytes, rbuf->data_size);
+        if (k != TeamKey::Check::kSigned) {
+          ++(k == TeamKey::Check::kUnsigned ? c.rejectedUnsigned : c.rejectedForged);
+          return;
+        }
+        size -= static_cast<int>(kSealBytes);
+      }
       int used = -1;
       // docs/PLATFORM.md: decode returns -1 on a bad fingerprint or short buffer, throws
       // std::length_error on a negative count and may throw std::bad_alloc on a huge one.
-      const int size = static_cast<int>(rbuf->data_size);
       try {
         if (arraysFit(static_cast<const Msg*>(nullptr), rbuf->data, size))
           used = msg.decode(rbuf->data, 0, size);
       } catch (const std::exception&) {
         used = -1;
       }
-      if (used < 0) {
+      if (used < 0 || (key && used != size)) {  // sealed: nothing between encoding and seal
         ++c.rejectedDecode;
         msg = Msg();  // drop whatever a failed decode allocated
         return;
@@ -123,11 +151,22 @@ class Endpoint {
         ++c.rejectedMission;
         return;
       }
-      if (msg.sender.empty() || msg.seq < 0 || (valid && !valid(msg))) {
+      if (msg.sender.empty() || msg.seq < 0 || (valid && !valid(msg)) ||
+          (key && msg.boot > nowUtime() + kBootAhead)) {
         ++c.rejectedInvalid;
         return;
       }
-      endpoint->tracker_.record(channel, msg.sender, msg.boot, msg.seq, c);
+      const SequenceTracker::Seen seen =
+          endpoint->tracker_.record(channel, msg.sender, msg.boot, msg.seq, c);
+      if (seen != SequenceTracker::Seen::kNew) {
+        // With a key only a late arrival is new: a copy, one behind the window or one of an
+        // older incarnation is a replay. Without, it is handled and counted reordered.
+        if (key && seen != SequenceTracker::Seen::kLate) {
+          ++c.rejectedReplayed;
+          return;
+        }
+        ++c.reordered;
+      }
       ++c.received;
       (obj->*handler)(msg);
     }
@@ -137,10 +176,12 @@ class Endpoint {
   std::string mission_;
   std::string sender_;
   int queueCapacity_;
+  std::shared_ptr<const TeamKey> key_;
   std::int64_t boot_;
   Counters counters_;
   SequenceTracker tracker_;
   std::map<std::string, std::int64_t> nextSeq_;
+  std::vector<std::uint8_t> sendBuf_;
   std::vector<std::unique_ptr<Subscription>> subs_;
 };
 

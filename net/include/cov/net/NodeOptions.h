@@ -2,9 +2,11 @@
 
 #include <cov/action/PowerLaw.h>
 #include <cov/net/LcmUrl.h>
+#include <cov/net/TeamKey.h>
 #include <cov/util/CommandLine.h>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -44,13 +46,15 @@ struct NodeOptions {
   std::vector<int> lateAgents;               //!< --late-agent ID (cov-sim: do not wait for it)
   std::string dumpMap;                       //!< --dump-map FILE: the final map, as text
   bool quiet{false};                         //!< --quiet
+  std::string keyFile;  //!< --key-file FILE, else $COV_KEY_FILE (resolveKeyFile); empty: none
+  std::shared_ptr<const TeamKey> key;  //!< loaded from keyFile by parseNodeOptions
 };
 
 /// The usage text of the common flags.
 const std::string& nodeOptionsHelp();
 
-/// Parses argv[1..]. `needsId`: --id is required (cov-agent).
-/// @throw UsageError naming the flag and the value.
+/// Parses argv[1..] and loads the key file. `needsId`: --id is required (cov-agent).
+/// @throw UsageError naming the flag and the value; std::runtime_error for a bad key file.
 NodeOptions parseNodeOptions(int argc, char** argv, bool needsId);
 
 /// Power settings from a --power value: "variable" (the classes' own C, q, K bounds are kept

@@ -36,7 +36,9 @@ struct ChannelRow {
 class MissionAnalysis {
  public:
   /// @param mission the mission to follow; empty: the first mission id seen on our channels
-  MissionAnalysis(const Scenario& scenario, std::string mission, double sampleEvery);
+  /// @param key the team's key: only sealed messages are taken (others counted), or none
+  MissionAnalysis(const Scenario& scenario, std::string mission, double sampleEvery,
+                  std::shared_ptr<const net::TeamKey> key = nullptr);
   ~MissionAnalysis();
   MissionAnalysis(const MissionAnalysis&) = delete;
   MissionAnalysis& operator=(const MissionAnalysis&) = delete;
@@ -97,6 +99,7 @@ class MissionAnalysis {
   const Scenario& scenario_;
   std::string mission_;
   net::MessageLimits limits_;
+  std::shared_ptr<const net::TeamKey> key_;
   lcm::LCM memq_;
   TeamView team_;
   std::unique_ptr<team::RunCollector> collector_;
@@ -107,7 +110,7 @@ class MissionAnalysis {
 };
 
 /// channels.csv: channel,type,messages,rate_hz,bytes,accepted,seq_gaps,reordered,
-/// decode_failures,invalid,other_mission.
+/// decode_failures,invalid,other_mission,unsigned,forged,replayed.
 void writeChannelsCsv(const std::string& path, const std::vector<ChannelRow>& rows);
 /// The same as an aligned table.
 void printChannelTable(std::ostream& os, const std::vector<ChannelRow>& rows);

@@ -30,8 +30,9 @@ class MemqTeam {
  public:
   /// @param power replaces every class's power law when set (as runMission's)
   /// @param sampleEvery time between the Λ distributions in the result [time units]
+  /// @param key the team's key: every message sealed and checked (none: as without a key)
   MemqTeam(const Scenario& scenario, std::uint64_t seed, const std::optional<PowerParams>& power,
-           double sampleEvery);
+           double sampleEvery, std::shared_ptr<const net::TeamKey> key = nullptr);
   ~MemqTeam();
   MemqTeam(const MemqTeam&) = delete;
   MemqTeam& operator=(const MemqTeam&) = delete;

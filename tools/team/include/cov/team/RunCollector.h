@@ -32,9 +32,10 @@ class RunCollector {
   /// Wall seconds between two repair requests for the ticks still missing.
   static constexpr double kRepairEvery = 0.1;
 
+  /// @param key the team's key (messages sealed and checked), or none
   /// @throw std::runtime_error when the spool file cannot be made
   RunCollector(lcm::LCM& lcm, const Scenario& scenario, const std::string& mission,
-               int queueCapacity);
+               int queueCapacity, std::shared_ptr<const net::TeamKey> key = nullptr);
   ~RunCollector();
   RunCollector(const RunCollector&) = delete;
   RunCollector& operator=(const RunCollector&) = delete;
