@@ -4,7 +4,9 @@
 # KEYFRAME, agent -1) and syncs within 1 time unit of its first tick (the 20 ms guard, 0.4
 # time units, and a step or two; waiting for the next periodic keyframe would take up to 20),
 # decides again, and ends with the coordinator's map (to 1e-6: the keyframe's values start a
-# new scale).
+# new scale). Then lockstep (300 time units): cov-sim finds agent 2 absent once (the
+# deadline), the restarted agent syncs at its first tick and answers every tick from it on
+# (decisions = 3000 − its first tick), and its map ends equal to cov-sim's to 1e-9.
 #   agent_restart.sh BIN_DIR SCENARIO WORK_DIR
 BIN="$1" SCEN="$2" WORK="$3"
 source "$(dirname "$0")/netns.sh" "covr1-$$"
@@ -34,4 +36,26 @@ decisions=$(echo "$line" | sed -E 's/.*, ([0-9]+) decisions.*/\1/')
 awk -v n="$decisions" 'BEGIN { printf "restarted agent 2: %d decisions\n", n; exit !(n > 100) }'
 compare_maps 1e-6 "$WORK/map-coordinator.txt" "$WORK/map-agent-2.txt" "$WORK/map-agent-0.txt"
 echo "agent 2's map rms from the truth: $(map_rms "$WORK/map-sim.txt" "$WORK/map-agent-2.txt")"
+
+WORK="$WORK/lockstep" && mkdir -p "$WORK"
+TEAM_ARGS=("$SCEN" --seed 3 --set mission.duration=300 --mode lockstep --lcm-url "$COV_URL"
+  --mission r1l)
+start_team 6
+wait_for_line "$WORK/sim.log" "cov-sim: .* steps, " 20 || { cat "$WORK/sim.log"; exit 1; }
+sleep 0.5
+kill -KILL "$(node_pid agent-2)"
+sleep 0.5
+start_agent 2
+wait_node sim 60 || { echo "lockstep: cov-sim did not end"; tail "$WORK"/*.log; exit 1; }
+for n in coordinator agent-0 agent-1 agent-2 agent-3 agent-4 agent-5; do
+  wait_node "$n" 10 || { echo "lockstep: $n did not end"; tail "$WORK/$n.log"; exit 1; }
+done
+cat "$WORK/agent-2.log"
+grep -q "cov-sim: done at tick 3000/3000, .* absent events 1," "$WORK/sim.log" \
+  || { grep "cov-sim: done" "$WORK/sim.log"; echo "lockstep: not one absent event"; exit 1; }
+first=$(sed -nE 's/cov-agent-2: first tick ([0-9]+) .*/\1/p' "$WORK/agent-2.log")
+decisions=$(sed -nE 's/cov-agent-2: done at tick 3000, ([0-9]+) decisions.*/\1/p' "$WORK/agent-2.log")
+[ -n "$first" ] && [ "$decisions" -eq $((3000 - first)) ] \
+  || { echo "lockstep: first tick $first, $decisions decisions"; exit 1; }
+compare_maps 1e-9 "$WORK/map-sim.txt" "$WORK/map-agent-2.txt" "$WORK/map-coordinator.txt"
 echo "PASS"
