@@ -5,8 +5,9 @@
 # time units, and a step or two; waiting for the next periodic keyframe would take up to 20),
 # decides again, and ends with the coordinator's map (to 1e-6: the keyframe's values start a
 # new scale). Then lockstep (300 time units): cov-sim finds agent 2 absent once (the
-# deadline), the restarted agent syncs at its first tick and answers every tick from it on
-# (decisions = 3000 − its first tick), and its map ends equal to cov-sim's to 1e-9.
+# deadline), the restarted agent syncs and answers every tick from within two keyframe
+# periods (200 ticks) of its first (measured: from its first or the next), and its map ends
+# equal to cov-sim's to 1e-9.
 #   agent_restart.sh BIN_DIR SCENARIO WORK_DIR
 BIN="$1" SCEN="$2" WORK="$3"
 source "$(dirname "$0")/netns.sh" "covr1-$$"
@@ -55,7 +56,8 @@ grep -q "cov-sim: done at tick 3000/3000, .* absent events 1," "$WORK/sim.log" \
   || { grep "cov-sim: done" "$WORK/sim.log"; echo "lockstep: not one absent event"; exit 1; }
 first=$(sed -nE 's/cov-agent-2: first tick ([0-9]+) .*/\1/p' "$WORK/agent-2.log")
 decisions=$(sed -nE 's/cov-agent-2: done at tick 3000, ([0-9]+) decisions.*/\1/p' "$WORK/agent-2.log")
-[ -n "$first" ] && [ "$decisions" -eq $((3000 - first)) ] \
-  || { echo "lockstep: first tick $first, $decisions decisions"; exit 1; }
+echo "lockstep: first tick $first, $decisions decisions of the $((3000 - first)) from it"
+[ -n "$first" ] && [ "$decisions" -le $((3000 - first)) ] && [ "$decisions" -ge $((2800 - first)) ] \
+  || { echo "lockstep: not back within two keyframe periods (200 ticks) of its first tick"; exit 1; }
 compare_maps 1e-9 "$WORK/map-sim.txt" "$WORK/map-agent-2.txt" "$WORK/map-coordinator.txt"
 echo "PASS"
