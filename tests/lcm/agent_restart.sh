@@ -4,8 +4,8 @@
 # KEYFRAME, agent -1) and syncs within 1 time unit of its first tick (the 20 ms guard, 0.4
 # time units, and a step or two; waiting for the next periodic keyframe would take up to 20),
 # decides again, and ends with the coordinator's map (to 1e-6: the keyframe's values start a
-# new scale). Then lockstep (300 time units): cov-sim finds agent 2 absent once (the
-# deadline), the restarted agent syncs and answers every tick from within two keyframe
+# new scale). Then lockstep (300 time units): cov-sim finds agent 2 absent once at most (the
+# deadline; none when it is back before the deadline), the restarted agent syncs and answers every tick from within two keyframe
 # periods (200 ticks) of its first (measured: from its first or the next), and its map ends
 # equal to cov-sim's to 1e-9.
 #   agent_restart.sh BIN_DIR SCENARIO WORK_DIR
@@ -52,8 +52,8 @@ for n in coordinator agent-0 agent-1 agent-2 agent-3 agent-4 agent-5; do
   wait_node "$n" 10 || { echo "lockstep: $n did not end"; tail "$WORK/$n.log"; exit 1; }
 done
 cat "$WORK/agent-2.log"
-grep -q "cov-sim: done at tick 3000/3000, .* absent events 1," "$WORK/sim.log" \
-  || { grep "cov-sim: done" "$WORK/sim.log"; echo "lockstep: not one absent event"; exit 1; }
+grep -qE "cov-sim: done at tick 3000/3000, .* absent events [01]," "$WORK/sim.log" \
+  || { grep "cov-sim: done" "$WORK/sim.log"; echo "lockstep: more than one absent event"; exit 1; }
 first=$(sed -nE 's/cov-agent-2: first tick ([0-9]+) .*/\1/p' "$WORK/agent-2.log")
 decisions=$(sed -nE 's/cov-agent-2: done at tick 3000, ([0-9]+) decisions.*/\1/p' "$WORK/agent-2.log")
 echo "lockstep: first tick $first, $decisions decisions of the $((3000 - first)) from it"
