@@ -429,10 +429,9 @@ void SimNode::publishTick() {
   sendTick(m);
   sentTicks_.put(0, m.tick, m, tickSent_);
   resent_ = false;
-  if (options_.mode == net::Mode::kLockstep || tick_ < total_)
-    resend_.start(tickSent_, resendAfter());
-  else
-    resend_.stop();
+  // Sent again while a command of it is missing; the last tick, which nobody answers, while
+  // we linger (a replica that lost it would end a step short of the others).
+  resend_.start(tickSent_, resendAfter());
 }
 
 void SimNode::sendTick(tick_t& m) {

@@ -338,7 +338,8 @@ void ReplicaNode::poll() {
   // not come by then was lost on the bus, counted.
   const bool atEnd = replica_.tick() >= static_cast<std::int64_t>(scenario_.steps());
   if (life_.finish(
-          now, atEnd, [this] { process(); }, [this] { replica_.applyDue(); })) {
+          now, atEnd, replica_.missingCount() > 0, [this] { process(); },
+          [this] { replica_.applyDue(); })) {
     replica_.giveUpAll();  // what the drain did not bring is lost to this copy, counted
     done_ = true;
   }

@@ -833,5 +833,17 @@ TEST(Repair, RealtimeLostDeltasAreFoundByTheirSuccessorOrTheStatusAndEveryMapCon
       ASSERT_NEAR(r.replicas[i][c], r.replicas[0][c], 5e-8) << "replica " << i << " cell " << c;
 }
 
+TEST(Repair, RealtimeTheLastTickLostOnTheWayToAnAgentIsSentAgainAndItsMapEndsWithTheOthers) {
+  // Nobody answers the last tick, so only cov-sim's sending it again while it lingers brings
+  // it: without, agent 0 would end a step short (its map a decay and the last deposits off).
+  const TeamRun r = runTeam(
+      dropFirst<tick_t>(net::kTickChannel, true, [](const tick_t& t) { return t.tick == 100; }),
+      nothing(), net::Mode::kRealtime);
+  EXPECT_EQ(r.robotDropped, 1);
+  for (std::size_t i = 1; i < r.replicas.size(); ++i)
+    for (std::size_t c = 0; c < r.replicas[0].size(); ++c)
+      ASSERT_NEAR(r.replicas[i][c], r.replicas[0][c], 5e-8) << "replica " << i << " cell " << c;
+}
+
 }  // namespace
 }  // namespace cov

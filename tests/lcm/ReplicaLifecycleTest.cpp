@@ -34,9 +34,10 @@ struct Passes {
   int due{0};
 };
 
-bool finishAt(ReplicaLifecycle& life, double now, bool lastTickApplied, Passes& p) {
+bool finishAt(ReplicaLifecycle& life, double now, bool lastTickApplied, Passes& p,
+              bool awaitingRepair = false) {
   return life.finish(
-      now, lastTickApplied, [&p] { ++p.forced; }, [&p] { ++p.due; });
+      now, lastTickApplied, awaitingRepair, [&p] { ++p.forced; }, [&p] { ++p.due; });
 }
 
 TEST(ReplicaLifecycle, LockstepEndsAtTheLastTickOrForcesAPassAfterTheDeadline) {
@@ -79,6 +80,26 @@ TEST(ReplicaLifecycle, RealtimeDrainsLateDeltasThenAppliesWhatIsDue) {
   EXPECT_EQ(p.forced, 0);  // no forced lockstep pass
   EXPECT_FALSE(life.forcingEnd());
   EXPECT_EQ(p.due, 1);
+}
+
+TEST(ReplicaLifecycle, RealtimeWaitsUpToTheDeadlineForDeltasItHasAskedFor) {
+  NodeOptions o;
+  o.mode = Mode::kRealtime;
+  o.deadline = 2.0;
+  o.drain = 0.3;
+  ReplicaLifecycle life(o);
+  life.end(50.0);
+  Passes p;
+  EXPECT_FALSE(finishAt(life, 50.31, true, p, true));  // past the drain, a repair on its way
+  EXPECT_FALSE(finishAt(life, 51.9, true, p, true));
+  EXPECT_TRUE(finishAt(life, 51.95, true, p, false));  // it came: done
+  EXPECT_EQ(p.due, 1);
+  ReplicaLifecycle late(o);
+  late.end(50.0);
+  EXPECT_FALSE(finishAt(late, 51.99, true, p, true));
+  EXPECT_TRUE(finishAt(late, 52.01, true, p, true));  // never came: given up, counted
+  EXPECT_FALSE(late.forcingEnd());
+  EXPECT_EQ(p.forced, 0);
 }
 
 }  // namespace

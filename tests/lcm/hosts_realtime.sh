@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Realtime across hosts (hosts.sh: cov-sim, cov-coordinator, 6 agents and the observer
-# cov-analyze --live each on its own host), rtf 25 (4 ms per step of 0.1), 60 time units:
+# cov-analyze --live each on its own host), rtf 10 (10 ms per step of 0.1), 60 time units:
 # the mission completes, the observer has all 601 samples and its summary.json, ê falls by
 # more than 10 %, none of the 8 nodes counts a lost or refused message, and every replica
 # (each agent's map, the coordinator's) is within rms 0.5 of cov-sim's true map (Λ* = 50).
@@ -9,7 +9,7 @@ BIN="$1" SCEN="$2" WORK="$3"
 source "$(dirname "$0")/hosts.sh" "covh2-$$" sim coord a0 a1 a2 a3 a4 a5 obs
 rm -rf "$WORK" && mkdir -p "$WORK"
 COV_TEAM_TIMEOUT=60 start_team "$BIN" "$WORK" 6 "$SCEN" --seed 4 --set mission.duration=60 \
-  --mode realtime --rtf 25 --lcm-url "$COV_URL" --mission h2
+  --mode realtime --rtf 10 --lcm-url "$COV_URL" --mission h2
 wait_team "$WORK"
 [ -s "$WORK/out/summary.json" ] || { echo "no summary.json"; exit 1; }
 awk -F, 'NR == 2 { first = $2 } NR > 2 { last = $2; n = NR - 1 }

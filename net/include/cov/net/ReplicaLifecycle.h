@@ -80,15 +80,18 @@ class ReplicaLifecycle {
   /// the repair requests of those still missing something, docs/ARCHITECTURE.md "Repair"); a
   /// process still catching up gets the deadline to do so, then makes a last pass
   /// (`forcedPass`, with forcingEnd() true) without what is missing. Realtime waits `drain`
-  /// for late deltas. Both then apply what is due (`applyDue`).
+  /// for late deltas, and while deltas it knows it misses are being asked for
+  /// (`awaitingRepair`) up to the deadline, as a lockstep wait does. Both then apply what is
+  /// due (`applyDue`).
   /// @return whether the process is done
   template <class ForcedPass, class ApplyDue>
-  bool finish(double now, bool lastTickApplied, ForcedPass forcedPass, ApplyDue applyDue) {
+  bool finish(double now, bool lastTickApplied, bool awaitingRepair, ForcedPass forcedPass,
+              ApplyDue applyDue) {
     if (!ended_) return false;
     const bool lockstep = options_.mode == Mode::kLockstep;
     if (lockstep && lastTickApplied) return now - endedAt_ >= options_.drain;
     const double allowance =
-        lockstep ? std::max(options_.drain, options_.deadline) : options_.drain;
+        lockstep || awaitingRepair ? std::max(options_.drain, options_.deadline) : options_.drain;
     if (now - endedAt_ < allowance) return false;
     if (lockstep) {
       forcing_ = true;
