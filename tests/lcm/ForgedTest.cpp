@@ -172,17 +172,20 @@ TEST(Forged, ATickOrAnEndOutsideTheReplicasOwnMissionNeitherSpinsNorEndsIt) {
 // The same for the coordinator, which has no decision of its own: its map stays at the tick
 // it is at, and it goes on with the next.
 TEST(Forged, ACoordinatorTakesNoTickBeyondItsWindow) {
-  const Scenario sc = pair(200);
+  constexpr std::int64_t kSteps = 200000;
+  const Scenario sc = pair(kSteps);
   Bus bus;
   CoordinatorNode coordinator(bus.lcm, sc, options());
   for (std::int64_t k = 0; k <= 3; ++k) {
-    tick_t t = tickAt(k);
+    tick_t t = tickAt(k, {}, kSteps);
     bus.sim.publish(net::kTickChannel, t);
     bus.settle(coordinator);
   }
-  tick_t far = tickAt(3 + net::kTicksAhead + 1);
+  // Beyond the window by 10^5 ticks: the window grows with the wall time since tick 3 at twice
+  // the lockstep pace (TickWindow), which would take 5 s to admit it.
+  tick_t far = tickAt(3 + net::kTicksAhead + 100000, {}, kSteps);
   bus.sim.publish(net::kTickChannel, far);
-  tick_t edge = tickAt(3 + net::kTicksAhead);  // inside the window: a tick after a loss
+  tick_t edge = tickAt(3 + net::kTicksAhead, {}, kSteps);  // inside the window: a tick after a loss
   Inbox<repair_t> requests;
   bus.listener.subscribe<repair_t>(net::kRepairChannel, &Inbox<repair_t>::on, &requests);
   bus.sim.publish(net::kTickChannel, edge);
@@ -198,7 +201,7 @@ TEST(Forged, ACoordinatorTakesNoTickBeyondItsWindow) {
   EXPECT_EQ(requests.got[0].ticks.front(), 4);
   EXPECT_EQ(requests.got[0].ticks.back(), 2 + net::kTicksAhead);
   for (std::int64_t k = 4; k < 3 + net::kTicksAhead; ++k) {
-    tick_t t = tickAt(k);
+    tick_t t = tickAt(k, {}, kSteps);
     bus.sim.publish(net::kTickChannel, t);
   }
   bus.settle(coordinator);
