@@ -179,6 +179,9 @@ void ReplicaNode::endMission(double now) {
   if (life_.ended()) return;
   life_.end(now);
   publishStatus(status_t::RUNNING);
+  // It tells the others of our last delta (a tail loss): lost, it would leave them without
+  // it, so it goes again a few times while we linger (docs/ARCHITECTURE.md "Repair").
+  endStatus_.start(now, kRepairGrace);
 }
 
 RepairCounters ReplicaNode::repair() const {
@@ -315,14 +318,15 @@ void ReplicaNode::sendRequest(std::int8_t kind, int agent, std::int64_t first, s
 
 double ReplicaNode::idleFor() const {
   const double now = nowSeconds();
-  return std::min({0.05, deltaAsk_.waitFor(now), tickAsk_.waitFor(now), missingAsk_.waitFor(now)});
+  return std::min({0.05, deltaAsk_.waitFor(now), tickAsk_.waitFor(now), missingAsk_.waitFor(now),
+                   endStatus_.waitFor(now)});
 }
 
 void ReplicaNode::poll() {
   const double now = nowSeconds();
   if (!ticks_.empty() && !life_.ended()) process();  // a wait may have run out
   askMissing(now);
-  if (life_.heartbeatDue(now))
+  if (life_.heartbeatDue(now) || (life_.ended() && endStatus_.due(now)))
     publishStatus(life_.isStarted() ? status_t::RUNNING : status_t::READY);
   // Unsynced: ask for a keyframe once the guard has passed, and again until one comes.
   if (life_.isStarted() && !life_.ended() && !replica_.synced() &&

@@ -150,6 +150,7 @@ class ReplicaNode {
   std::vector<int> missing_;       // reused
   repair_t request_;               // reused
   Backoff missingAsk_;
+  Backoff endStatus_;  // the status naming our last delta, sent again while we linger
   std::vector<std::pair<int, std::int64_t>> givenUp_;  // reused
   bool done_{false};
   std::vector<pose_t> poses_;         // of the replica's tick
