@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Realtime over a lossy bus: the paper's Sim 1 team, rtf 25 (4 ms per step of 0.1), 30 time
+# Realtime over a lossy bus: the paper's Sim 1 team, rtf 10 (10 ms per step of 0.1), 30 time
 # units, seed 4, with 10 % of the packets dropped on receive in the namespace (nftables). A
 # replica learns of a lost delta from the agent's next one (prev_tick) or its status
 # (last_delta) and asks for it (docs/ARCHITECTURE.md "Repair"): every replica (each agent's
@@ -15,7 +15,7 @@ in_ns nft add table inet loss
 in_ns nft add chain inet loss input '{ type filter hook input priority 0; }'
 in_ns nft add rule inet loss input udp dport 7667 numgen random mod 100 '<' 10 drop
 timeout 60 ip netns exec "$COV_NS" "$BIN/cov-launch" "$SCEN" --seed 4 --set mission.duration=30 \
-  --mode realtime --rtf 25 --lcm-url "$COV_URL" --mission t11 --out "$WORK/launch" --dump-maps \
+  --mode realtime --rtf 10 --lcm-url "$COV_URL" --mission t11 --out "$WORK/launch" --dump-maps \
   --no-plots --timeout 50 2> "$WORK/launch.log" > "$WORK/launch.out" || { tail -30 "$WORK/launch.log"; exit 1; }
 grep -E "cov-sim: done|exit codes" "$WORK/launch.log"
 L="$WORK/launch"
