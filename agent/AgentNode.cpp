@@ -84,14 +84,9 @@ void AgentNode::compareLocal() {
 
 bool AgentNode::onStep(const tick_t& m) {
   if (queuedTicks() > 1) return true;  // a newer tick is waiting: this one is past (we were absent)
-  if (m.tick == decidedTick_) {
-    // The same tick again (a restarted cov-sim resumes from it): answer it again, a duplicate
-    // for everyone who has the first answer.
-    endpoint_.publish(net::kDeltaChannel, deltaMsg_);
-    endpoint_.publish(net::kCommandChannel, commandMsg_);
-    return true;
-  }
-  if (m.tick < decidedTick_) return true;
+  // A tick already decided comes again only as a repeat (a re-sent tick, a resumed cov-sim),
+  // which onRepeatedTick answers; not here.
+  if (m.tick <= decidedTick_) return true;
   if (life_.ended()) return true;  // catching up after the end: nobody waits for a decision
   const bool objectiveTick = static_cast<std::size_t>(m.tick) % periodSteps_ == 0;
   if (objectiveTick && objectivesTick_ < m.tick) {

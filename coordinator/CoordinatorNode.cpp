@@ -51,12 +51,8 @@ int CoordinatorNode::keyframeSource() {
 
 bool CoordinatorNode::onStep(const tick_t& m) {
   const auto k = static_cast<std::size_t>(m.tick);
-  if (k % periodSteps_ == 0) {
-    if (m.tick > objectivesTick_)
-      publishObjectives(m);
-    else if (m.tick == objectivesTick_)  // the same tick again (a resumed cov-sim): answer again
-      endpoint_.publish(net::kObjectivesChannel, objectivesMsg_);
-  }
+  // A tick already answered comes again only as a repeat, which onRepeatedTick answers.
+  if (k % periodSteps_ == 0 && m.tick > objectivesTick_) publishObjectives(m);
   if (k % keyframeSteps_ == 0 && m.tick > lastKeyframeTick_) publishPeriodicKeyframe();
   return true;
 }

@@ -160,13 +160,12 @@ void SimNode::onRepair(const repair_t& m) {
     return;
   }
   if (m.kind != repair_t::METRICS) return;
-  for (const std::int64_t k : m.ticks) {
-    if (k < 0 || k > tick_ || metricsRing_.empty()) continue;
-    metrics_t& old = metricsRing_[static_cast<std::size_t>(k) % kMetricsRing];
-    if (old.tick != k) continue;
-    endpoint_.publish(net::kMetricsChannel, old);
-    ++metricsRepaired_;
-  }
+  // One requester (cov-launch, every RunCollector::kRepairEvery): each request answered.
+  for (const std::int64_t k : m.ticks)
+    if (auto* s = metricsRing_.find(0, k)) {
+      endpoint_.publish(net::kMetricsChannel, s->msg);
+      ++metricsRepaired_;
+    }
 }
 
 void SimNode::onObjectives(const objectives_t& m) {
@@ -252,7 +251,7 @@ double SimNode::idleFor() const {
   if (phase_ == Phase::kDone)
     return std::min(resend_.waitFor(now), std::max(0.0, runEnd_ + lingerFor() - now));
   if (phase_ != Phase::kWaiting) return std::min(0.05, resend_.waitFor(now));
-  return phase_ == Phase::kWaiting ? 0.01 : 0.05;
+  return 0.01;  // waiting for the team: its READY statuses come every 0.05 s
 }
 
 bool SimNode::done() const {
@@ -466,9 +465,8 @@ void SimNode::publishMetrics() {
   m.path_length = pathLengths_;
   m.present.assign(present_.begin(), present_.end());
   endpoint_.publish(net::kMetricsChannel, m);
-  if (metricsRing_.empty()) metricsRing_.resize(kMetricsRing);  // once: no step allocates
-  metrics_t& kept = metricsRing_[static_cast<std::size_t>(tick_) % kMetricsRing];
-  kept = m;  // a copy into a slot whose vectors have the team's size after the first lap
+  // A copy into a slot whose vectors have the team's size after the first lap: no allocation.
+  metricsRing_.put(0, tick_, m, net::nowSeconds());
 }
 
 void SimNode::publishStatus(std::int8_t state) {

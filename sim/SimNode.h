@@ -144,7 +144,7 @@ class SimNode {
   std::int64_t staleCommands_{0};  // steps held with a command of an older tick
   tick_t tickMsg_;
   metrics_t metricsMsg_;
-  std::vector<metrics_t> metricsRing_;  // the metrics of tick k at k % kMetricsRing
+  net::MessageRing<metrics_t> metricsRing_{1, kMetricsRing};  // the last metrics sent
   std::int64_t metricsRepaired_{0};
   // docs/ARCHITECTURE.md "Repair": the recent ticks, answered on request; the current one
   // sent again while an answer of it is missing.

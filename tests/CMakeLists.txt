@@ -6,8 +6,7 @@ include(GoogleTest)
 #   included) is added as it is;
 # - every other *Test.cpp under tests/ is a unit test (one file per class), in cov_unit_tests;
 # - the configure fails on any other file outside those areas (a script or a source that no
-#   test would run), except headers, notes and test data (helpers/, README.md, .ini, .png,
-#   .csv, .json, .txt).
+#   test would run), except headers and notes (helpers/, README.md).
 set(COV_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 file(GLOB COV_TEST_OWN_BUILDS CONFIGURE_DEPENDS ${COV_TESTS_DIR}/*/CMakeLists.txt
@@ -39,7 +38,7 @@ foreach(file ${COV_TEST_FILES})
   file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR} ${file})
   if(file MATCHES "Test\\.cpp$")
     list(APPEND COV_UNIT_TESTS ${file})
-  elseif(NOT file MATCHES "\\.(h|hpp|md|ini|png|csv|json|txt)$")
+  elseif(NOT file MATCHES "\\.(h|md)$")
     message(FATAL_ERROR " ${name}: no test builds or runs it. Name a unit test <Class>Test.cpp, "
                         "or give its folder a CMakeLists.txt (tests/README.md)")
   endif()

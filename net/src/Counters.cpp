@@ -5,6 +5,24 @@
 
 namespace cov::net {
 
+namespace {
+// Counts are non-negative: a sum past the largest int64 stops there.
+void addSaturating(std::int64_t& into, std::int64_t c) {
+  into = c > std::numeric_limits<std::int64_t>::max() - into
+             ? std::numeric_limits<std::int64_t>::max()
+             : into + c;
+}
+}  // namespace
+
+Counters& Counters::operator+=(const Counters& o) {
+  for (auto field :
+       {&Counters::received, &Counters::dropped, &Counters::reordered, &Counters::rejectedDecode,
+        &Counters::rejectedInvalid, &Counters::rejectedMission, &Counters::rejectedUnsigned,
+        &Counters::rejectedForged, &Counters::rejectedReplayed, &Counters::publishFailures})
+    addSaturating(this->*field, o.*field);
+  return *this;
+}
+
 std::string Counters::line() const {
   std::ostringstream os;
   os << "received " << received << " dropped " << dropped << " rejected " << rejected()
@@ -34,9 +52,7 @@ SequenceTracker::Seen SequenceTracker::record(const std::string& channel, const 
   if (seq > s.last) {
     // A forged seq near 2^63 makes a gap as large: the count stops at the largest int64.
     const std::int64_t gap = seq - s.last - 1;
-    c.dropped = gap > std::numeric_limits<std::int64_t>::max() - c.dropped
-                    ? std::numeric_limits<std::int64_t>::max()
-                    : c.dropped + gap;
+    addSaturating(c.dropped, gap);
     s.seen = gap + 1 < kReplayWindow ? (s.seen << (gap + 1)) | 1u : 1u;
     s.last = seq;
     return Seen::kNew;

@@ -76,31 +76,33 @@ void MapReplica::addDeposit(int agent, std::int64_t tick, const CoveragePatch& p
   place(agent, *h);
 }
 
-void MapReplica::addDelta(const coverage_delta_t& msg, double now) {
-  if (mode_ == Mode::kRealtime && msg.prev_tick >= 0) expect(msg.agent, msg.prev_tick, now);
+bool MapReplica::addDelta(const coverage_delta_t& msg, double now) {
+  const bool marked =
+      mode_ == Mode::kRealtime && msg.prev_tick >= 0 && expect(msg.agent, msg.prev_tick, now);
   Held* h = admit(msg.agent, msg.tick);
-  if (!h) return;
+  if (!h) return marked;
   fromMessage(msg, h->patch);
   place(msg.agent, *h);
+  return marked;
 }
 
-void MapReplica::expect(int agent, std::int64_t step, double now) {
+bool MapReplica::expect(int agent, std::int64_t step, double now) {
   const auto a = static_cast<std::size_t>(agent);
-  if (!synced() || step < 0 || step <= base_[a]) return;  // a keyframe will hold it
+  if (!synced() || step < 0 || step <= base_[a]) return false;  // a keyframe will hold it
   Held& h = slot(agent, step);
-  if (h.step == step) return;  // held, applied, or already missing
+  if (h.step == step) return false;  // held, applied, or already missing
   if (step <= newest_[a] - static_cast<std::int64_t>(window_) || h.state == Held::kPending ||
       h.state == Held::kMissing) {
     // Beyond the ring, or its slot still taken by an older step: it cannot be waited for.
     ++missing_;
     loss_ = true;
-    return;
+    return false;
   }
   h.step = step;
   h.state = Held::kMissing;
   h.since = now;
   ++missingCount_;
-  ++missingMarked_;
+  return true;
 }
 
 void MapReplica::giveUpAll() {
@@ -129,15 +131,30 @@ void MapReplica::applyHeld(int agent, Held& h) {
   h.state = Held::kDone;
 }
 
-void MapReplica::dropPendingUpTo(std::int64_t step) {
-  // agents × window slots: a few thousand compares, once per tick with deposits pending.
-  for (Held& h : held_) {
-    if (pendingCount_ == 0) return;
-    if (h.state == Held::kPending && h.step <= step) {
+void MapReplica::dropPending(std::int64_t step) {
+  // Nothing older than `step` is pending (each lockstep advance and each keyframe settles
+  // what is before the map's tick): one slot per agent.
+  for (int a = 0; a < agents_ && pendingCount_ > 0; ++a) {
+    Held& h = slot(a, step);
+    if (h.state == Held::kPending && h.step == step) {
       h.state = Held::kDone;  // a copy that comes later is a duplicate
       --pendingCount_;
     }
   }
+}
+
+void MapReplica::applyDueSince(std::int64_t from) {
+  // Pending deposits are of the map's tick or later when it moves (older ones were applied
+  // on arrival): those of steps [from, tick_) are now due, agents × (tick_ - from) slots.
+  const auto steps = static_cast<std::int64_t>(window_);
+  for (int a = 0; a < agents_ && pendingCount_ > 0; ++a)
+    for (std::int64_t k = std::max(from, tick_ - steps); k < tick_; ++k) {
+      Held& h = slot(a, k);
+      if (h.state == Held::kPending && h.step < tick_) {
+        --pendingCount_;
+        applyHeld(a, h);
+      }
+    }
 }
 
 void MapReplica::stepDecay() {
@@ -169,13 +186,14 @@ bool MapReplica::advanceTo(const tick_t& m, bool force) {
         applyHeld(c, h);
       }
     }
-    dropPendingUpTo(step);  // the non-contributors' deposits are not in the truth
+    dropPending(step);  // the non-contributors' deposits are not in the truth
     return true;
   }
   // Realtime (or a lockstep tick missed on the bus): decay to the tick, add what is due.
   if (mode_ == Mode::kLockstep) loss_ = true;  // the missed ticks' contributors are unknown
+  const std::int64_t from = tick_;
   while (tick_ < m.tick) stepDecay();
-  applyDue();
+  applyDueSince(from);
   return true;
 }
 
@@ -220,10 +238,13 @@ bool MapReplica::addTile(const map_tile_t& msg, std::int64_t notBeforeUtime) {
   tick_ = kf_.tick();
   applied_ = kf_.applied();
   base_ = kf_.applied();
-  // Keep only the deposits the keyframe does not hold.
+  // Keep only the deposits the keyframe does not hold; of those before its tick, realtime
+  // applies them (aged), lockstep drops them (not a contributor's: the keyframe would hold
+  // it). Nothing older than the map's tick stays pending. agents × window slots, once.
   for (std::size_t i = 0; i < held_.size(); ++i) {
     Held& h = held_[i];
-    if (h.state == Held::kPending && h.step <= base_[i / window_]) {
+    if (h.state != Held::kPending) continue;
+    if (h.step <= base_[i / window_] || (mode_ == Mode::kLockstep && h.step < tick_)) {
       h.state = Held::kDone;
       --pendingCount_;
     }

@@ -386,7 +386,7 @@ bool tickTimeOk(std::int64_t k, double t, const MessageLimits& l) {
 bool stepOk(std::int64_t k, const MessageLimits& l) { return k >= 0 && k < l.totalTicks; }
 // [x0, x0 + w) meets [0, size), in 64 bits.
 bool meets(std::int32_t x0, std::int32_t w, int size) {
-  return x0<size&& static_cast<std::int64_t>(x0) + w> 0;
+  return (x0 < size) && (static_cast<std::int64_t>(x0) + w > 0);
 }
 
 // The team's poses at index i = agent i: positions, velocities and path lengths finite.

@@ -120,8 +120,8 @@ NodeOptions parseNodeOptions(int argc, char** argv, bool needsId) {
   if (!needsId && o.agentId >= 0) throw UsageError("--id is for cov-agent only");
   if (o.mission.empty()) throw UsageError("--mission must not be empty");
   o.url = resolveLcmUrl(url);
-  o.keyFile = resolveKeyFile(o.keyFile);
-  if (!o.keyFile.empty()) o.key = TeamKey::load(o.keyFile);
+  o.keyFile = resolveKeyFile(o.keyFile);  // handed on as it is (nodeArguments)
+  o.key = loadTeamKey(o.keyFile);
   return o;
 }
 

@@ -63,7 +63,10 @@ void ReplicaNode::onTick(const tick_t& m) {
     std::fprintf(stderr, "%s: cov-sim is back (tick %lld): carrying on\n", identity_.sender.c_str(),
                  static_cast<long long>(m.tick));
   }
-  newest_ = m;  // same team size every time: no allocation after the first
+  // The newest tick seen; one asked for or sent again is older (same team size every time:
+  // no allocation after the first).
+  const std::int64_t before = newest_.tick;
+  if (m.tick > before) newest_ = m;
   if (!life_.isStarted()) {
     life_.started();
     firstTickTime_ = m.t;
@@ -76,14 +79,13 @@ void ReplicaNode::onTick(const tick_t& m) {
   const auto at = std::lower_bound(ticks_.begin(), ticks_.end(), m.tick,
                                    [](const tick_t& q, std::int64_t k) { return q.tick < k; });
   const bool queued = at != ticks_.end() && at->tick == m.tick;
-  if (queued || (m.tick <= newestTick_ && replica_.synced() && m.tick <= replica_.tick())) {
+  if (queued || (m.tick <= before && replica_.synced() && m.tick <= replica_.tick())) {
     ++repair_.duplicates;
     onRepeatedTick(m);
     if (queued) process();
     return;
   }
-  if (m.tick < newestTick_) ++repair_.repaired;  // a tick asked for, or sent again
-  newestTick_ = std::max(newestTick_, m.tick);
+  if (m.tick < before) ++repair_.repaired;  // a tick asked for, or sent again
   ticks_.insert(at, m);
   process();
 }
@@ -92,10 +94,7 @@ void ReplicaNode::onDelta(const coverage_delta_t& m) {
   if (m.agent == identity_.agent) return;  // its own deposit is added locally
   onDeltaHeard(m);
   const double now = nowSeconds();
-  const std::int64_t marked = replica_.missingMarked();
-  replica_.addDelta(m, now);
-  if (replica_.missingMarked() != marked) missingAsk_.stop();  // a new loss: ask soon
-  if (replica_.missingCount() > 0) askMissing(now);
+  noteMissing(replica_.addDelta(m, now), now);
   if (life_.ended())
     replica_.applyDue();
   else
@@ -108,10 +107,7 @@ void ReplicaNode::onStatus(const status_t& m) {
   // Realtime: a peer's last delta, lost with nothing after it to tell (a tail loss).
   if (options_.mode == Mode::kRealtime && m.process == kAgentProcess && m.agent >= 0 &&
       m.agent != identity_.agent && m.last_delta >= 0) {
-    const std::int64_t marked = replica_.missingMarked();
-    replica_.expect(m.agent, m.last_delta, now);
-    if (replica_.missingMarked() != marked) missingAsk_.stop();  // a new loss: ask soon
-    if (replica_.missingCount() > 0) askMissing(now);
+    noteMissing(replica_.expect(m.agent, m.last_delta, now), now);
   }
   // A user's stop ends the mission; cov-sim's DONE only near this replica's own end (a
   // replica still catching up), never mid-mission (docs/ARCHITECTURE.md "The end").
@@ -172,7 +168,8 @@ void ReplicaNode::desync() {
 
 void ReplicaNode::requestKeyframe(double now) {
   lastRequest_ = now;
-  endpoint_.requestKeyframe(keyframeSource());
+  request_.ticks.clear();
+  sendRequest(repair_t::KEYFRAME, keyframeSource());
 }
 
 void ReplicaNode::endMission(double now) {
@@ -189,6 +186,11 @@ RepairCounters ReplicaNode::repair() const {
   r.repaired += replica_.repaired();
   r.duplicates += replica_.duplicates();
   return r;
+}
+
+void ReplicaNode::noteMissing(bool newlyMarked, double now) {
+  if (newlyMarked) missingAsk_.stop();  // a new loss: ask soon (after the grace)
+  if (replica_.missingCount() > 0) askMissing(now);
 }
 
 void ReplicaNode::askMissing(double now) {
@@ -208,19 +210,19 @@ void ReplicaNode::askMissing(double now) {
       return;
     }
     if (a != agent) {
-      if (!request_.ticks.empty()) sendRequest(agent);
+      if (!request_.ticks.empty()) sendRequest(repair_t::DELTA, agent);
       agent = a;
     }
     if (request_.ticks.size() < static_cast<std::size_t>(kMaxRepairTicks))
       request_.ticks.push_back(step);
   });
-  if (!request_.ticks.empty()) sendRequest(agent);
+  if (!request_.ticks.empty()) sendRequest(repair_t::DELTA, agent);
   for (const auto& [a, step] : givenUp_) replica_.giveUp(a, step);
   if (replica_.missingCount() == 0) missingAsk_.stop();
 }
 
-void ReplicaNode::sendRequest(int agent) {
-  request_.kind = repair_t::DELTA;
+void ReplicaNode::sendRequest(std::int8_t kind, int agent) {
+  request_.kind = kind;
   request_.agent = agent;
   request_.n = static_cast<std::int32_t>(request_.ticks.size());
   endpoint_.publish(kRepairChannel, request_);
@@ -307,13 +309,9 @@ void ReplicaNode::askTicks(const tick_t& m, double now) {
 }
 
 void ReplicaNode::sendRequest(std::int8_t kind, int agent, std::int64_t first, std::int64_t last) {
-  request_.kind = kind;
-  request_.agent = agent;
   request_.ticks.clear();
   for (std::int64_t k = first; k <= last; ++k) request_.ticks.push_back(k);
-  request_.n = static_cast<std::int32_t>(request_.ticks.size());
-  endpoint_.publish(kRepairChannel, request_);
-  ++repair_.requests;
+  sendRequest(kind, agent);
 }
 
 double ReplicaNode::idleFor() const {

@@ -17,13 +17,6 @@ void initSodium() {
   if (sodium_init() < 0) throw std::runtime_error("libsodium cannot be initialised");
 }
 
-int hexDigit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-
 bool isSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
 
 }  // namespace
@@ -54,12 +47,12 @@ std::shared_ptr<const TeamKey> TeamKey::load(const std::string& path) {
   while (e > b && isSpace(text[e - 1])) --e;
   const std::string_view hex(text.data() + b, e - b);
   std::array<std::uint8_t, kKeyBytes> key{};
-  bool ok = hex.size() == 2 * kKeyBytes;
-  for (std::size_t i = 0; ok && i < kKeyBytes; ++i) {
-    const int hi = hexDigit(hex[2 * i]), lo = hexDigit(hex[2 * i + 1]);
-    ok = hi >= 0 && lo >= 0;
-    key[i] = static_cast<std::uint8_t>(hi * 16 + lo);
-  }
+  std::size_t bytes = 0;
+  const char* end = nullptr;
+  const bool ok =
+      hex.size() == 2 * kKeyBytes &&
+      sodium_hex2bin(key.data(), key.size(), hex.data(), hex.size(), nullptr, &bytes, &end) == 0 &&
+      bytes == kKeyBytes && end == hex.data() + hex.size();
   sodium_memzero(text.data(), text.size());
   if (!ok) {
     sodium_memzero(key.data(), key.size());
@@ -121,6 +114,11 @@ std::string resolveKeyFile(const std::string& flag) {
   if (!flag.empty()) return flag;
   const char* env = std::getenv(kKeyFileVariable);
   return env ? std::string(env) : std::string();
+}
+
+std::shared_ptr<const TeamKey> loadTeamKey(const std::string& flag) {
+  const std::string path = resolveKeyFile(flag);
+  return path.empty() ? nullptr : TeamKey::load(path);
 }
 
 }  // namespace cov::net

@@ -17,35 +17,11 @@ namespace cov::fuzz {
 
 namespace {
 
-// Counts the scalar fields a visitor sees (arrays by element).
-struct Size {
-  std::size_t fields{0};
-  template <class T>
-  void operator()(T&) {
-    ++fields;
-  }
-  void count(std::int32_t&) { ++fields; }
-};
-
+// Counts what passed the Endpoint.
 template <class Msg>
-std::size_t fieldCount(Msg m) {
-  Size s;
-  visitFields(m, s);
-  return s.fields;
-}
-
-// A handler that checks what passed the Endpoint: its arrays hold exactly their counts (the
-// same message cut to its counts by fitArrays has as many fields).
-template <class Msg>
-struct CheckedSink {
+struct CountingSink {
   std::int64_t handled{0};
-  void on(const Msg& m) {
-    Msg cut = m;
-    net::fitArrays(cut);
-    if (fieldCount(cut) != fieldCount(m))
-      throw std::logic_error("an accepted message's arrays do not hold their counts");
-    ++handled;
-  }
+  void on(const Msg&) { ++handled; }
 };
 
 template <class Msg>
@@ -54,7 +30,7 @@ class DecoderOf final : public DecoderDriver {
   DecoderOf(const char* channel, const std::string& mission, const net::MessageLimits& limits)
       : lcm_("memq://"), endpoint_(lcm_, mission, "cov-fuzz", 1 << 20), channel_(channel) {
     if (!lcm_.good()) throw std::runtime_error("DecoderDriver: cannot open memq://");
-    endpoint_.subscribe<Msg>(channel, &CheckedSink<Msg>::on, &sink_, limits);
+    endpoint_.subscribe<Msg>(channel, &CountingSink<Msg>::on, &sink_, limits);
   }
   void feed(const std::uint8_t* data, std::size_t size) override {
     lcm_.publish(channel_, data, static_cast<unsigned int>(size));
@@ -68,7 +44,7 @@ class DecoderOf final : public DecoderDriver {
   lcm::LCM lcm_;
   net::Endpoint endpoint_;
   std::string channel_;
-  CheckedSink<Msg> sink_;
+  CountingSink<Msg> sink_;
 };
 
 template <class Msg>
@@ -89,6 +65,11 @@ class TypeOf final : public MessageType {
               std::vector<std::uint8_t>& out) const override {
     m.mutate<Msg>(seed, other, out);
   }
+  std::size_t visitedBytes(const Seed& seed) const override {
+    Msg m;
+    m.decode(seed.bytes.data(), 0, static_cast<int>(seed.bytes.size()));
+    return fuzz::visitedBytes(m);
+  }
   std::unique_ptr<DecoderDriver> decoder(const std::string& mission,
                                          const net::MessageLimits& limits) const override {
     return std::make_unique<DecoderOf<Msg>>(channel_, mission, limits);
@@ -107,22 +88,6 @@ struct Recorder {
     byChannel[channel].emplace_back(p, p + rbuf->data_size);
   }
 };
-
-// Sums that stop at the largest int64: forged sequence numbers make `dropped` that large.
-void add(std::int64_t& into, std::int64_t c) {
-  into = c > std::numeric_limits<std::int64_t>::max() - into
-             ? std::numeric_limits<std::int64_t>::max()
-             : into + c;
-}
-void add(net::Counters& into, const net::Counters& c) {
-  add(into.received, c.received);
-  add(into.dropped, c.dropped);
-  add(into.reordered, c.reordered);
-  add(into.rejectedDecode, c.rejectedDecode);
-  add(into.rejectedInvalid, c.rejectedInvalid);
-  add(into.rejectedMission, c.rejectedMission);
-  add(into.publishFailures, c.publishFailures);
-}
 
 repair_t repairRequest(std::int8_t kind, int agent, std::vector<std::int64_t> ticks) {
   repair_t r;
@@ -173,11 +138,8 @@ Corpus::Corpus(const Scenario& scenario, std::uint64_t seed, std::size_t perType
   {
     net::Endpoint requester(team.lcm(), mission_, net::agentName(1), 16);
     std::vector<repair_t> requests = {
-        repairRequest(repair_t::TICK, -1, {3, 4}),
-        repairRequest(repair_t::DELTA, 2, {5}),
-        repairRequest(repair_t::OBJECTIVES, -1, {10}),
-        repairRequest(repair_t::METRICS, -1, {7, 8, 9}),
-        repairRequest(repair_t::KEYFRAME, -1, {}),
+        repairRequest(repair_t::TICK, -1, {3, 4}),       repairRequest(repair_t::DELTA, 2, {5}),
+        repairRequest(repair_t::METRICS, -1, {7, 8, 9}), repairRequest(repair_t::KEYFRAME, -1, {}),
         repairRequest(repair_t::KEYFRAME, 3, {}),
     };
     for (repair_t& r : requests) requester.publish(net::kRepairChannel, r);
@@ -215,7 +177,7 @@ MissionDriver::MissionDriver(const Scenario& scenario, std::uint64_t seed)
 }
 
 void MissionDriver::restart() {
-  if (team_) add(total_, teamCounters(*team_));
+  if (team_) total_ += teamCounters(*team_);
   team_.reset();  // the nodes unsubscribe before a new bus is made
   team_ = std::make_unique<team::MemqTeam>(scenario_, seed_ + static_cast<std::uint64_t>(missions_),
                                            std::nullopt, 5.0);
@@ -249,16 +211,16 @@ void MissionDriver::step() {
 
 net::Counters teamCounters(const team::MemqTeam& team) {
   net::Counters c;
-  add(c, team.sim().endpoint().counters());
-  add(c, team.coordinator().endpoint().counters());
-  for (const auto& a : team.agents()) add(c, a->endpoint().counters());
-  add(c, team.collector().endpoint().counters());
+  c += team.sim().endpoint().counters();
+  c += team.coordinator().endpoint().counters();
+  for (const auto& a : team.agents()) c += a->endpoint().counters();
+  c += team.collector().endpoint().counters();
   return c;
 }
 
 net::Counters MissionDriver::counters() const {
   net::Counters c = total_;
-  add(c, teamCounters(*team_));
+  c += teamCounters(*team_);
   return c;
 }
 

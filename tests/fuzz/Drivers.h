@@ -43,6 +43,8 @@ class MessageType {
   /// One input from `seed`, `other` a second seed of the type (Mutator::mutate).
   virtual void mutate(Mutator& m, const Seed& seed, const Seed& other,
                       std::vector<std::uint8_t>& out) const = 0;
+  /// The bytes of `seed`'s encoding that the typed edits reach (visitFields, Fields.h).
+  virtual std::size_t visitedBytes(const Seed& seed) const = 0;
   virtual std::unique_ptr<DecoderDriver> decoder(const std::string& mission,
                                                  const net::MessageLimits& limits) const = 0;
 };

@@ -78,6 +78,7 @@ void visitFields(coverage_delta_t& m, V& v) {
   header(v, m);
   v(m.agent);
   v(m.tick);
+  v(m.prev_tick);
   v(m.stamp);
   v(m.cx0);
   v(m.cy0);
@@ -157,9 +158,13 @@ void visitFields(status_t& m, V& v) {
   v(m.agent);
   v(m.state);
   v(m.tick);
+  v(m.last_delta);
   v(m.received);
   v(m.dropped);
   v(m.rejected);
+  v(m.rejected_unsigned);
+  v(m.rejected_forged);
+  v(m.rejected_replayed);
 }
 
 template <class V>
@@ -169,6 +174,26 @@ void visitFields(repair_t& m, V& v) {
   v(m.agent);
   v.count(m.n);
   each(v, m.ticks);
+}
+
+/// The bytes of an encoding that a visitor sees: LCM's sizes of each field (a string is its
+/// length, its bytes and a NUL); with the 8 bytes of the fingerprint, a message whose every
+/// field is visited gives its getEncodedSize().
+struct EncodedBytes {
+  std::size_t bytes{0};
+  void operator()(std::int64_t&) { bytes += 8; }
+  void operator()(double&) { bytes += 8; }
+  void operator()(std::int32_t&) { bytes += 4; }
+  void operator()(std::int8_t&) { bytes += 1; }
+  void operator()(std::string& s) { bytes += 4 + s.size() + 1; }
+  void count(std::int32_t&) { bytes += 4; }
+};
+
+template <class Msg>
+std::size_t visitedBytes(Msg m) {
+  EncodedBytes b;
+  visitFields(m, b);
+  return 8 + b.bytes;
 }
 
 }  // namespace cov::fuzz

@@ -83,9 +83,16 @@ TEST(Mutator, FindsTheArrayCountsInTheEncoding) {
 
 class EveryType : public ::testing::TestWithParam<std::string> {};
 
-// Every input is counted once, as received or rejected, and what is received has arrays
-// that hold their counts (the driver's handler throws otherwise); the seeds themselves are
-// all received; a seed one byte short never decodes, nor one whose count claims 2^31 - 1.
+// The typed edits reach every field: the fields visitFields sees make up the whole encoding
+// of every seed (a field added to a .lcm and not to Fields.h fails here).
+TEST_P(EveryType, ItsFieldsMakeUpTheWholeEncoding) {
+  const MessageType& type = *messageType(GetParam());
+  for (const Seed& s : corpus().seeds(type)) ASSERT_EQ(type.visitedBytes(s), s.bytes.size());
+}
+
+// Every input is counted once, as received or rejected, and every one received reaches the
+// handler; the seeds themselves are all received; a seed one byte short never decodes, nor
+// one whose count claims 2^31 - 1.
 TEST_P(EveryType, TheDecoderCountsEveryInputAndHandsOnOnlyWholeMessages) {
   const MessageType& type = *messageType(GetParam());
   const std::vector<Seed>& seeds = corpus().seeds(type);

@@ -11,11 +11,14 @@
 #include <gtest/gtest.h>
 #include <helpers/Scenarios.h>
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "MemqStage.h"
 
 namespace cov::net {
 namespace {
@@ -31,7 +34,7 @@ std::string writeFile(const std::string& name, const std::string& text) {
 
 std::string loadError(const std::string& path) {
   try {
-    TeamKey::load(path);
+    loadTeamKey(path);  // a flag: that file, whatever $COV_KEY_FILE says
   } catch (const std::runtime_error& e) {
     return e.what();
   }
@@ -40,10 +43,17 @@ std::string loadError(const std::string& path) {
 
 TEST(TeamKey, AKeyFileIs64HexDigitsAndABadOneIsRefusedInOneLine) {
   EXPECT_NE(TeamKey::load(writeFile("a.key", kHexA + "\n")), nullptr);
-  EXPECT_NE(TeamKey::load(writeFile("upper.key",
-                                    "  000102030405060708090A0B0C0D0E0F"
-                                    "101112131415161718191A1B1C1D1E1F\r\n")),
-            nullptr);
+  const auto upper = TeamKey::load(writeFile("upper.key",
+                                             "  000102030405060708090A0B0C0D0E0F"
+                                             "101112131415161718191A1B1C1D1E1F\r\n"));
+  ASSERT_NE(upper, nullptr);
+  // The digits are the key's bytes in order: it seals as the key of bytes 0, 1, ..., 31.
+  std::array<std::uint8_t, kKeyBytes> bytes{};
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<std::uint8_t>(i);
+  std::vector<std::uint8_t> fromFile(3 + kSealBytes, 7), fromBytes = fromFile;
+  upper->seal("C", fromFile.data(), 3);
+  TeamKey(bytes).seal("C", fromBytes.data(), 3);
+  EXPECT_EQ(fromFile, fromBytes);
   const std::string shortFile = writeFile("short.key", "0123456789\n");
   EXPECT_EQ(loadError(shortFile), "key file \"" + shortFile +
                                       "\": expected 64 hex digits (32 bytes), found 10 characters");
@@ -66,19 +76,18 @@ TEST(TeamKey, AKeyFileIs64HexDigitsAndABadOneIsRefusedInOneLine) {
   setenv(kKeyFileVariable, "/env/team.key", 1);
   EXPECT_EQ(resolveKeyFile("/flag/team.key"), "/flag/team.key");
   EXPECT_EQ(resolveKeyFile(""), "/env/team.key");
+  const std::string fromEnv = writeFile("env.key", kHexA);
+  setenv(kKeyFileVariable, fromEnv.c_str(), 1);
+  EXPECT_NE(loadTeamKey(""), nullptr);  // the key of $COV_KEY_FILE
+  EXPECT_EQ(loadError("/flag/team.key"),
+            "key file \"/flag/team.key\": No such file or directory");  // the flag's, not it
   unsetenv(kKeyFileVariable);
   EXPECT_EQ(resolveKeyFile(""), "");
+  EXPECT_EQ(loadTeamKey(""), nullptr);
 }
 
-struct Sink {
-  std::vector<coverage_delta_t> got;
-  void on(const coverage_delta_t& m) { got.push_back(m); }
-};
-
-void pump(lcm::LCM& lcm) {
-  while (lcm.handleTimeout(0) > 0) {
-  }
-}
+using Sink = test::Inbox<coverage_delta_t>;
+using test::pump;
 
 /// Agent 0's deposit of step 0 on cell (1, 1) with the header given, sealed with `key`.
 std::vector<std::uint8_t> sealedDelta(const TeamKey& key, const char* channel, std::int64_t boot,

@@ -2,10 +2,9 @@
 include(GoogleTest)
 
 # In-process, no network: the LCM boundary on memq://, the node classes and the memq
-# mission. A test file of this folder is listed here by hand.
-add_executable(cov_lcm_tests AuthTest.cpp EndpointTest.cpp ForgedTest.cpp MapReplicaTest.cpp MemqMissionTest.cpp
-                             MessagesTest.cpp NodesTest.cpp ReplicaLifecycleTest.cpp
-                             TruthReportTest.cpp)
+# mission: every *Test.cpp of this folder (a new one cannot be forgotten).
+file(GLOB COV_LCM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp)
+add_executable(cov_lcm_tests ${COV_LCM_TEST_SOURCES})
 cov_target_settings(cov_lcm_tests)
 target_include_directories(cov_lcm_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(cov_lcm_tests PRIVATE cov::team GTest::gtest_main)

@@ -9,18 +9,13 @@
 #include <limits>
 #include <vector>
 
+#include "MemqStage.h"
+
 namespace cov::net {
 namespace {
 
-struct Sink {
-  std::vector<coverage_delta_t> got;
-  void on(const coverage_delta_t& m) { got.push_back(m); }
-};
-
-void pump(lcm::LCM& lcm) {
-  while (lcm.handleTimeout(0) > 0) {
-  }
-}
+using Sink = test::Inbox<coverage_delta_t>;
+using test::pump;
 
 coverage_delta_t delta(int w, int h) {
   coverage_delta_t d{};
@@ -219,6 +214,23 @@ TEST(SequenceTracker, ADroppedCountStopsAtTheLargestInt64) {
   EXPECT_EQ(c.dropped, top);
   t.record("B", "s", 1, 6, c);  // none lost
   EXPECT_EQ(c.dropped, top);
+}
+
+TEST(Counters, AddEveryCounterAndStopAtTheLargestInt64) {
+  Counters a, b;
+  a.received = 1, a.dropped = 2, a.reordered = 3, a.rejectedDecode = 4, a.rejectedInvalid = 5;
+  a.rejectedMission = 6, a.rejectedUnsigned = 7, a.rejectedForged = 8, a.rejectedReplayed = 9;
+  a.publishFailures = 10;
+  b = a;
+  b += a;
+  EXPECT_EQ(b.line(),
+            "received 2 dropped 4 rejected 78 (decode 8 invalid 10 mission 12 unsigned 14 forged "
+            "16 replayed 18) reordered 6 publish_failures 20");
+  Counters top;
+  top.dropped = std::numeric_limits<std::int64_t>::max() - 1;
+  top += a;
+  EXPECT_EQ(top.dropped, std::numeric_limits<std::int64_t>::max());
+  EXPECT_EQ(top.received, 1);
 }
 
 }  // namespace

@@ -18,89 +18,25 @@
 #include <thread>
 #include <vector>
 
+#include "MemqStage.h"
+
 namespace cov {
 namespace {
 
 using net::Endpoint;
 
-constexpr const char* kMission = "m";
-constexpr int kQueue = 1 << 16;
+using test::Inbox;
+using test::kMission;
+using test::kQueue;
+using test::Stage;
 
 /// Two agents of radius 2 at (5, 5) and (15, 5) on 20 × 10 unit cells, dt = 0.1, objectives
-/// every 10 steps, `steps` steps.
-Scenario pair(int steps) {
-  Scenario s;
-  s.file = "<test>";
-  s.name = "forged";
-  s.geometry.xMax = 20;
-  s.geometry.yMax = 10;
-  s.duration = 0.1 * steps;
-  s.objectives.period = 1.0;
-  AgentClass c;
-  c.name = "robot";
-  c.motion.radius = 2.0;
-  c.count = 2;
-  c.starts = {Vec2(5, 5), Vec2(15, 5)};
-  s.classes.push_back(c);
-  return s;
-}
-
-net::NodeOptions options(int agent = -1) {
-  net::NodeOptions o;
-  o.url = "memq://";
-  o.mission = kMission;
-  o.quiet = true;
-  o.deadline = 60.0;  // no wait of these tests runs out
-  o.queueCapacity = kQueue;
-  o.agentId = agent;
-  return o;
-}
-
-/// The bus and an Endpoint for each role a test plays or forges.
-struct Bus {
-  lcm::LCM lcm{"memq://"};
-  Endpoint sim{lcm, kMission, net::kSimName, kQueue};
-  Endpoint coordinator{lcm, kMission, net::kCoordinatorName, kQueue};
-  Endpoint agent0{lcm, kMission, net::agentName(0), kQueue};
-  Endpoint agent1{lcm, kMission, net::agentName(1), kQueue};
-  Endpoint listener{lcm, kMission, "test", kQueue};
-
-  template <class Node>
-  void settle(Node& node) {
-    while (lcm.handleTimeout(0) > 0) {
-    }
-    node.poll();
-    while (lcm.handleTimeout(0) > 0) {
-    }
-  }
-};
-
-template <class Msg>
-struct Inbox {
-  std::vector<Msg> got;
-  void on(const Msg& m) { got.push_back(m); }
-};
+/// every 10 steps, `steps` steps (test::twoAgents).
+Scenario pair(int steps) { return test::twoAgents(0.1 * steps); }
 
 /// Tick k of a 200-step mission of pair(): both agents at their starts, present.
 tick_t tickAt(std::int64_t k, std::vector<int> contributors = {}, std::int64_t total = 200) {
-  tick_t m{};
-  m.tick = k;
-  m.t = static_cast<double>(k) * 0.1;
-  m.total_ticks = total;
-  m.n_agents = 2;
-  for (int i = 0; i < 2; ++i) {
-    pose_t p{};
-    p.agent = i;
-    p.tick = k;
-    p.t = m.t;
-    p.x = i == 0 ? 5.0 : 15.0;
-    p.y = 5.0;
-    p.present = true;
-    m.poses.push_back(p);
-  }
-  m.n_contributors = static_cast<std::int32_t>(contributors.size());
-  m.contributors = std::move(contributors);
-  return m;
+  return test::tickOf(k, {Vec2(5, 5), Vec2(15, 5)}, std::move(contributors), total);
 }
 
 /// Objectives of tick k sending agent 0 to (12, 5) under objective `id`.
@@ -127,10 +63,10 @@ status_t statusOf(const char* process, int agent, std::int8_t state, std::int64_
 // tick, or one status "cov-sim DONE", ended the team's mission mid-way.
 TEST(Forged, ATickOrAnEndOutsideTheReplicasOwnMissionNeitherSpinsNorEndsIt) {
   const Scenario sc = pair(200);
-  Bus bus;
-  AgentNode agent(bus.lcm, sc, options(0));
+  Stage bus;
+  AgentNode agent(bus.lcm, sc, test::lockstep(0));
   Inbox<command_t> commands;
-  bus.listener.subscribe<command_t>(net::kCommandChannel, &Inbox<command_t>::on, &commands);
+  commands.listen(bus.listener, net::kCommandChannel);
   tick_t t0 = tickAt(0);
   bus.sim.publish(net::kTickChannel, t0);
   objectives_t o = objectivesAt(0, 4);
@@ -174,8 +110,8 @@ TEST(Forged, ATickOrAnEndOutsideTheReplicasOwnMissionNeitherSpinsNorEndsIt) {
 TEST(Forged, ACoordinatorTakesNoTickBeyondItsWindow) {
   constexpr std::int64_t kSteps = 200000;
   const Scenario sc = pair(kSteps);
-  Bus bus;
-  CoordinatorNode coordinator(bus.lcm, sc, options());
+  Stage bus;
+  CoordinatorNode coordinator(bus.lcm, sc, test::lockstep());
   for (std::int64_t k = 0; k <= 3; ++k) {
     tick_t t = tickAt(k, {}, kSteps);
     bus.sim.publish(net::kTickChannel, t);
@@ -187,7 +123,7 @@ TEST(Forged, ACoordinatorTakesNoTickBeyondItsWindow) {
   bus.sim.publish(net::kTickChannel, far);
   tick_t edge = tickAt(3 + net::kTicksAhead, {}, kSteps);  // inside the window: a tick after a loss
   Inbox<repair_t> requests;
-  bus.listener.subscribe<repair_t>(net::kRepairChannel, &Inbox<repair_t>::on, &requests);
+  requests.listen(bus.listener, net::kRepairChannel);
   bus.sim.publish(net::kTickChannel, edge);
   bus.settle(coordinator);
   EXPECT_EQ(coordinator.endpoint().counters().rejectedInvalid, 1);
@@ -213,8 +149,8 @@ TEST(Forged, ACoordinatorTakesNoTickBeyondItsWindow) {
 // 1000000 at t = 109951162777.6".
 TEST(Forged, AKeyframeOutsideTheMissionIsNotSyncedFrom) {
   const Scenario sc = pair(200);
-  Bus bus;
-  AgentNode agent(bus.lcm, sc, options(0));
+  Stage bus;
+  AgentNode agent(bus.lcm, sc, test::lockstep(0));
   tick_t t50 = tickAt(50);  // a late start: waits for a keyframe
   bus.sim.publish(net::kTickChannel, t50);
   bus.settle(agent);
@@ -257,10 +193,10 @@ TEST(Forged, AKeyframeOutsideTheMissionIsNotSyncedFrom) {
 // "older" and ignored.
 TEST(Forged, ObjectivesOfAFutureTickDoNotParkAnAgent) {
   const Scenario sc = pair(200);
-  Bus bus;
-  AgentNode agent(bus.lcm, sc, options(0));
+  Stage bus;
+  AgentNode agent(bus.lcm, sc, test::lockstep(0));
   Inbox<command_t> commands;
-  bus.listener.subscribe<command_t>(net::kCommandChannel, &Inbox<command_t>::on, &commands);
+  commands.listen(bus.listener, net::kCommandChannel);
   tick_t t0 = tickAt(0);
   bus.sim.publish(net::kTickChannel, t0);
   bus.settle(agent);
@@ -283,12 +219,10 @@ TEST(Forged, ObjectivesOfAFutureTickDoNotParkAnAgent) {
 // cov-sim has not published (held, it made the real one "older" and agent 1 absent).
 TEST(Forged, CommandsFromAnotherAgentOrForATickNotYetPublishedAreNotObeyed) {
   const Scenario sc = pair(200);
-  Bus bus;
-  net::NodeOptions o = options();
-  o.mode = net::Mode::kLockstep;
-  SimNode sim(bus.lcm, sc, o);
+  Stage bus;
+  SimNode sim(bus.lcm, sc, test::lockstep());
   Inbox<tick_t> ticks;
-  bus.listener.subscribe<tick_t>(net::kTickChannel, &Inbox<tick_t>::on, &ticks);
+  ticks.listen(bus.listener, net::kTickChannel);
   status_t ready = statusOf(net::kCoordinatorName, -1, status_t::READY, -1);
   bus.coordinator.publish(net::kStatusChannel, ready);
   ready = statusOf(net::kAgentProcess, 0, status_t::READY, -1);
@@ -335,8 +269,8 @@ TEST(Forged, CommandsFromAnotherAgentOrForATickNotYetPublishedAreNotObeyed) {
 // window, and a flood of names outside the team holds no per-sender state.
 TEST(Forged, FarFutureDeltasAndUnknownSendersAreRefusedBeforeAnythingIsHeld) {
   const Scenario sc = pair(20000);
-  Bus bus;
-  CoordinatorNode coordinator(bus.lcm, sc, options());
+  Stage bus;
+  CoordinatorNode coordinator(bus.lcm, sc, test::lockstep());
   tick_t t0 = tickAt(0, {}, 20000);
   bus.sim.publish(net::kTickChannel, t0);
   bus.settle(coordinator);
@@ -377,7 +311,7 @@ TEST(Forged, FarFutureDeltasAndUnknownSendersAreRefusedBeforeAnythingIsHeld) {
 // and takes samples from cov-sim only.
 TEST(Forged, MetricsFromAnotherSenderOrAgainForATickHeldDoNotReplaceTheSummary) {
   const Scenario sc = pair(200);
-  Bus bus;
+  Stage bus;
   team::RunCollector collector(bus.lcm, sc, kMission, kQueue);
   metrics_t m{};
   m.tick = 0;

@@ -445,7 +445,7 @@ TEST(Messages, ARepairRequestNamesAnAgentOnlyWhereItsKindHasOne) {
   EXPECT_TRUE(isValid(m, kLimits));  // agent 2's map
   m.agent = -1;
   EXPECT_TRUE(isValid(m, kLimits));  // the coordinator's
-  m.kind = 5;
+  m.kind = repair_t::KEYFRAME + 1;
   EXPECT_FALSE(isValid(m, kLimits));
   m = deltaRepair();
   m.n = kMaxRepairTicks + 1;

@@ -21,109 +21,24 @@
 #include <thread>
 #include <vector>
 
+#include "MemqStage.h"
+
 namespace cov {
 namespace {
 
 using net::Endpoint;
 
-constexpr const char* kMission = "m";
-constexpr int kQueue = 1 << 16;
-
-/// `n` agents of footprint radius R = 2 at `starts` on a grid of unit cells from (0, 0) to
-/// (width, height); dt = 0.1, objectives every 10 steps, Λ* = 50, A = −1/200, B = 1/400.
-Scenario team(std::vector<Vec2> starts, double width, double height, double duration) {
-  Scenario s;
-  s.file = "<test>";
-  s.name = "nodes";
-  s.geometry.xMax = width;
-  s.geometry.yMax = height;
-  s.duration = duration;
-  s.objectives.period = 1.0;
-  AgentClass c;
-  c.name = "robot";
-  c.motion.radius = 2.0;
-  c.count = static_cast<int>(starts.size());
-  c.starts = std::move(starts);
-  s.classes.push_back(c);
-  return s;
-}
+using test::Inbox;
+using test::kMission;
+using test::kQueue;
+using test::lockstep;
+using test::pump;
+using test::Stage;
+using test::team;
+using test::tickOf;
 
 /// Two agents at (5, 5) and (15, 5) on 20 × 10, 30 steps.
-Scenario twoAgents() { return team({Vec2(5, 5), Vec2(15, 5)}, 20, 10, 3.0); }
-
-net::NodeOptions lockstep() {
-  net::NodeOptions o;
-  o.url = "memq://";
-  o.mission = kMission;
-  o.mode = net::Mode::kLockstep;
-  o.quiet = true;
-  o.deadline = 60.0;  // no wait of these tests runs out
-  o.queueCapacity = kQueue;
-  return o;
-}
-
-void pump(lcm::LCM& lcm) {
-  while (lcm.handleTimeout(0) > 0) {
-  }
-}
-
-/// Every message of one type seen on a channel; `order`, when given, logs each one's channel.
-template <class Msg>
-struct Inbox {
-  std::vector<Msg> got;
-  std::vector<std::string>* order{nullptr};
-  std::string channel;
-  void on(const Msg& m) {
-    got.push_back(m);
-    if (order) order->push_back(channel);
-  }
-  void listen(Endpoint& e, const char* ch, std::vector<std::string>* log = nullptr) {
-    channel = ch;
-    order = log;
-    e.subscribe<Msg>(ch, &Inbox::on, this);
-  }
-};
-
-/// One memq bus and the team around the node under test: an Endpoint for each role the test
-/// plays (cov-sim, the coordinator, agents 0 and 1) and one that listens.
-struct Stage {
-  lcm::LCM lcm{"memq://"};
-  Endpoint sim{lcm, kMission, net::kSimName, kQueue};
-  Endpoint coordinator{lcm, kMission, net::kCoordinatorName, kQueue};
-  Endpoint agent0{lcm, kMission, net::agentName(0), kQueue};
-  Endpoint agent1{lcm, kMission, net::agentName(1), kQueue};
-  Endpoint listener{lcm, kMission, "test", kQueue};
-
-  /// Delivers what is queued, lets `node` do its time-driven work, delivers what that sent.
-  template <class Node>
-  void settle(Node& node) {
-    pump(lcm);
-    node.poll();
-    pump(lcm);
-  }
-};
-
-tick_t tickOf(std::int64_t k, const std::vector<Vec2>& poses, std::vector<int> contributors,
-              std::int64_t total) {
-  tick_t m{};
-  m.tick = k;
-  m.t = static_cast<double>(k) * 0.1;
-  m.total_ticks = total;
-  m.n_agents = static_cast<std::int32_t>(poses.size());
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    pose_t p{};
-    p.agent = static_cast<std::int32_t>(i);
-    p.tick = k;
-    p.t = m.t;
-    p.x = poses[i].x();
-    p.y = poses[i].y();
-    p.present = true;
-    m.poses.push_back(p);
-  }
-  m.n_contributors = static_cast<std::int32_t>(contributors.size());
-  m.contributors = std::move(contributors);
-  return m;
-}
+Scenario twoAgents() { return test::twoAgents(3.0); }
 
 command_t commandOf(int agent, std::int64_t tick, Vec2 u, double power) {
   command_t c{};

@@ -13,43 +13,18 @@
 #include <string>
 #include <vector>
 
+#include "MemqStage.h"
+
 namespace cov {
 namespace {
 
 using net::Endpoint;
 
-constexpr const char* kMission = "m";
-constexpr int kQueue = 1 << 16;
-
-/// Two agents of radius 2 at (5, 5) and (15, 5) on 20 × 10 unit cells, dt = 0.1.
-Scenario twoAgents(double duration) {
-  Scenario s;
-  s.file = "<test>";
-  s.name = "truth";
-  s.geometry.xMax = 20;
-  s.geometry.yMax = 10;
-  s.duration = duration;
-  s.objectives.period = 1.0;
-  AgentClass c;
-  c.name = "robot";
-  c.motion.radius = 2.0;
-  c.count = 2;
-  c.starts = {Vec2(5, 5), Vec2(15, 5)};
-  s.classes.push_back(c);
-  return s;
-}
-
-void pump(lcm::LCM& lcm) {
-  while (lcm.handleTimeout(0) > 0) {
-  }
-}
-
-template <class Msg>
-struct Inbox {
-  std::vector<Msg> got;
-  void on(const Msg& m) { got.push_back(m); }
-  void listen(Endpoint& e, const char* ch) { e.subscribe<Msg>(ch, &Inbox::on, this); }
-};
+using test::Inbox;
+using test::kMission;
+using test::kQueue;
+using test::pump;
+using test::twoAgents;
 
 repair_t askFor(std::int8_t kind, std::vector<std::int64_t> ticks) {
   repair_t r{};
@@ -62,13 +37,7 @@ repair_t askFor(std::int8_t kind, std::vector<std::int64_t> ticks) {
 
 TEST(SimNode, SendsAMetricsSampleAgainWhenAskedWithANewHeader) {
   lcm::LCM lcm("memq://");
-  net::NodeOptions o;
-  o.url = "memq://";
-  o.mission = kMission;
-  o.mode = net::Mode::kLockstep;
-  o.quiet = true;
-  o.deadline = 60.0;
-  o.queueCapacity = kQueue;
+  net::NodeOptions o = test::lockstep();
   SimNode sim(lcm, twoAgents(3.0), o);
   Endpoint team(lcm, kMission, net::kCoordinatorName, kQueue);
   Endpoint launch(lcm, kMission, net::kLaunchName, kQueue);
@@ -219,11 +188,16 @@ TEST(RunCollector, GivesUpATickOnceTheWindowHasPassedItAndKeepsNoMoreThanTheWind
   const std::int64_t total = 2000;
   FakeSim bus(total);
   team::RunCollector c(bus.lcm, twoAgents(200.0), kMission, kQueue);
-  for (std::int64_t k = 0; k <= 3 + team::RunCollector::kWindow; ++k)
+  const auto window = static_cast<std::size_t>(team::RunCollector::kWindow);
+  for (std::int64_t k = 0; k <= 3 + team::RunCollector::kWindow; ++k) {
     if (k != 3) bus.send(k);
+    ASSERT_LE(c.held(), window) << k;
+  }
   EXPECT_EQ(c.interpolated(), 0);  // tick 3 is still within the window: it may come
+  EXPECT_EQ(c.held(), window);     // ticks 4 .. 3 + kWindow, behind it
   bus.send(4 + team::RunCollector::kWindow);
   EXPECT_EQ(c.interpolated(), 1);  // now it is given up
+  EXPECT_EQ(c.held(), 0u);         // and everything behind it gone to the spool
   bus.send(3);                     // too late: not taken
   EXPECT_EQ(c.recovered(), 0);
   // Tick 0 lost as well on a second collector: it holds the next sample's figures, at t = 0.

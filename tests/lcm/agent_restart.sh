@@ -16,15 +16,12 @@ rm -rf "$WORK" && mkdir -p "$WORK"
 TEAM_ARGS=("$SCEN" --seed 5 --set mission.duration=80 --mode realtime --rtf 20
   --keyframe-every 20 --lcm-url "$COV_URL" --mission r1)
 start_team 6
-wait_for_line "$WORK/sim.log" "cov-sim: .* steps, " 20 || { cat "$WORK/sim.log"; exit 1; }
+await_start
 sleep 1.0
 kill -KILL "$(node_pid agent-2)"
 sleep 0.5
 start_agent 2
-wait_node sim 30 || { echo "cov-sim did not end"; tail "$WORK"/*.log; exit 1; }
-for n in coordinator agent-0 agent-1 agent-2 agent-3 agent-4 agent-5; do
-  wait_node "$n" 10 || { echo "$n did not end"; tail "$WORK/$n.log"; exit 1; }
-done
+await_team 30
 cat "$WORK/agent-2.log"
 grep -q "cov-agent-2: first tick [1-9][0-9]* .*asking for a keyframe" "$WORK/agent-2.log" \
   || { echo "the restarted agent 2 did not start late"; exit 1; }
@@ -36,21 +33,18 @@ line=$(grep -E "cov-agent-2: done" "$WORK/agent-2.log")
 decisions=$(echo "$line" | sed -E 's/.*, ([0-9]+) decisions.*/\1/')
 awk -v n="$decisions" 'BEGIN { printf "restarted agent 2: %d decisions\n", n; exit !(n > 100) }'
 compare_maps 1e-6 "$WORK/map-coordinator.txt" "$WORK/map-agent-2.txt" "$WORK/map-agent-0.txt"
-echo "agent 2's map rms from the truth: $(map_rms "$WORK/map-sim.txt" "$WORK/map-agent-2.txt")"
+map_difference rms 1e308 "$WORK/map-sim.txt" "$WORK/map-agent-2.txt"  # agent 2 from the truth
 
 WORK="$WORK/lockstep" && mkdir -p "$WORK"
 TEAM_ARGS=("$SCEN" --seed 3 --set mission.duration=300 --mode lockstep --lcm-url "$COV_URL"
   --mission r1l)
 start_team 6
-wait_for_line "$WORK/sim.log" "cov-sim: .* steps, " 20 || { cat "$WORK/sim.log"; exit 1; }
+await_start
 sleep 0.5
 kill -KILL "$(node_pid agent-2)"
 sleep 0.5
 start_agent 2
-wait_node sim 60 || { echo "lockstep: cov-sim did not end"; tail "$WORK"/*.log; exit 1; }
-for n in coordinator agent-0 agent-1 agent-2 agent-3 agent-4 agent-5; do
-  wait_node "$n" 10 || { echo "lockstep: $n did not end"; tail "$WORK/$n.log"; exit 1; }
-done
+await_team 60
 cat "$WORK/agent-2.log"
 grep -qE "cov-sim: done at tick 3000/3000, .* absent events [01]," "$WORK/sim.log" \
   || { grep "cov-sim: done" "$WORK/sim.log"; echo "lockstep: more than one absent event"; exit 1; }

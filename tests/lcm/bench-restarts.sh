@@ -30,8 +30,8 @@ run() {
   wait_node sim 120 || echo "$name: cov-sim did not end"
   for n in coordinator agent-0 agent-1 agent-2 agent-3 agent-4 agent-5; do wait_node "$n" 20 || true; done
   echo "== $name: true ê $(sed -nE 's/cov-sim: done at .* rms error ([0-9.e+-]+), .*/\1/p' "$WORK/sim.log")," \
-    "coordinator map rms from the truth $(map_rms "$WORK/map-sim.txt" "$WORK/map-coordinator.txt")," \
-    "agent 0's $(map_rms "$WORK/map-sim.txt" "$WORK/map-agent-0.txt")"
+    "from the truth: $(map_difference rms 1e308 "$WORK/map-sim.txt" "$WORK/map-coordinator.txt")," \
+    "$(map_difference rms 1e308 "$WORK/map-sim.txt" "$WORK/map-agent-0.txt")"
   cat "$WORK"/*.log | grep -E "synced|resumed|started at tick|gone|again|silent|is back|done at" | sort | uniq -c | sort -rn | head -20
 }
 run realtime realtime none 0 0

@@ -17,16 +17,13 @@ rm -rf "$WORK" && mkdir -p "$WORK"
 TEAM_ARGS=("$SCEN" --seed 5 --set mission.duration=180 --mode realtime --rtf 20
   --keyframe-every 5 --lcm-url "$COV_URL" --mission r2)
 start_team 6
-wait_for_line "$WORK/sim.log" "cov-sim: .* steps, " 20 || { cat "$WORK/sim.log"; exit 1; }
+await_start
 sleep 1.5
 kill -KILL "$(node_pid coordinator)"
 wait_for_line "$WORK/agent-0.log" "cov-coordinator gone" 6 || { echo "agent 0 did not see the coordinator gone"; exit 1; }
 sleep 0.5
 start_coordinator
-wait_node sim 30 || { echo "cov-sim did not end"; tail "$WORK"/*.log; exit 1; }
-for n in coordinator agent-0 agent-1 agent-2 agent-3 agent-4 agent-5; do
-  wait_node "$n" 10 || { echo "$n did not end"; tail "$WORK/$n.log"; exit 1; }
-done
+await_team 30
 cat "$WORK/coordinator.log" "$WORK/agent-0.log"
 grep -q "cov-coordinator: started at tick [1-9][0-9]*: rebuilding the map" "$WORK/coordinator.log" \
   || { echo "the restarted coordinator did not start late"; exit 1; }
@@ -43,21 +40,18 @@ for i in 0 1 2 3 4 5; do
   [ "${used:-0}" -ge 1 ] || { echo "agent $i never chose its own objective"; exit 1; }
 done
 compare_maps 1e-6 "$WORK/map-agent-0.txt" "$WORK/map-coordinator.txt" "$WORK/map-agent-5.txt"
-rms=$(map_rms "$WORK/map-sim.txt" "$WORK/map-coordinator.txt")
-awk -v r="$rms" 'BEGIN { printf "coordinator map rms from the truth %.4g (bound 1)\n", r; exit !(r < 1) }'
+map_rms_within 1 "$WORK/map-sim.txt" "$WORK/map-coordinator.txt" ||
+  { echo "the coordinator's map is beyond rms 1 from the truth"; exit 1; }
 
 WORK="$WORK/lockstep" && mkdir -p "$WORK"
 TEAM_ARGS=("$SCEN" --seed 3 --set mission.duration=300 --mode lockstep --lcm-url "$COV_URL"
   --mission r2l)
 start_team 6
-wait_for_line "$WORK/sim.log" "cov-sim: .* steps, " 20 || { cat "$WORK/sim.log"; exit 1; }
+await_start
 sleep 0.5
 kill -KILL "$(node_pid coordinator)"
 start_coordinator
-wait_node sim 60 || { echo "lockstep: cov-sim did not end"; tail "$WORK"/*.log; exit 1; }
-for n in coordinator agent-0 agent-1 agent-2 agent-3 agent-4 agent-5; do
-  wait_node "$n" 10 || { echo "lockstep: $n did not end"; tail "$WORK/$n.log"; exit 1; }
-done
+await_team 60
 cat "$WORK/sim.log" "$WORK/coordinator.log"
 grep -q "cov-sim: done at tick 3000/3000, .* absent events 0," "$WORK/sim.log" \
   || { echo "lockstep: agents were marked absent"; exit 1; }

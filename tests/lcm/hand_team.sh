@@ -5,11 +5,16 @@
 #   start_node NAME CMD...   starts CMD in the namespace, stderr to $WORK/NAME.log (appended:
 #                            a restart's lines follow the first run's), its pid in PID_<NAME>
 #   node_pid NAME            that pid
+#   await_start              waits for cov-sim to start the mission (20 s)
+#   await_team SECONDS       waits SECONDS for cov-sim to end, then 10 s for every other node
+#                            started by start_node
+COV_NODES=()  # the names start_node has started
 start_node() {
   local name="$1"
   shift
   ip netns exec "$COV_NS" "$@" 2>> "$WORK/$name.log" > /dev/null &
   printf -v "PID_${name//-/_}" '%s' "$!"
+  [[ " ${COV_NODES[*]} " == *" $name "* ]] || COV_NODES+=("$name")
 }
 node_pid() {
   local v="PID_${1//-/_}"
@@ -25,20 +30,18 @@ start_team() {
   for i in $(seq 0 $(($1 - 1))); do start_agent "$i"; done
   start_sim
 }
-# wait_node NAME SECONDS: waits for the process to exit by itself; 1 if it is still running.
-wait_node() {
-  local pid tries
-  pid=$(node_pid "$1")
-  tries=$(awk -v s="$2" 'BEGIN { printf "%d", s / 0.05 }')
-  for _ in $(seq 1 "$tries"); do
-    kill -0 "$pid" 2> /dev/null || return 0
-    sleep 0.05
-  done
-  ! kill -0 "$pid" 2> /dev/null
+# wait_node NAME SECONDS: waits for the process to exit by itself (netns.sh wait_exit: its
+# exit code in rc); 1 if it is still running.
+wait_node() { wait_exit "$(node_pid "$1")" "$2"; }
+await_start() {
+  wait_for_line "$WORK/sim.log" "cov-sim: .* steps, " 20 || { cat "$WORK/sim.log"; exit 1; }
 }
-# map_rms A.txt B.txt: the rms of the cell differences of two maps (writeMapFile format).
-map_rms() {
-  awk 'NR == FNR { if (FNR > 1) v[FNR] = $1; next }
-       FNR > 1 { d = v[FNR] - $1; s += d * d; n++ }
-       END { printf "%.6g\n", sqrt(s / n) }' "$1" "$2"
+await_team() {
+  wait_node sim "$1" || { echo "cov-sim did not end ($WORK)"; tail "$WORK"/*.log; exit 1; }
+  local n
+  for n in "${COV_NODES[@]}"; do
+    if [ "$n" != sim ]; then
+      wait_node "$n" 10 || { echo "$n did not end ($WORK)"; tail "$WORK/$n.log"; exit 1; }
+    fi
+  done
 }

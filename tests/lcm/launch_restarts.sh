@@ -10,12 +10,7 @@ BIN="$1" SCEN="$2" WORK="$3"
 source "$(dirname "$0")/netns.sh" "covr4-$$"
 rm -rf "$WORK" && mkdir -p "$WORK"
 # proc_pid PROGRAM: the pid of the namespace's PROGRAM (cov-sim, cov-coordinator), or nothing.
-proc_pid() {
-  local p
-  for p in $(ip netns pids "$COV_NS"); do
-    if tr '\0' ' ' < "/proc/$p/cmdline" 2> /dev/null | grep -q "/$1 "; then echo "$p"; fi
-  done
-}
+proc_pid() { ns_pid "/$1 "; }
 log="$WORK/launch.log"
 ip netns exec "$COV_NS" "$BIN/cov-launch" "$SCEN" --mode realtime --rtf 20 --seed 6 \
   --set mission.duration=240 --keyframe-every 5 --lcm-url "$COV_URL" --mission r4 \
@@ -33,9 +28,7 @@ wait_for_line "$log" "cov-coordinator: synced from keyframe .* of cov-agent-" 10
 sleep 0.5
 kill -KILL "$(proc_pid cov-sim)"
 wait_for_line "$log" "cov-sim: resumed at tick" 15 || { echo "cov-sim did not resume"; tail -20 "$log"; exit 1; }
-rc=0
-timeout 60 tail --pid="$launch" -f /dev/null || { echo "cov-launch did not end"; exit 1; }
-wait "$launch" || rc=$?
+wait_exit "$launch" 60 || { echo "cov-launch did not end"; exit 1; }
 grep -E "died|again|synced|resumed|exit codes|rms" "$log"
 [ "$rc" -eq 0 ] || { echo "cov-launch exited $rc"; exit 1; }
 for n in cov-agent-2 cov-coordinator cov-sim; do

@@ -19,17 +19,14 @@ sed -E 's/^duration = [0-9]+/duration = 300/' "$SCEN" > "$WORK/scenario.ini"  # 
 start_node analyze "$BIN/cov-analyze" --live --lcm-url "$COV_URL" --scenario "$WORK/scenario.ini" \
   --mission r3 --out "$WORK/live" --no-plots --no-frames --quiet
 start_team 6
-wait_for_line "$WORK/sim.log" "cov-sim: .* steps, " 20 || { cat "$WORK/sim.log"; exit 1; }
+await_start
 sleep 0.5  # about a third of the mission on an idle machine (1800 ticks/s), less when loaded
 kill -KILL "$(node_pid sim)"
 for n in coordinator agent-0 agent-5; do
   wait_for_line "$WORK/$n.log" "cov-sim silent for" 6 || { echo "$n did not say it holds"; tail "$WORK/$n.log"; exit 1; }
 done
 start_sim
-wait_node sim 60 || { echo "cov-sim did not end"; tail "$WORK"/*.log; exit 1; }
-for n in coordinator agent-0 agent-1 agent-2 agent-3 agent-4 agent-5 analyze; do
-  wait_node "$n" 10 || { echo "$n did not end"; tail "$WORK/$n.log"; exit 1; }
-done
+await_team 60
 cat "$WORK/sim.log" "$WORK/analyze.log"
 resumed=$(sed -nE 's/cov-sim: resumed at tick ([0-9]+) .*, the team at tick ([0-9]+)$/\1 \2/p' "$WORK/sim.log")
 read -r at team <<< "$resumed"

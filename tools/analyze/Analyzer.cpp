@@ -129,7 +129,6 @@ AnalyzeOptions parseAnalyzeOptions(int argc, char** argv) {
     throw UsageError(o.live ? "--live takes no log file" : "no log file");
   if (!o.url.empty() && !o.live) throw UsageError("--lcm-url needs --live");
   if (o.from > o.to) throw UsageError("--from is after --to");
-  o.keyFile = net::resolveKeyFile(o.keyFile);
   if (o.scenario.empty() && !o.live) {
     const fs::path beside = fs::path(o.log).parent_path() / "scenario.ini";
     if (fs::exists(beside)) o.scenario = beside.string();
@@ -151,8 +150,7 @@ Analyzer::Analyzer(AnalyzeOptions options)
       every_(o_.every > 0 ? o_.every : std::max(1L, static_cast<long>(scenario_.steps()) / 50)),
       target_(report::pictureTarget(scenario_)),
       mapsDir_(o_.out + "/maps"),
-      analysis_(scenario_, o_.mission, o_.sampleEvery,
-                o_.keyFile.empty() ? nullptr : net::TeamKey::load(o_.keyFile)) {
+      analysis_(scenario_, o_.mission, o_.sampleEvery, net::loadTeamKey(o_.keyFile)) {
   for (int id : o_.agents)
     if (id >= agents_)
       throw UsageError("--agents: no agent " + std::to_string(id) + " in a team of " +

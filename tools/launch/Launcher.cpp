@@ -231,7 +231,7 @@ bool Launcher::childDied(double now) {
 
 // The log ends on a whole event: lcm-logger closes its file on SIGINT, but one killed (or a
 // full disk) leaves a partial event at the end, which is cut off here with a warning.
-// Reads the whole log (LogReader: about 10^5 events a second).
+// Reads the whole log (LogReader: about 10^5 events a second): only after such a logger.
 void Launcher::checkLog() const {
   try {
     analysis::LogReader r(o_.logFile);
@@ -308,7 +308,11 @@ int Launcher::collectChildren(int exitCode, bool stopped) {
   const auto isLogger = [](const ChildProcess& c) { return c.name() == kLoggerName; };
   stopChildren(children_, o_.grace, [&](const ChildProcess& c) { return !isLogger(c); });
   stopChildren(children_, std::max(o_.grace, kLoggerGrace), isLogger);
-  if (!o_.logFile.empty()) checkLog();
+  // lcm-logger that ended by itself on SIGINT closed its file on a whole event; only one
+  // killed or failed (a full disk) needs the log read through.
+  if (!o_.logFile.empty())
+    for (const ChildProcess& c : children_)
+      if (isLogger(c) && !c.succeeded()) checkLog();
   std::cerr << "cov-launch: exit codes:";
   deaths_.resize(children_.size(), 0);
   for (std::size_t i = 0; i < children_.size(); ++i) {

@@ -84,7 +84,6 @@ Options parse(int argc, char** argv) {
   }
   if (o.scenario.empty()) throw UsageError("--scenario is needed (the domain is in no message)");
   if (o.headless && o.out.empty()) throw UsageError("--headless needs --out DIR");
-  o.keyFile = cov::net::resolveKeyFile(o.keyFile);
   return o;
 }
 
@@ -100,8 +99,8 @@ int run(int argc, char** argv) {
   const double target = cov::report::pictureTarget(scenario);
   if (!o.out.empty()) std::filesystem::create_directories(o.out);
 
-  cov::analysis::MissionAnalysis analysis(
-      scenario, o.mission, 5.0, o.keyFile.empty() ? nullptr : cov::net::TeamKey::load(o.keyFile));
+  cov::analysis::MissionAnalysis analysis(scenario, o.mission, 5.0,
+                                          cov::net::loadTeamKey(o.keyFile));
   cov::view::MapRenderer renderer(target, o.width);
   const std::string url = cov::net::resolveLcmUrl(o.url);
   lcm::LCM bus(url);

@@ -37,7 +37,6 @@ void RunCollector::onMetrics(const metrics_t& m) {
   if (m.tick <= committed_ || window_.count(m.tick)) return;
   ++received_;
   if (m.tick < newest_) ++recovered_;
-  window_.emplace(m.tick, m);
   if (m.tick > newest_) {
     newest_ = m.tick;
     lastRms_ = m.rms_error;
@@ -46,6 +45,13 @@ void RunCollector::onMetrics(const metrics_t& m) {
     power_ = m.power;
     pathLengths_ = m.path_length;
   }
+  if (window_.empty() && m.tick == committed_ + 1) {  // in order, nothing missing: kept as is
+    MetricsSample s;
+    net::fromMessage(m, s);
+    commit(s, net::distributionOf(m));
+    return;
+  }
+  window_.emplace(m.tick, m);
   advance(newest_ - kWindow - 1);  // the window: at most kWindow ticks after a missing one
 }
 

@@ -23,6 +23,9 @@ struct Counters {
     return rejectedDecode + rejectedInvalid + rejectedMission + rejectedUnsigned + rejectedForged +
            rejectedReplayed;
   }
+  /// Adds every counter of `o`; each sum stops at the largest int64 (a forged sequence
+  /// number makes `dropped` that large).
+  Counters& operator+=(const Counters& o);
   /// "received 10 dropped 0 rejected 2 (decode 1 invalid 0 mission 1 unsigned 0 forged 0
   /// replayed 0) reordered 0 publish_failures 0"
   std::string line() const;

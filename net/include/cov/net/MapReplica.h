@@ -38,7 +38,8 @@ class MapReplica {
 
   /// Buffers a delta (or, realtime and due, applies it at once). Realtime: the sender's
   /// previous delta (`prev_tick`) is expected; missing, it is marked so (expect()).
-  void addDelta(const coverage_delta_t& msg, double now = 0.0);
+  /// @return whether that marked a delta missing
+  bool addDelta(const coverage_delta_t& msg, double now = 0.0);
   /// The same for one's own deposit (it is not waited for from the bus).
   void addDeposit(int agent, std::int64_t tick, const CoveragePatch& patch);
 
@@ -53,10 +54,10 @@ class MapReplica {
   /// Realtime: agent's delta of `step` exists (a later delta's prev_tick, a status' last
   /// delta); unless held, applied, or older than what the map was built from, it is marked
   /// missing since `now`. A missing slot that a newer step needs is a loss (takeLoss).
-  void expect(int agent, std::int64_t step, double now);
-  /// Deltas marked missing now, and ever (a new mark changes the latter).
+  /// @return whether it was marked missing now
+  bool expect(int agent, std::int64_t step, double now);
+  /// Deltas marked missing now.
   std::size_t missingCount() const { return missingCount_; }
-  std::int64_t missingMarked() const { return missingMarked_; }
   /// Calls f(agent, step, since) for each missing delta, in agent order (agents × window
   /// slots visited: call it only when missingCount() > 0).
   template <class F>
@@ -133,8 +134,11 @@ class MapReplica {
   void stepDecay();
   void apply(int agent, std::int64_t tick, const CoveragePatch& p);
   void applyHeld(int agent, Held& h);
-  /// Lockstep: the deposits of steps <= `step` still pending are not part of the truth.
-  void dropPendingUpTo(std::int64_t step);
+  /// Lockstep, the map past `step`: the deposits of `step` still pending are not part of the
+  /// truth (not a contributor's).
+  void dropPending(std::int64_t step);
+  /// The map moved from tick `from`: applies the pending deposits that became due.
+  void applyDueSince(std::int64_t from);
 
   CoverageMap map_;
   double dt_;
@@ -147,7 +151,6 @@ class MapReplica {
   std::vector<std::int64_t> base_;    // steps <= base_ are in the map it was built from
   std::size_t pendingCount_{0};
   std::size_t missingCount_{0};
-  std::int64_t missingMarked_{0};
   std::int64_t repaired_{0};
   std::vector<std::int64_t> applied_;
   std::int64_t lateDiscarded_{0};

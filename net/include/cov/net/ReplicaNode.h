@@ -130,18 +130,22 @@ class ReplicaNode {
   void askDeltas(const tick_t& m, double now);
   /// Lockstep: asks cov-sim for the ticks between the map's and m.
   void askTicks(const tick_t& m, double now);
+  /// The same for the ticks first..last.
   void sendRequest(std::int8_t kind, int agent, std::int64_t first, std::int64_t last);
   /// Realtime: asks the owners for the deltas the map knows it misses (when due); gives up
   /// those missing for longer than the deadline.
+  /// After a delta or a status: asks for the deltas marked missing (at once for a new mark,
+  /// after the grace).
+  void noteMissing(bool newlyMarked, double now);
   void askMissing(double now);
-  void sendRequest(int agent);  // a DELTA request of the steps in request_.ticks
+  /// Publishes request_ as a request of `kind` for `agent` with its ticks, counted; clears them.
+  void sendRequest(std::int8_t kind, int agent);
   /// The mission is over: says so at once, with the last delta, for a peer's tail repair.
   void endMission(double now);
 
   std::deque<tick_t> ticks_;  // in increasing tick, each once
-  std::int64_t newestTick_{-1};
-  DeadlineWatch deltaWait_;  // for the deltas of the step before a tick
-  DeadlineWatch tickWait_;   // for a tick missed on the bus
+  DeadlineWatch deltaWait_;   // for the deltas of the step before a tick
+  DeadlineWatch tickWait_;    // for a tick missed on the bus
   Backoff deltaAsk_;
   std::int64_t deltaAskTick_{-1};  // the tick whose deltas deltaAsk_ asks for
   std::size_t deltaAsked_{0};      // how many were asked for (then repaired, or given up)

@@ -54,5 +54,7 @@ class TeamKey {
 /// The key file a process uses: `flag` (--key-file) when given, else $COV_KEY_FILE, else
 /// none (an empty string).
 std::string resolveKeyFile(const std::string& flag);
+/// The key of `resolveKeyFile(flag)`, or none. @throw std::runtime_error as TeamKey::load
+std::shared_ptr<const TeamKey> loadTeamKey(const std::string& flag);
 
 }  // namespace cov::net

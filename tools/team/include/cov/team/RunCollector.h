@@ -55,6 +55,8 @@ class RunCollector {
   std::int64_t recovered() const { return recovered_; }
   /// repair_t requests published.
   std::int64_t repairRequests() const { return requests_; }
+  /// Samples held in memory, waiting for a missing tick before them (at most kWindow).
+  std::size_t held() const { return window_.size(); }
 
   /// Asks cov-sim again for the ticks missing below the newest received, every kRepairEvery
   /// wall seconds (cov-launch calls it; cov-analyze, reading a log, does not).
