@@ -57,6 +57,7 @@ if(COV_BUILD_BENCH)
 endif()
 
 include(cmake/CovInstall.cmake)
+include(cmake/CovPackage.cmake)
 
 message(STATUS "persistent_coverage ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, "
                "warnings as errors ${COV_WARNINGS_AS_ERRORS}, tests ${COV_BUILD_TESTS}, "

@@ -22,8 +22,9 @@ add_custom_target(cov_lcmtypes_cpp DEPENDS ${COV_LCM_HEADERS})
 
 # Installed (the layout: cmake/CovInstall.cmake): the .lcm sources, and the C++ headers beside
 # libcov's, in include/cov/ as the generated code includes them ("cov/tick_t.hpp").
-install(FILES ${COV_LCM_TYPES} DESTINATION ${CMAKE_INSTALL_DATADIR}/cov/lcmtypes/cov)
-install(FILES ${COV_LCM_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cov)
+install(FILES ${COV_LCM_TYPES} DESTINATION ${CMAKE_INSTALL_DATADIR}/cov/lcmtypes/cov
+        COMPONENT runtime)
+install(FILES ${COV_LCM_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cov COMPONENT dev)
 
 # The headers as SYSTEM includes: the generated code is not held to the project's warnings.
 add_library(cov_lcmtypes INTERFACE)

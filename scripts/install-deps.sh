@@ -12,6 +12,7 @@ packages=(
   liblcm-dev liblcm-bin libglib2.0-dev libsodium-dev
   gnuplot-nox nlohmann-json3-dev
   iproute2 nftables
+  dpkg-dev file systemd
   "$@"
 )
 
