@@ -344,7 +344,13 @@ void SimNode::poll() {
     }
     return;
   }
-  // Realtime: every dt/rtf, with what each agent last commanded.
+  // Realtime: every dt/rtf, with what each agent last commanded. The clock starts once every
+  // ready agent has answered tick 0 (or the deadline passed): a tick 0 lost by every replica
+  // would leave none with a map for the others to sync from (docs/ARCHITECTURE.md "Realtime").
+  if (tick_ == 0 && resumedAt_ < 0 && !everyCommandIn() && now - runStart_ < options_.deadline) {
+    nextStepAt_ = now + dt_ / options_.rtf;
+    return;
+  }
   while (phase_ == Phase::kRunning && now >= nextStepAt_) {
     for (int i = 0; i < agents_; ++i) {
       const auto k = static_cast<std::size_t>(i);

@@ -142,6 +142,47 @@ TEST(SimNode, StepsOnlyWithEveryLiveAgentsCommandAndTheObjectivesOfAnObjectiveTi
   EXPECT_EQ(metrics.got.back().mean_power, 0.0);
 }
 
+// Realtime: the clock starts once every ready agent has answered tick 0; until then tick 0
+// goes again (a tick 0 lost by every replica leaves none with a map to start from). Past the
+// deadline it starts without the answers.
+TEST(SimNode, RealtimeStartsItsClockOnceEveryReadyAgentHasAnsweredTickZero) {
+  for (const bool answer : {true, false}) {
+    SCOPED_TRACE(answer ? "answered" : "never answered");
+    Stage stage;
+    net::NodeOptions o = lockstep();
+    o.mode = net::Mode::kRealtime;
+    o.rtf = 100.0;  // a step every millisecond
+    o.deadline = 0.3;
+    SimNode sim(stage.lcm, twoAgents(), o);
+    Inbox<tick_t> ticks;
+    ticks.listen(stage.listener, net::kTickChannel);
+    const auto runFor = [&](double seconds) {
+      const double until = net::nowSeconds() + seconds;
+      while (net::nowSeconds() < until) {
+        stage.settle(sim);
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+      }
+    };
+    stage.coordinator.publishStatus("cov-coordinator", -1, status_t::READY, -1);
+    stage.agent0.publishStatus("cov-agent", 0, status_t::READY, -1);
+    stage.agent1.publishStatus("cov-agent", 1, status_t::READY, -1);
+    runFor(0.1);  // 100 step periods, well inside the deadline
+    EXPECT_EQ(sim.tick(), 0);
+    ASSERT_GE(ticks.got.size(), 2u);  // tick 0, and tick 0 again
+    for (const tick_t& t : ticks.got) EXPECT_EQ(t.tick, 0);
+    if (answer) {
+      command_t c0 = commandOf(0, 0, Vec2(1, 0), 100.0), c1 = commandOf(1, 0, Vec2(0, 1), 100.0);
+      stage.agent0.publish(net::kCommandChannel, c0);
+      stage.agent1.publish(net::kCommandChannel, c1);
+      runFor(0.05);
+      EXPECT_GT(sim.tick(), 0);
+    } else {
+      runFor(0.35);  // past the deadline
+      EXPECT_GT(sim.tick(), 0);
+    }
+  }
+}
+
 TEST(SimNode, StartedIntoARunningTeamResumesFromTheCoordinatorsKeyframe) {
   Stage stage;
   SimNode sim(stage.lcm, twoAgents(), lockstep());
