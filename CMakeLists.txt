@@ -40,6 +40,7 @@ add_subdirectory(sim)
 add_subdirectory(agent)
 add_subdirectory(coordinator)
 add_subdirectory(tools)
+add_subdirectory(examples)
 
 if(COV_BUILD_TESTS)
   enable_testing()

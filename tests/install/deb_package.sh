@@ -44,7 +44,8 @@ services="/etc/cov/cov.env
 /usr/lib/systemd/system/cov-coordinator.service
 /usr/lib/systemd/system/cov-sim.service
 /usr/lib/sysusers.d/cov.conf
-/usr/share/doc/cov/README.md"
+/usr/share/doc/cov/README.md
+/usr/share/doc/cov/ROBOTS.md"
 expected=$(printf '%s\n%s\n' "$(cat "$WORK/plain.txt")" "$services" | sort)
 got=$(sort "$WORK/rt.txt" "$WORK/dev.txt")
 [ "$expected" = "$got" ] || { diff <(echo "$expected") <(echo "$got") || true; fail "the packages' files differ from cmake --install's + the services' (< missing, > extra)"; }
