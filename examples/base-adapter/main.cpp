@@ -117,7 +117,10 @@ int main(int argc, char** argv) {
       if (fresh || now >= next) cov::base::writeLine(stdout, adapter.output());
       if (now >= next) next = now + period;
     }
-    cov::base::writeLine(stdout, {});  // stopped: the wheels held
+    cov::base::CommandFollower::Output stopped = adapter.output();  // the wheels held
+    stopped.holding = true;
+    stopped.wheels = {};
+    cov::base::writeLine(stdout, stopped);
     if (!o.quiet)
       std::fprintf(stderr, "cov-base-adapter: counters: %s\n", adapter.counters().line().c_str());
     return 0;

@@ -15,3 +15,11 @@ add_test(NAME examples.base_adapter_cli
                  $<TARGET_FILE:cov-base-adapter> ${PROJECT_SOURCE_DIR}/scenarios/paper-sim1.ini
                  ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(examples.base_adapter_cli PROPERTIES TIMEOUT 60)
+
+# The adapter beside a real team in a network namespace (root; skipped without).
+add_test(NAME examples.base_adapter_team
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/base_adapter_team.sh
+                 $<TARGET_FILE_DIR:cov-launch> ${PROJECT_SOURCE_DIR}/scenarios/paper-sim1.ini
+                 ${CMAKE_CURRENT_BINARY_DIR}/team)
+set_tests_properties(examples.base_adapter_team PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77
+                                                          LABELS "lcm;multiprocess")
