@@ -117,7 +117,9 @@ bool AgentNode::onStep(const tick_t& m) {
 void AgentNode::decide(const tick_t& m) {
   const pose_t& pose = m.poses[static_cast<std::size_t>(id_)];
   const Vec2 p(pose.x, pose.y);
-  const AgentDecision& d = controller_.decide(replica_.map(), p, assignment_.point, dt_);
+  controller_.decide(replica_.map(), p, assignment_.point, dt_);
+  // The stages after the motion law, as Mission::step runs them.
+  const AgentDecision& d = controller_.guardWalls(replica_.map().domain(), p, dt_);
   decidedTick_ = m.tick;
   ++decisions_;
   const CoveragePatch& dep = controller_.deposit();

@@ -58,5 +58,32 @@ TEST(Domain, MaskAndFieldsFromPngsWithTheTopRowAtHighY) {
   EXPECT_DOUBLE_EQ(d.uncoveredError(), 6 * 1e4);
 }
 
+TEST(Domain, ObstaclesLeaveDxAndAreKeptApartFromTheMask) {
+  // 4×2 image, one pixel a cell: the top row's first pixel black (occupied), the rest white.
+  cv::Mat img(2, 4, CV_8U, cv::Scalar(255));
+  img.at<std::uint8_t>(0, 0) = 0;
+  const std::string path = std::string(COV_TEST_TMP_DIR) + "/domain_obstacles.png";
+  ASSERT_TRUE(cv::imwrite(path, img));
+  Domain d(Domain::Geometry{0, 4, 0, 2, 1.0});
+  EXPECT_FALSE(d.hasObstacles());
+  d.setInside(3, 0, false);  // masked out, free: not covered, may be driven over
+  d.loadObstaclesPng(path);
+  EXPECT_TRUE(d.hasObstacles());
+  EXPECT_EQ(d.occupiedCount(), 1u);
+  EXPECT_TRUE(d.occupied(0, 1));  // image row 0 is the top: cy = 1
+  EXPECT_FALSE(d.inside(0, 1));
+  EXPECT_FALSE(d.occupied(3, 0));
+  EXPECT_FALSE(d.inside(3, 0));
+  EXPECT_EQ(d.insideCount(), 6u);
+  EXPECT_DOUBLE_EQ(d.phiIntegral(), 6.0);
+  // An occupied cell stays out of D_x whatever the mask says.
+  d.setInside(0, 1, true);
+  EXPECT_FALSE(d.inside(0, 1));
+  EXPECT_FALSE(d.occupied(-1, 0));  // off the grid: not occupied
+
+  Domain other(Domain::Geometry{0, 8, 0, 2, 1.0});  // 8×2 cells: the 4×2 image is refused
+  EXPECT_THROW(other.loadObstaclesPng(path), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace cov

@@ -25,3 +25,13 @@ inline CoverageMap paperMap(std::shared_ptr<const Domain> d) {
 }
 
 }  // namespace cov::test
+
+namespace cov::test {
+
+/// Marks the cells [cx0, cx1] × [cy0, cy1] occupied (a wall, docs/MODEL.md §10).
+inline void addWall(Domain& d, int cx0, int cy0, int cx1, int cy1) {
+  for (int cy = cy0; cy <= cy1; ++cy)
+    for (int cx = cx0; cx <= cx1; ++cx) d.setOccupied(cx, cy, true);
+}
+
+}  // namespace cov::test

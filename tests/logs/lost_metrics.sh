@@ -11,7 +11,7 @@ rm -rf "$OUT" && mkdir -p "$OUT"
 "$BIN/cov-analyze" "$OUT/lossy.lcm" --scenario "$MISSION/scenario.ini" --out "$OUT/a" --no-plots \
   --no-frames --quiet > /dev/null 2> "$OUT/err" || { cat "$OUT/err"; exit 1; }
 grep warning "$OUT/err" || true
-grep -q '"metrics_missing": 10$' "$OUT/a/summary.json" || { grep metrics_missing "$OUT/a/summary.json"; exit 1; }
+grep -Eq '"metrics_missing": 10,?$' "$OUT/a/summary.json" || { grep metrics_missing "$OUT/a/summary.json"; exit 1; }
 [ "$(json_value "$OUT/a/analysis.json" truth_interpolated)" -eq 10 ]
 [ "$(wc -l < "$OUT/a/metrics.csv")" -eq 1002 ] || { echo "rows: $(wc -l < "$OUT/a/metrics.csv")"; exit 1; }
 # Rows of ticks k (line k + 2): the 10 lost are k = 99, 199, ..., 999.

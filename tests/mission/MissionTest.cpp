@@ -1,5 +1,6 @@
 #include <cov/mission/Mission.h>
 #include <gtest/gtest.h>
+#include <helpers/Domains.h>
 #include <helpers/Scenarios.h>
 
 #include <cmath>
@@ -89,6 +90,41 @@ TEST(Mission, HeterogeneousTeamKeepsEachClassParameters) {
   EXPECT_EQ(m.agentClass()[7], 1);
   m.run();
   EXPECT_LE(m.pathLengths()[7], 1.0 * 5.0 + 1e-9);
+}
+
+TEST(Mission, AroundWallsNoBodyEntersAnObstacleAndNoObjectiveLiesInOne) {
+  // The paper's team on 100 × 100 split by a wall at x ∈ [50, 52) with one door y ∈ [45, 55)
+  // and a 10 × 10 pillar at [20, 30)²; 200 time units. Every step: no agent's cell occupied,
+  // every objective in a free cell of D_x; the mission's incursion count stays 0.
+  auto d = test::squareDomain(100.0, 100.0);
+  test::addWall(*d, 50, 0, 51, 44);
+  test::addWall(*d, 50, 55, 51, 99);
+  test::addWall(*d, 20, 20, 29, 29);
+  Mission m(test::paperScenario(50.0, 200.0), d, Mission::Options{3, std::nullopt});
+  int objectivesSeen = 0;
+  int crossings = 0;  // an agent passing from one side of the wall to the other
+  std::vector<bool> left;
+  for (const Vec2& p : m.positions()) left.push_back(p.x() < 51.0);
+  while (!m.done()) {
+    m.step();
+    for (std::size_t i = 0; i < left.size(); ++i) {
+      const Vec2& p = m.positions()[i];
+      if ((p.x() < 51.0) != left[i]) ++crossings;
+      left[i] = p.x() < 51.0;
+      const auto c = d->cellAt(p);
+      ASSERT_TRUE(!c || !d->occupied(c->cx, c->cy)) << p.transpose() << " at " << m.time();
+    }
+    for (const Objective& o : m.selector().objectives()) {
+      ++objectivesSeen;
+      ASSERT_FALSE(d->occupied(o.cell.cx, o.cell.cy)) << o.position.transpose();
+      ASSERT_TRUE(d->inside(o.cell.cx, o.cell.cy));
+      const auto c = d->cellAt(o.position);
+      ASSERT_TRUE(c && !d->occupied(c->cx, c->cy));
+    }
+  }
+  EXPECT_GT(objectivesSeen, 0);
+  EXPECT_EQ(m.obstacleIncursions(), 0);
+  EXPECT_GT(crossings, 0);  // through the door, the only way
 }
 
 }  // namespace

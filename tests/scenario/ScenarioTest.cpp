@@ -86,6 +86,7 @@ void expectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.geometry.yMax, b.geometry.yMax);
   EXPECT_EQ(a.geometry.resolution, b.geometry.resolution);
   EXPECT_EQ(a.maskPng, b.maskPng);
+  EXPECT_EQ(a.obstaclesPng, b.obstaclesPng);
   EXPECT_EQ(a.A, b.A);
   EXPECT_EQ(a.B, b.B);
   expectSameField(a.target, b.target);
@@ -529,6 +530,44 @@ TEST(Scenario, UnloadablePngIsAnError) {
   expectError(
       [&] { Scenario::parse(kMinimal + "[coverage]\ntarget_map = half.png\n", "m.ini", base); },
       {"m.ini", "[coverage]", "target_range", "missing"});
+}
+
+TEST(Scenario, ObstaclesAreLoadedAndTheirBadInputsNamed) {
+  // A 10 × 10 grid; the image has a 4 × 4 occupied block at cells x 3..6, y 3..6.
+  const fs::path dir = tmpDir("obstacles");
+  cv::Mat img(10, 10, CV_8UC1, cv::Scalar(255));
+  img(cv::Rect(3, 3, 4, 4)).setTo(cv::Scalar(0));
+  ASSERT_TRUE(cv::imwrite((dir / "block.png").string(), img));
+  ASSERT_TRUE(cv::imwrite((dir / "small.png").string(), cv::Mat(5, 10, CV_8UC1, cv::Scalar(255))));
+  ASSERT_TRUE(cv::imwrite((dir / "full.png").string(), cv::Mat(10, 10, CV_8UC1, cv::Scalar(0))));
+  const std::string base = dir.string();
+  const std::string grid = "[domain]\nx_max = 10\ny_max = 10\n";
+  const Scenario s = Scenario::parse(kMinimal + grid + "obstacles = block.png\n", "o.ini", base);
+  EXPECT_EQ(s.obstaclesPng, (dir / "block.png").lexically_normal().string());
+  const auto d = s.buildDomain();
+  EXPECT_EQ(d->occupiedCount(), 16u);
+  EXPECT_TRUE(d->occupied(3, 3));
+  EXPECT_FALSE(d->inside(6, 6));
+  EXPECT_EQ(d->insideCount(), 84u);
+  expectSameScenario(s, Scenario::parse(s.dump(), s.file));
+
+  expectError([&] { Scenario::parse(kMinimal + grid + "obstacles = small.png\n", "o.ini", base); },
+              {"o.ini", "[domain]", "obstacles", "small.png", "10x5 pixels", "10x10 cells"});
+  expectError([&] { Scenario::parse(kMinimal + grid + "obstacles = full.png\n", "o.ini", base); },
+              {"o.ini", "[domain]", "obstacles", "full.png", "no free cell"});
+  expectError([&] { Scenario::parse(kMinimal + grid + "obstacles = none.png\n", "o.ini", base); },
+              {"o.ini", "[domain]", "obstacles", "none.png", "no such file"});
+  // A start at (5, 5) is inside the block; (2.5, 2.5) is free.
+  expectError(
+      [&] {
+        Scenario::parse("[team]\nclasses = robot\n[robot]\nstarts = 2.5 2.5; 5 5\n" + grid +
+                            "obstacles = block.png\n",
+                        "o.ini", base);
+      },
+      {"o.ini", "[robot]", "starts", "\"2.5 2.5; 5 5\"", "(5, 5)", "occupied", "block.png"});
+  EXPECT_NO_THROW(Scenario::parse(
+      "[team]\nclasses = robot\n[robot]\nstarts = 2.5 2.5\n" + grid + "obstacles = block.png\n",
+      "o.ini", base));
 }
 
 TEST(Scenario, OverridesChangeValues) {

@@ -120,6 +120,7 @@ report::RunResult runMission(const Scenario& scenario, std::shared_ptr<const Dom
   }
   r.samples = m.metrics().samples();
   r.pathLengths = m.pathLengths();
+  r.obstacleIncursions = m.obstacleIncursions();
   r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -1,5 +1,6 @@
 #include <cov/core/Domain.h>
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -31,6 +32,7 @@ Domain::Domain(const Geometry& g) : geometry_(g) {
   // MRPT rounds the extent to whole cells: keep the geometry it actually made.
   geometry_.xMax = phi_.getXMax();
   geometry_.yMax = phi_.getYMax();
+  occupied_.assign(cellCount(), 0);
   refreshSums();
 }
 
@@ -101,7 +103,8 @@ void Domain::loadMaskPng(const std::string& path) {
                   geometry_.resolution);
   loadGreyPng(path, 0.0, 1.0, grey);
   auto g = grey.begin();
-  for (auto m = mask_.begin(); m != mask_.end(); ++m, ++g) *m = (*g >= 0.5) ? 1 : 0;
+  auto o = occupied_.begin();
+  for (auto m = mask_.begin(); m != mask_.end(); ++m, ++g, ++o) *m = (*g >= 0.5 && !*o) ? 1 : 0;
   refreshSums();
 }
 
@@ -112,11 +115,44 @@ void Domain::setInside(int cx, int cy, bool in) {
        << sizeY_ << " grid";
     throw std::out_of_range(os.str());
   }
-  mask_.begin()[static_cast<std::ptrdiff_t>(linearIndex(cx, cy))] = in ? 1 : 0;
+  const std::size_t i = linearIndex(cx, cy);
+  mask_.begin()[static_cast<std::ptrdiff_t>(i)] = in && !occupied(i) ? 1 : 0;
+  refreshSums();
+}
+
+void Domain::loadObstaclesPng(const std::string& path) {
+  const cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  if (img.empty()) throw std::runtime_error("Domain: cannot read image '" + path + "'");
+  if (img.cols != sizeX_ || img.rows != sizeY_) {
+    std::ostringstream os;
+    os << "the image is " << img.cols << "x" << img.rows << " pixels, the grid " << sizeX_ << "x"
+       << sizeY_ << " cells: draw one pixel a cell";
+    throw std::invalid_argument(os.str());
+  }
+  for (int cy = 0; cy < sizeY_; ++cy)
+    for (int cx = 0; cx < sizeX_; ++cx) {
+      const std::size_t i = linearIndex(cx, cy);
+      occupied_[i] = img.at<std::uint8_t>(sizeY_ - 1 - cy, cx) < 128 ? 1 : 0;
+      if (occupied_[i]) mask_.begin()[static_cast<std::ptrdiff_t>(i)] = 0;
+    }
+  refreshSums();
+}
+
+void Domain::setOccupied(int cx, int cy, bool occupied) {
+  if (!onGrid(cx, cy)) {
+    std::ostringstream os;
+    os << "Domain::setOccupied(): cell (" << cx << ", " << cy << ") is off the " << sizeX_ << "x"
+       << sizeY_ << " grid";
+    throw std::out_of_range(os.str());
+  }
+  const std::size_t i = linearIndex(cx, cy);
+  occupied_[i] = occupied ? 1 : 0;
+  if (occupied) mask_.begin()[static_cast<std::ptrdiff_t>(i)] = 0;
   refreshSums();
 }
 
 void Domain::refreshSums() {
+  occupiedCount_ = static_cast<std::size_t>(std::count(occupied_.begin(), occupied_.end(), 1));
   insideCount_ = 0;
   phiIntegral_ = 0.0;
   invTarget_.resize(cellCount());

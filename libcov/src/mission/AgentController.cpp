@@ -1,5 +1,8 @@
 #include <cov/mission/AgentController.h>
+#include <cov/motion/WallGuard.h>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "util/Lanes.h"
@@ -7,8 +10,9 @@
 namespace cov {
 
 AgentController::AgentController(std::unique_ptr<ActionShape> shape,
-                                 std::unique_ptr<PowerLaw> power, const MotionParams& motion)
-    : shape_(std::move(shape)), power_(std::move(power)), motion_(motion) {
+                                 std::unique_ptr<PowerLaw> power, const MotionParams& motion,
+                                 double bodyRadius)
+    : shape_(std::move(shape)), power_(std::move(power)), motion_(motion), bodyRadius_(bodyRadius) {
   if (!shape_ || !power_) throw std::invalid_argument("AgentController: null shape or power law");
 }
 
@@ -18,7 +22,20 @@ const AgentDecision& AgentController::decide(const CoverageMap& map, const Vec2&
   d.footprint = Footprint::evaluate(map, *shape_, radius(), position, deposit_);
   // No footprint on D_x (the agent is off the domain): no error to act on, no power spent.
   d.power = d.footprint.cells > 0 ? power_->power(d.footprint.weightedError) : 0.0;
-  d.motion = motion_.command(d.footprint, position, objective);
+  const Domain& domain = map.domain();
+  if (!domain.hasObstacles() || !objective) {
+    d.motion = motion_.command(d.footprint, position, objective);  // eq. (11) bit for bit
+  } else {
+    if (!field_ || &field_->domain() != &domain)
+      field_ = std::make_unique<GeodesicField>(map.domainPtr(), bodyRadius_);
+    field_->setGoal(*objective);
+    // Look ahead as far as the footprint reaches (docs/MODEL.md §10).
+    const int lookahead = std::max(1, static_cast<int>(std::ceil(radius() / domain.resolution())));
+    const std::optional<GlobalPull> pull = field_->guide(position, lookahead);
+    // No way on the grid (the objective walled off): eq. (11)'s line, which the guard stops.
+    d.motion = pull ? motion_.command(d.footprint, pull)
+                    : motion_.command(d.footprint, position, objective);
+  }
 
   // α = K·σ̃ held over the step, integrated exactly (docs/MODEL.md §4); σ̃ = σ/normaliser.
   const double scale =
@@ -26,6 +43,16 @@ const AgentDecision& AgentController::decide(const CoverageMap& map, const Vec2&
   lanes::scale(deposit_.increments.data(), deposit_.increments.size(), scale);
   deposit_.stamp = map.time() + dt;
   return d;
+}
+
+}  // namespace cov
+
+namespace cov {
+
+const AgentDecision& AgentController::guardWalls(const Domain& domain, const Vec2& position,
+                                                 double dt) {
+  decision_.motion.u = cov::guardWalls(domain, bodyRadius_, position, decision_.motion.u, dt);
+  return decision_;
 }
 
 }  // namespace cov

@@ -1,5 +1,6 @@
 #include <cov/mission/Mission.h>
 #include <cov/mission/Team.h>
+#include <cov/motion/WallGuard.h>
 
 #include <stdexcept>
 
@@ -44,10 +45,13 @@ void Mission::step() {
   map_.advanceTo(startTime_ + static_cast<double>(stepIndex_ + 1) * dt_);
   for (const AgentController& a : agents_) map_.applyPatch(a.deposit());
 
+  const Domain& domain = map_.domain();
   for (std::size_t i = 0; i < agents_.size(); ++i) {
-    const Vec2 u = agents_[i].last().motion.u;
+    const Vec2 u = agents_[i].guardWalls(domain, positions_[i], dt_).motion.u;
     positions_[i] += u * dt_;  // ṗ = u (holonomic); D_p = R²
     pathLengths_[i] += u.norm() * dt_;
+    // O((2r/h + 3)²) cells per agent, with obstacles only.
+    if (overlapsObstacle(domain, positions_[i], agents_[i].bodyRadius())) ++obstacleIncursions_;
   }
   ++stepIndex_;
   metrics_.record(map_, powerSum / static_cast<double>(agents_.size()),

@@ -1,4 +1,5 @@
 #include <cov/mission/Team.h>
+#include <cov/motion/WallGuard.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,7 +29,10 @@ std::vector<Vec2> teamStarts(const Scenario& scenario, const Domain& domain, std
         const Vec2 p(g.xMin + unit(rng) * (g.xMax - g.xMin),
                      g.yMin + unit(rng) * (g.yMax - g.yMin));
         const auto cell = domain.cellAt(p);
-        if (cell && domain.inside(cell->cx, cell->cy)) {
+        // In D_x, the body clear of every occupied cell (docs/MODEL.md §10); without
+        // obstacles the second test always holds and the draws are the paper's.
+        if (cell && domain.inside(cell->cx, cell->cy) &&
+            !overlapsObstacle(domain, p, c.bodyRadius)) {
           starts.push_back(p);
           break;
         }
@@ -47,7 +51,8 @@ std::vector<int> teamClasses(const Scenario& scenario) {
 }
 
 AgentController makeAgentController(const AgentClass& c, const std::optional<PowerParams>& power) {
-  return AgentController(makeActionShape(c.shape), makePowerLaw(power.value_or(c.power)), c.motion);
+  return AgentController(makeActionShape(c.shape), makePowerLaw(power.value_or(c.power)), c.motion,
+                         c.bodyRadius);
 }
 
 AgentController makeAgentController(const Scenario& scenario, int id,

@@ -20,6 +20,18 @@ MotionLaw::MotionLaw(const MotionParams& params) : params_(params) {
 
 MotionCommand MotionLaw::command(const FootprintIntegrals& f, const Vec2& p,
                                  const std::optional<Vec2>& objective) const {
+  // eq. (11)'s straight line to the objective (docs/MODEL.md §3).
+  std::optional<GlobalPull> pull;
+  if (objective) {
+    const Vec2 to = *objective - p;
+    const double dist = to.norm();
+    if (dist > 0.0) pull = GlobalPull{to / dist, dist};
+  }
+  return command(f, pull);
+}
+
+MotionCommand MotionLaw::command(const FootprintIntegrals& f,
+                                 const std::optional<GlobalPull>& pull) const {
   MotionCommand c;
   c.varsigma = f.varsigma;
   // ς ≤ 1 whenever Λ ≥ 0 (eq. 12); the clamp keeps |u| ≤ k even for a map driven negative.
@@ -32,11 +44,7 @@ MotionCommand MotionLaw::command(const FootprintIntegrals& f, const Vec2& p,
   if (gn > 0.0 && std::isfinite(gn)) c.uLocHat = f.gradient / gn;
 
   // eqs. (10)–(11), pointing to the objective (docs/MODEL.md §3).
-  if (objective) {
-    const Vec2 to = *objective - p;
-    const double dist = to.norm();
-    if (dist > 0.0) c.uGlo = std::tanh(2.0 * dist / params_.radius) * (to / dist);
-  }
+  if (pull) c.uGlo = std::tanh(2.0 * pull->distance / params_.radius) * pull->direction;
 
   // eqs. (15)–(16): |u_cov| ≤ W_loc + W_glo = 1, so |u| ≤ k.
   c.u = params_.maxSpeed * (1.0 - sPlus) * (c.wLoc * c.uLocHat + c.wGlo * c.uGlo);

@@ -1,3 +1,4 @@
+#include <cov/motion/WallGuard.h>
 #include <cov/objectives/Assignment.h>
 #include <cov/scenario/Scenario.h>
 #include <cov/util/Numbers.h>
@@ -20,8 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kDomainKeys{"x_min", "x_max",      "y_min",
-                                           "y_max", "resolution", "mask"};
+const std::vector<std::string> kDomainKeys{"x_min",      "x_max", "y_min",    "y_max",
+                                           "resolution", "mask",  "obstacles"};
 const std::vector<std::string> kCoverageKeys{
     "A", "B", "target", "target_map", "target_range", "priority", "priority_map", "priority_range"};
 const std::vector<std::string> kMissionKeys{"dt", "duration", "seed"};
@@ -327,6 +328,23 @@ std::vector<std::string> readClassNames(const ScenarioIni& ini) {
   return names;
 }
 
+// With obstacles: D_x keeps a cell, and no explicit start puts a body into an occupied cell
+// (the wall guard keeps a body out, it cannot take one out; docs/MODEL.md §10).
+void checkFreeSpace(const ScenarioIni& ini, const Scenario& s) {
+  const std::shared_ptr<const Domain> d = s.buildDomain();
+  if (d->insideCount() == 0)
+    ini.fail("domain", "obstacles",
+             "leaves no free cell in D_x (" + std::to_string(d->occupiedCount()) + " of " +
+                 std::to_string(d->cellCount()) + " cells occupied)");
+  for (const AgentClass& c : s.classes)
+    for (const Vec2& p : c.starts)
+      if (overlapsObstacle(*d, p, c.bodyRadius))
+        ini.fail(c.name, "starts",
+                 "start (" + shortestText(p.x()) + ", " + shortestText(p.y()) +
+                     ") puts the body (radius " + shortestText(c.bodyRadius) +
+                     ") into an occupied cell of [domain] obstacles = " + s.obstaclesPng);
+}
+
 }  // namespace
 
 std::string scenarioStrategiesHelp() {
@@ -375,6 +393,10 @@ std::shared_ptr<Domain> Scenario::buildDomain() const {
   wrap("[domain]", [&] { d = std::make_shared<Domain>(geometry); });
   if (!maskPng.empty()) {
     wrap("[domain] mask = \"" + maskPng + "\"", [&] { d->loadMaskPng(maskPng); });
+  }
+  if (!obstaclesPng.empty()) {
+    wrap("[domain] obstacles = \"" + obstaclesPng + "\"",
+         [&] { d->loadObstaclesPng(obstaclesPng); });
   }
   // Λ* or Φ: the constant, or the PNG stretched to [lo, hi].
   const auto field = [&](const FieldSpec& f, const std::string& key,
@@ -436,6 +458,8 @@ Scenario Scenario::parse(const std::string& text, const std::string& origin,
     ini.fail("domain", "resolution", "must not exceed the extent of the domain");
   }
   if (ini.has("domain", "mask")) s.maskPng = resolvePng(ini, "domain", "mask", baseDir);
+  if (ini.has("domain", "obstacles"))
+    s.obstaclesPng = resolvePng(ini, "domain", "obstacles", baseDir);
 
   // [coverage]
   s.A = ini.getDouble("coverage", "A", s.A);
@@ -489,6 +513,7 @@ Scenario Scenario::parse(const std::string& text, const std::string& origin,
     }
   }
   checkSizes(ini, s);
+  if (!s.obstaclesPng.empty()) checkFreeSpace(ini, s);
   return s;
 }
 
@@ -502,6 +527,7 @@ std::string Scenario::dump() const {
     << "y_max = " << shortestText(geometry.yMax) << "\n"
     << "resolution = " << shortestText(geometry.resolution) << "\n";
   if (!maskPng.empty()) o << "mask = \"" << maskPng << "\"\n";
+  if (!obstaclesPng.empty()) o << "obstacles = \"" << obstaclesPng << "\"\n";
 
   o << "\n[coverage]\n"
     << "A = " << shortestText(A) << "\n"

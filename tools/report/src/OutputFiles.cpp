@@ -79,6 +79,7 @@ void writeSummaryJson(const std::string& path, const std::string& scenario,
     o["wall_seconds"] = s.wallSeconds;
     o["mean_objectives"] = s.meanObjectives;
     o["metrics_missing"] = s.metricsMissing;
+    o["obstacle_incursions"] = s.obstacleIncursions;
     j["settings"].push_back(o);
   }
   auto f = openOut(path);

@@ -65,6 +65,7 @@ void SettingAccumulator::add(const RunResult& run) {
              static_cast<double>(run.pathLengths.size());
   wall_ += run.wallSeconds;
   metricsMissing_ += run.metricsMissing;
+  obstacleIncursions_ += run.obstacleIncursions;
   ++runs_;
 }
 
@@ -111,6 +112,7 @@ SettingSummary SettingAccumulator::finish() const {
   r.wallSeconds = wall_ / n;
   r.meanObjectives = objMean_ / n;
   r.metricsMissing = metricsMissing_;
+  r.obstacleIncursions = obstacleIncursions_;
   return r;
 }
 

@@ -92,8 +92,22 @@ class Domain {
   void loadTargetPng(const std::string& path, double lo, double hi);
   /// The mask from a PNG: pixels darker than mid-grey are outside D_x.
   void loadMaskPng(const std::string& path);
-  /// Sets one cell in or out of D_x.
+  /// Sets one cell in or out of D_x (an occupied cell stays out).
   void setInside(int cx, int cy, bool in);
+
+  /// The obstacles from a PNG of exactly sizeX() × sizeY() pixels, one a cell (row 0 at
+  /// high y): pixels darker than mid-grey are occupied. An occupied cell leaves D_x (no
+  /// coverage) and may not be entered (docs/MODEL.md §10); a cell the mask leaves out may be.
+  /// @throw std::runtime_error on an unreadable file; std::invalid_argument on another size.
+  void loadObstaclesPng(const std::string& path);
+  /// Marks one cell occupied (and out of D_x) or free (its D_x flag is left as it is).
+  void setOccupied(int cx, int cy, bool occupied);
+  /// Whether any cell is occupied: without obstacles the laws are the paper's, bit for bit.
+  bool hasObstacles() const { return occupiedCount_ > 0; }
+  std::size_t occupiedCount() const { return occupiedCount_; }
+  /// Whether a cell is occupied; cells off the grid are not.
+  bool occupied(std::size_t index) const { return occupied_[index] != 0; }
+  bool occupied(int cx, int cy) const { return onGrid(cx, cy) && occupied(linearIndex(cx, cy)); }
 
  private:
   void loadGreyPng(const std::string& path, double lo, double hi, ScalarGrid& out) const;
@@ -105,6 +119,8 @@ class Domain {
   ScalarGrid phi_;
   ScalarGrid target_;
   MaskGrid mask_;
+  std::vector<std::uint8_t> occupied_;  // 1 = occupied, cellCount() entries
+  std::size_t occupiedCount_{0};
   std::vector<double> invTarget_;
   std::vector<double> insideWeight_;
   std::size_t insideCount_{0};

@@ -5,6 +5,7 @@
 #include <cov/core/CoverageMap.h>
 #include <cov/core/CoveragePatch.h>
 #include <cov/motion/Footprint.h>
+#include <cov/motion/GeodesicField.h>
 #include <cov/motion/MotionLaw.h>
 
 #include <memory>
@@ -25,17 +26,25 @@ struct AgentDecision {
 class AgentController {
  public:
   AgentController(std::unique_ptr<ActionShape> shape, std::unique_ptr<PowerLaw> power,
-                  const MotionParams& motion);
+                  const MotionParams& motion, double bodyRadius = 0.0);
 
   /// Decides the step [t, t + dt] from the map at t. The deposit α·gain over the footprint
-  /// is left in deposit(), stamped t + dt. No allocation once the patch has grown to the
-  /// footprint's size (after the first call).
+  /// is left in deposit(), stamped t + dt. On a domain with obstacles the objective is
+  /// reached along its geodesic field (docs/MODEL.md §10), recomputed when the objective
+  /// moves. No allocation once the patch has grown to the
+  /// footprint's size and the field is built (after the first call).
   const AgentDecision& decide(const CoverageMap& map, const Vec2& position,
                               const std::optional<Vec2>& objective, double dt);
+
+  /// The wall guard (docs/MODEL.md §10) on the decided u, after any other filter of u and
+  /// before the kinematics: u limited so that the body at `position` enters no occupied
+  /// cell over the step. Without obstacles nothing changes.
+  const AgentDecision& guardWalls(const Domain& domain, const Vec2& position, double dt);
 
   const AgentDecision& last() const { return decision_; }
   const CoveragePatch& deposit() const { return deposit_; }
   double radius() const { return motion_.params().radius; }
+  double bodyRadius() const { return bodyRadius_; }
   const ActionShape& shape() const { return *shape_; }
   const PowerLaw& powerLaw() const { return *power_; }
   const MotionLaw& motionLaw() const { return motion_; }
@@ -44,6 +53,8 @@ class AgentController {
   std::unique_ptr<ActionShape> shape_;
   std::unique_ptr<PowerLaw> power_;
   MotionLaw motion_;
+  double bodyRadius_;
+  std::unique_ptr<GeodesicField> field_;  // on a domain with obstacles, from the first call
   AgentDecision decision_;
   CoveragePatch deposit_;
 };

@@ -52,6 +52,9 @@ class Mission {
   const MetricsTracker& metrics() const { return metrics_; }
   /// Distance travelled by each agent so far [units].
   const std::vector<double>& pathLengths() const { return pathLengths_; }
+  /// Agent-steps that ended with a body overlapping an occupied cell (docs/MODEL.md §10):
+  /// the wall guard keeps it 0.
+  long long obstacleIncursions() const { return obstacleIncursions_; }
   /// The class index of each agent.
   const std::vector<int>& agentClass() const { return classOf_; }
   /// The power law's name of the mission ("variable", or a constant such as "500").
@@ -71,6 +74,7 @@ class Mission {
   std::unique_ptr<ObjectiveSelector> selector_;
   std::vector<ObjectiveAssignment> assignments_;
   MetricsTracker metrics_;
+  long long obstacleIncursions_{0};
   std::size_t stepIndex_{0};
   double startTime_{0.0};
 };

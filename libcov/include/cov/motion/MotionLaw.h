@@ -14,6 +14,12 @@ struct MotionParams {
   double radius{10.0};   //!< R, used by k_G of eq. (10) [units]
 };
 
+/// Where the objective lies from the agent: a unit direction and a distance d [units].
+struct GlobalPull {
+  Vec2 direction{0, 0};
+  double distance{0.0};
+};
+
 /// The motion command and its parts, as Fig. 3 plots them.
 struct MotionCommand {
   Vec2 u{0, 0};          //!< u_i of eq. (16) [units/time]
@@ -34,6 +40,9 @@ class MotionLaw {
   /// The command at p from the footprint's integrals and the objective (none: u_glo = 0).
   MotionCommand command(const FootprintIntegrals& f, const Vec2& p,
                         const std::optional<Vec2>& objective) const;
+  /// The same with the objective's direction and distance given (around obstacles, the
+  /// descent of its geodesic field, docs/MODEL.md §10): u_glo = tanh(2d/R)·direction.
+  MotionCommand command(const FootprintIntegrals& f, const std::optional<GlobalPull>& pull) const;
 
  private:
   MotionParams params_;

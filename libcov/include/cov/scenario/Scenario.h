@@ -37,6 +37,7 @@ struct AgentClass {
   PowerParams power;                         //!< eq. (6) or constant
   int count{0};                              //!< agents in the class
   std::vector<Vec2> starts;  //!< explicit starts (count of them), else random starts
+  double bodyRadius{0.0};    //!< the robot's body [units]: kept out of occupied cells
 
   /// Agents in the class: one per explicit start, else `count`.
   int size() const { return starts.empty() ? count : static_cast<int>(starts.size()); }
@@ -44,7 +45,7 @@ struct AgentClass {
 
 /// Everything a mission needs, read from an INI file (MRPT's config classes).
 ///
-///   [domain]     x_min x_max y_min y_max resolution [mask]
+///   [domain]     x_min x_max y_min y_max resolution [mask] [obstacles]
 ///   [coverage]   A B target [target_map target_range] priority [priority_map priority_range]
 ///   [mission]    dt duration seed
 ///   [objectives] rule assignment period tolerance [merge_distance]
@@ -57,6 +58,8 @@ struct Scenario {
 
   Domain::Geometry geometry;
   std::string maskPng;  //!< empty: every cell inside
+  /// [domain] obstacles: one pixel a cell, dark = occupied (docs/MODEL.md §10); empty: none.
+  std::string obstaclesPng;
   double A{-1.0 / 200.0};
   double B{1.0 / 400.0};
   FieldSpec target{50.0, {}, 0.0, 1.0};   //!< Λ*
@@ -79,7 +82,8 @@ struct Scenario {
   /// @throw ScenarioError naming [mission] duration and the limit
   void checkSeriesFits(double bytesPerStep, const std::string& what) const;
 
-  /// The Domain with its mask, Λ* and Φ maps loaded. @throw ScenarioError on a bad PNG.
+  /// The Domain with its mask, obstacles, Λ* and Φ maps loaded.
+  /// @throw ScenarioError on a bad PNG (an obstacle image of another size than the grid).
   std::shared_ptr<Domain> buildDomain() const;
 
   /// Reads and checks a scenario. `overrides` are "section.key=value" strings applied on top

@@ -25,6 +25,8 @@ struct RunResult {
   double wallSeconds{0.0};
   /// Samples that never arrived and were interpolated (a lossy LCM run); 0 in-process.
   std::int64_t metricsMissing{0};
+  /// Agent-steps with a body overlapping an occupied cell (docs/MODEL.md §10): 0.
+  std::int64_t obstacleIncursions{0};
 };
 
 }  // namespace cov::report

@@ -23,7 +23,8 @@ struct SettingSummary {
   double pathLength{0.0};       //!< mean per agent [units]
   double wallSeconds{0.0};      //!< mean per run
   double meanObjectives{0.0};   //!< live objectives, time and run mean (docs/MODEL.md §6)
-  std::int64_t metricsMissing{0};  //!< samples interpolated, summed over runs (RunResult)
+  std::int64_t metricsMissing{0};      //!< samples interpolated, summed over runs (RunResult)
+  std::int64_t obstacleIncursions{0};  //!< summed over runs (RunResult)
 
   // Seed-mean curves, one entry per step (index = step, time[0] = start).
   std::vector<double> time, rmsError, meanError, meanPowerCurve, objectives;
@@ -50,6 +51,7 @@ class SettingAccumulator {
   double integrated_{0.0}, meanPower_{0.0}, meanPowerSteady_{0.0}, path_{0.0}, wall_{0.0},
       objMean_{0.0};
   std::int64_t metricsMissing_{0};
+  std::int64_t obstacleIncursions_{0};
 };
 
 /// The summary of a single run (a one-run accumulator).
