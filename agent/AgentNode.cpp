@@ -18,6 +18,7 @@ AgentNode::AgentNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOpt
       controller_(makeAgentController(scenario, options.agentId, options.power)),
       selector_(makeObjectiveSelector(scenario.objectives)),
       localAssignments_(static_cast<std::size_t>(scenario.agentCount())),
+      kinematics_(teamKinematics(scenario)),
       positions_(static_cast<std::size_t>(scenario.agentCount()), Vec2(0, 0)),
       sent_(1, net::repairWindowSteps(scenario.dt)) {
   endpoint_.subscribe<objectives_t>(net::kObjectivesChannel, &AgentNode::onObjectives, this,
@@ -65,8 +66,7 @@ void AgentNode::chooseLocally(const tick_t& m) {
   // them (CoordinatorNode::publishObjectives): with the same map and the same history every
   // agent gets the coordinator's assignment. One update costs well under a millisecond on a
   // 100 × 100 grid, once per objective period.
-  for (std::size_t i = 0; i < positions_.size(); ++i)
-    positions_[i] = Vec2(m.poses[i].x, m.poses[i].y);
+  net::controlledPoints(m, kinematics_, positions_);
   selector_->update(replica_.map(), positions_, localAssignments_);
   localTick_ = m.tick;
   compareLocal();
@@ -115,11 +115,13 @@ bool AgentNode::onStep(const tick_t& m) {
 }
 
 void AgentNode::decide(const tick_t& m) {
-  const pose_t& pose = m.poses[static_cast<std::size_t>(id_)];
-  const Vec2 p(pose.x, pose.y);
-  controller_.decide(replica_.map(), p, assignment_.point, dt_);
-  // The stages after the motion law, as Mission::step runs them.
-  const AgentDecision& d = controller_.guardWalls(replica_.map().domain(), p, dt_);
+  // The stages of docs/ARCHITECTURE.md "One agent's step", as Mission::step runs them.
+  const Pose pose = net::poseOf(m.poses[static_cast<std::size_t>(id_)]);
+  controller_.decide(replica_.map(), pose, assignment_.point, dt_);
+  // Stage 2 (safety filter) changes motion.u here.
+  controller_.guardWalls(replica_.map().domain(), pose.p, dt_);
+  const AgentDecision& d = controller_.last();
+  controller_.drive(pose);
   decidedTick_ = m.tick;
   ++decisions_;
   const CoveragePatch& dep = controller_.deposit();

@@ -67,6 +67,7 @@ class AgentNode final : public net::ReplicaNode {
   // Algorithm 1 on our own map, on every objective tick (docs/ARCHITECTURE.md "Restarts").
   std::unique_ptr<ObjectiveSelector> selector_;
   std::vector<ObjectiveAssignment> localAssignments_;
+  std::vector<Kinematics> kinematics_;  // each agent's, for its controlled point
   std::vector<Vec2> positions_;
   std::int64_t localTick_{-1};
   std::int64_t comparedTick_{-1};

@@ -16,6 +16,7 @@ CoordinatorNode::CoordinatorNode(lcm::LCM& lcm, const Scenario& scenario,
       keyframeSteps_(stepsOf(options.keyframeEvery, scenario.dt)),
       selector_(makeObjectiveSelector(scenario.objectives)),
       assignments_(static_cast<std::size_t>(scenario.agentCount())),
+      kinematics_(teamKinematics(scenario)),
       positions_(static_cast<std::size_t>(scenario.agentCount()), Vec2(0, 0)),
       heard_(scenario.agentCount(), net::repairWindowSteps(scenario.dt)),
       lastHeard_(static_cast<std::size_t>(scenario.agentCount()), -1e9) {}
@@ -63,8 +64,7 @@ void CoordinatorNode::onLastTick(const tick_t& m) {
 
 void CoordinatorNode::publishObjectives(const tick_t& m) {
   // Algorithm 1 on Λ(t_k) and the poses of tick k, as Mission::step does at its start.
-  for (std::size_t i = 0; i < positions_.size(); ++i)
-    positions_[i] = Vec2(m.poses[i].x, m.poses[i].y);
+  net::controlledPoints(m, kinematics_, positions_);
   selector_->update(replica_.map(), positions_, assignments_);
   objectivesTick_ = m.tick;
   ++objectivesPublished_;

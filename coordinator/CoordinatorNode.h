@@ -38,6 +38,7 @@ class CoordinatorNode final : public net::ReplicaNode {
   std::size_t keyframeSteps_;
   std::unique_ptr<ObjectiveSelector> selector_;
   std::vector<ObjectiveAssignment> assignments_;
+  std::vector<Kinematics> kinematics_;  // each agent's, for its controlled point
   std::vector<Vec2> positions_;
   std::int64_t objectivesTick_{-1};
   std::int64_t objectivesPublished_{0};

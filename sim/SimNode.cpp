@@ -53,12 +53,14 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
     const AgentClass& k = scenario_.classes[static_cast<std::size_t>(c)];
     auto power = std::make_unique<CommandedPower>();
     commanded_.push_back(power.get());
-    truth_.emplace_back(makeActionShape(k.shape), std::move(power), k.motion);
-    motion_.push_back(k.motion);
+    truth_.emplace_back(makeActionShape(k.shape), std::move(power), k.motion, k.bodyRadius,
+                        k.kinematics);
   }
-  positions_ = teamStarts(scenario_, map_.domain(), seed_);
+  kinematics_ = teamKinematics(scenario_);
+  poses_ = teamPoses(scenario_, map_.domain(), seed_);
   const auto n = static_cast<std::size_t>(agents_);
   velocity_.assign(n, Vec2(0, 0));
+  base_.assign(n, BaseCommand{});
   pathLengths_.assign(n, 0.0);
   commands_.resize(n);
   present_.assign(n, false);
@@ -122,7 +124,7 @@ void SimNode::resume() {
   for (int i = 0; i < agents_; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const pose_t& p = keyframe_.poses()[k];
-    positions_[k] = Vec2(p.x, p.y);
+    poses_[k] = Pose{Vec2(p.x, p.y), p.theta};
     velocity_[k] = Vec2(p.vx, p.vy);
     pathLengths_[k] = p.path_length;
     present_[k] = p.present;
@@ -377,15 +379,15 @@ void SimNode::step() {
     if (active && h.tick != tick_) ++staleCommands_;  // realtime: the command of an older tick
     if (!active) {
       velocity_[k] = Vec2(0, 0);
+      base_[k] = BaseCommand{};
       continue;
     }
     static_cast<CommandedPower*>(commanded_[k])->set(h.decision.power);
-    const AgentDecision& d = truth_[k].decide(map_, positions_[k], std::nullopt, dt_);
+    const AgentDecision& d = truth_[k].decide(map_, poses_[k], std::nullopt, dt_);
     powerSum += d.power;  // the commanded K (0 off the domain, as the agent's own)
-    Vec2 u = h.decision.motion.u;
-    const double speed = u.norm();
-    if (speed > motion_[k].maxSpeed * (1.0 + 1e-9)) u *= motion_[k].maxSpeed / speed;
-    velocity_[k] = u;
+    // The base within its limits, whatever was sent (Kinematics::bounded).
+    velocity_[k] = kinematics_[k].bounded(h.decision.motion.u);
+    base_[k] = kinematics_[k].bounded(h.decision.base);
     contributors_.push_back(i);
   }
   // Step times t_k = k·dt, exact (CoverageMap::advanceTo), as Mission counts them.
@@ -393,8 +395,11 @@ void SimNode::step() {
   for (int i : contributors_) map_.applyPatch(truth_[static_cast<std::size_t>(i)].deposit());
   for (int i : contributors_) {
     const auto k = static_cast<std::size_t>(i);
-    positions_[k] += velocity_[k] * dt_;  // ṗ = u (holonomic)
-    pathLengths_[k] += velocity_[k].norm() * dt_;
+    const Kinematics& kin = kinematics_[k];
+    poses_[k] = kin.step(poses_[k], velocity_[k], base_[k], dt_);  // as Mission::step
+    pathLengths_[k] += kin.distance(velocity_[k], base_[k], dt_);
+    if (kin.unicycle())
+      velocity_[k] = base_[k].v * Vec2(std::cos(poses_[k].theta), std::sin(poses_[k].theta));
   }
   if (lockstep) noteAnswered(net::nowSeconds());
   ++tick_;
@@ -418,10 +423,11 @@ void SimNode::publishTick() {
     p.agent = i;
     p.tick = tick_;
     p.t = m.t;
-    p.x = positions_[k].x();
-    p.y = positions_[k].y();
+    p.x = poses_[k].p.x();
+    p.y = poses_[k].p.y();
     p.vx = velocity_[k].x();
     p.vy = velocity_[k].y();
+    p.theta = poses_[k].theta;
     p.path_length = pathLengths_[k];
     p.present = present_[k];
     p.mission = endpoint_.mission();

@@ -19,8 +19,9 @@
 
 namespace cov {
 
-/// cov-sim: the world. Owns the true field Λ and the agents' true positions, integrates each
-/// agent's motion from its command (ṗ = u, |u| ≤ k) and its action (K at its true position,
+/// cov-sim: the world. Owns the true field Λ and the agents' true poses, integrates each
+/// agent's motion from its command (ṗ = u, |u| ≤ k; a unicycle's exact step for its (v, ω),
+/// docs/MODEL.md §8) and its action (K at its true controlled point,
 /// the deposit AgentController computes for that K), and publishes the poses (tick_t) and the true
 /// metrics (metrics_t). Lockstep: advances tick k → k+1 once every present agent has answered
 /// k (and, on an objective tick, the coordinator has published k's objectives), or when the
@@ -101,9 +102,10 @@ class SimNode {
   std::uint64_t seed_;
   std::vector<AgentController> truth_;  // the true action of each agent (its K, its true pose)
   std::vector<PowerLaw*> commanded_;    // truth_[i]'s power law: the K agent i commanded
-  std::vector<MotionParams> motion_;
-  std::vector<Vec2> positions_;
-  std::vector<Vec2> velocity_;
+  std::vector<Kinematics> kinematics_;
+  std::vector<Pose> poses_;
+  std::vector<Vec2> velocity_;     // pose_t vx, vy: u (single integrator), v·(cos θ, sin θ)
+  std::vector<BaseCommand> base_;  // the (v, ω) held over the last step
   std::vector<double> pathLengths_;
 
   struct Held {

@@ -38,6 +38,8 @@ void toMessage(const AgentDecision& decision, const ObjectiveAssignment& objecti
   out.t = t;
   out.ux = decision.motion.u.x();
   out.uy = decision.motion.u.y();
+  out.v = decision.base.v;
+  out.omega = decision.base.omega;
   out.power = decision.power;
   out.varsigma = decision.motion.varsigma;
   out.w_loc = decision.motion.wLoc;
@@ -52,9 +54,18 @@ void fromMessage(const command_t& msg, AgentDecision& out) {
   out = AgentDecision();
   out.power = msg.power;
   out.motion.u = Vec2(msg.ux, msg.uy);
+  out.base = BaseCommand{msg.v, msg.omega};
   out.motion.varsigma = msg.varsigma;
   out.motion.wLoc = msg.w_loc;
   out.motion.wGlo = msg.w_glo;
+}
+
+Pose poseOf(const pose_t& msg) { return Pose{Vec2(msg.x, msg.y), msg.theta}; }
+
+void controlledPoints(const tick_t& m, const std::vector<Kinematics>& kinematics,
+                      std::vector<Vec2>& out) {
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = kinematics[i].controlledPoint(poseOf(m.poses[i]));
 }
 
 ObjectiveAssignment objectiveOf(const command_t& msg) {
@@ -227,10 +238,10 @@ class Reader {
 // `n` pose_t structs (nested: no fingerprint of their own).
 void poses(Reader& r, std::int32_t n) {
   // header (utime, two string lengths, seq, boot), then the fields below
-  if (!r.plausible(n, 8 + 4 + 4 + 8 + 8 + 4 + 8 + 8 + 32 + 8 + 1)) return;
+  if (!r.plausible(n, 8 + 4 + 4 + 8 + 8 + 4 + 8 + 8 + 40 + 8 + 1)) return;
   for (std::int32_t i = 0; i < n && r.ok(); ++i) {
     r.header();
-    r.skip(4 + 8 + 8 + 32 + 8 + 1);  // agent, tick, t, x, y, vx, vy, path_length, present
+    r.skip(4 + 8 + 8 + 40 + 8 + 1);  // agent, tick, t, x, y, vx, vy, theta, path_length, present
   }
 }
 
@@ -250,7 +261,7 @@ bool arraysFit(const command_t*, const void* data, int size) {
   Reader r(data, size);
   r.skip(8);
   r.header();
-  r.skip(4 + 8 + 8 + 48 + 4 + 1 + 16 + 8);  // agent, tick, t, u..w_glo, objective, tick_utime
+  r.skip(4 + 8 + 8 + 64 + 4 + 1 + 16 + 8);  // agent, tick, t, u, v, ω..w_glo, objective, tick_utime
   return r.ok();
 }
 
@@ -389,12 +400,13 @@ bool meets(std::int32_t x0, std::int32_t w, int size) {
   return (x0 < size) && (static_cast<std::int64_t>(x0) + w > 0);
 }
 
-// The team's poses at index i = agent i: positions, velocities and path lengths finite.
+// The team's poses at index i = agent i: positions, velocities, headings and path lengths
+// finite.
 bool posesValid(const std::vector<pose_t>& poses) {
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const pose_t& p = poses[i];
     if (p.agent != static_cast<std::int32_t>(i) || !finite(p.x) || !finite(p.y) || !finite(p.vx) ||
-        !finite(p.vy) || !finite(p.path_length) || p.path_length < 0.0)
+        !finite(p.vy) || !finite(p.theta) || !finite(p.path_length) || p.path_length < 0.0)
       return false;
   }
   return true;
@@ -419,9 +431,10 @@ bool isValid(const tick_t& m, const MessageLimits& l) {
 
 bool isValid(const command_t& m, const MessageLimits& l) {
   return agentOk(m.agent, l) && agentOf(m.sender, l.agents) == m.agent && stepOk(m.tick, l) &&
-         tickTimeOk(m.tick, m.t, l) && finite(m.ux) && finite(m.uy) && finite(m.power) &&
-         m.power >= 0.0 && finite(m.varsigma) && finite(m.w_loc) && finite(m.w_glo) &&
-         m.objective_id >= -1 && finite(m.objective_x) && finite(m.objective_y);
+         tickTimeOk(m.tick, m.t, l) && finite(m.ux) && finite(m.uy) && finite(m.v) &&
+         finite(m.omega) && finite(m.power) && m.power >= 0.0 && finite(m.varsigma) &&
+         finite(m.w_loc) && finite(m.w_glo) && m.objective_id >= -1 && finite(m.objective_x) &&
+         finite(m.objective_y);
 }
 
 bool isValid(const coverage_delta_t& m, const MessageLimits& l) {

@@ -38,6 +38,7 @@ void visitPose(pose_t& p, V& v) {
   v(p.y);
   v(p.vx);
   v(p.vy);
+  v(p.theta);
   v(p.path_length);
   v(p.present);
 }
@@ -62,6 +63,8 @@ void visitFields(command_t& m, V& v) {
   v(m.t);
   v(m.ux);
   v(m.uy);
+  v(m.v);
+  v(m.omega);
   v(m.power);
   v(m.varsigma);
   v(m.w_loc);

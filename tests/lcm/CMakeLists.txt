@@ -28,7 +28,13 @@ set(COV_SIM1 ${PROJECT_SOURCE_DIR}/scenarios/paper-sim1.ini)
 add_test(NAME lcm.multiprocess.lockstep_equals_inprocess
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lockstep_equals_inprocess.sh ${COV_LCM_BIN}
                  ${COV_SIM1} ${COV_LCM_WORK}/lockstep)
-set_tests_properties(lcm.multiprocess.lockstep_equals_inprocess PROPERTIES TIMEOUT 120
+# The same with differential-drive robots: cov-sim's exact unicycle step of the agents' (v, ω).
+add_test(NAME lcm.multiprocess.lockstep_equals_inprocess_unicycle
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lockstep_equals_inprocess.sh ${COV_LCM_BIN}
+                 ${COV_SIM1} ${COV_LCM_WORK}/lockstep_unicycle --set robot.kinematics=unicycle
+                 --set robot.offset=0.5 --set robot.omega_max=2)
+set_tests_properties(lcm.multiprocess.lockstep_equals_inprocess
+                     lcm.multiprocess.lockstep_equals_inprocess_unicycle PROPERTIES TIMEOUT 120
                      SKIP_RETURN_CODE 77 LABELS "lcm;multiprocess")
 foreach(t realtime_completes late_agent other_mission sigint_stops_children child_dies
           absent_agent_recovers hosts_lockstep hosts_realtime hosts_lockstep_loss hosts_partition

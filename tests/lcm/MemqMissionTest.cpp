@@ -75,5 +75,19 @@ TEST(MemqMission, EqualsTheLibraryRunWithAConstantPowerOverride) {
   expectSame(ref, run);
 }
 
+TEST(MemqMission, AUnicycleTeamEqualsTheLibraryRun) {
+  // cov-agent's (v, ω) from the same library call as Mission's, cov-sim's exact step of it.
+  Scenario sc = test::paperScenario(50.0, 30.0);
+  sc.classes[0].kinematics.model = KinematicsParams::kUnicycle;
+  sc.classes[0].kinematics.offset = 0.5;
+  sc.classes[0].kinematics.omegaMax = 2.0;
+  const Reference ref = runLibrary(sc, 4, std::nullopt, 5.0);
+  const report::RunResult run = team::runMemqMission(sc, 4, std::nullopt, 5.0);
+  expectSame(ref, run);
+  // The kinematics took effect: the single integrator travels otherwise.
+  const Reference si = runLibrary(test::paperScenario(50.0, 30.0), 4, std::nullopt, 5.0);
+  EXPECT_NE(si.paths, ref.paths);
+}
+
 }  // namespace
 }  // namespace cov

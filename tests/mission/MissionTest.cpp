@@ -1,4 +1,5 @@
 #include <cov/mission/Mission.h>
+#include <cov/mission/Team.h>
 #include <gtest/gtest.h>
 #include <helpers/Domains.h>
 #include <helpers/Scenarios.h>
@@ -125,6 +126,55 @@ TEST(Mission, AroundWallsNoBodyEntersAnObstacleAndNoObjectiveLiesInOne) {
   EXPECT_GT(objectivesSeen, 0);
   EXPECT_EQ(m.obstacleIncursions(), 0);
   EXPECT_GT(crossings, 0);  // through the door, the only way
+}
+
+TEST(Mission, AUnicycleTeamMovesByTheExactStepOfItsSaturatedCommand) {
+  Scenario sc = test::paperScenario(50.0, 20.0);
+  sc.classes[0].kinematics.model = KinematicsParams::kUnicycle;
+  sc.classes[0].kinematics.offset = 0.5;
+  sc.classes[0].kinematics.omegaMax = 2.0;
+  Mission m(sc, {5, std::nullopt});
+  // The starts are the single integrator's (teamStarts); the headings the seed's own.
+  EXPECT_EQ(teamStarts(sc, m.map().domain(), 5)[3], m.poses()[3].p);
+  EXPECT_EQ(teamHeadings(sc, 5)[3], m.poses()[3].theta);
+  const Kinematics k(sc.classes[0].kinematics, sc.classes[0].motion.maxSpeed);
+  double turned = 0.0;
+  for (int step = 0; step < 200; ++step) {
+    const std::vector<Pose> before = m.poses();
+    const std::vector<double> paths = m.pathLengths();
+    m.step();
+    for (std::size_t i = 0; i < before.size(); ++i) {
+      const AgentDecision& d = m.agents()[i].last();
+      const BaseCommand c = k.command(d.motion.u, before[i].theta);
+      ASSERT_EQ(d.base.v, c.v);
+      ASSERT_EQ(d.base.omega, c.omega);
+      ASSERT_LE(std::abs(c.v), 3.0 * (1 + 1e-15));
+      ASSERT_LE(std::abs(c.omega), 2.0 * (1 + 1e-15));
+      const Pose want = unicycleStep(before[i], c, 0.1);
+      ASSERT_EQ(m.poses()[i].p, want.p) << step << " " << i;
+      ASSERT_EQ(m.poses()[i].theta, want.theta);
+      ASSERT_EQ(m.positions()[i], k.controlledPoint(m.poses()[i]));  // the footprint's centre
+      ASSERT_NEAR(m.pathLengths()[i] - paths[i], std::abs(c.v) * 0.1, 1e-12);  // the arc
+      turned += std::abs(c.omega) * 0.1;
+    }
+  }
+  EXPECT_GT(turned, 1.0);  // the team did turn
+  EXPECT_LT(m.metrics().last().rmsError, 50.0);
+}
+
+TEST(Mission, TheSameSeedGivesAUnicycleTeamTheSameHeadingsAndAnotherSeedOthers) {
+  Scenario sc = test::paperScenario(50.0, 1.0);
+  sc.classes[0].kinematics.model = KinematicsParams::kUnicycle;
+  const std::vector<double> a = teamHeadings(sc, 3), b = teamHeadings(sc, 3),
+                            c = teamHeadings(sc, 4);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  for (double h : a) {
+    EXPECT_GE(h, -kPi);
+    EXPECT_LT(h, kPi);
+  }
+  // A single integrator has no heading.
+  for (double h : teamHeadings(test::paperScenario(), 3)) EXPECT_EQ(h, 0.0);
 }
 
 }  // namespace

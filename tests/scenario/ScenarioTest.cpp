@@ -109,6 +109,9 @@ void expectSameScenario(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(x.motion.beta, y.motion.beta);
     EXPECT_EQ(x.motion.radius, y.motion.radius);
     expectSamePower(x.power, y.power);
+    EXPECT_EQ(x.kinematics.model, y.kinematics.model);
+    EXPECT_EQ(x.kinematics.offset, y.kinematics.offset);
+    EXPECT_EQ(x.kinematics.omegaMax, y.kinematics.omegaMax);
     EXPECT_EQ(x.count, y.count);
     ASSERT_EQ(x.starts.size(), y.starts.size());
     for (std::size_t j = 0; j < x.starts.size(); ++j) EXPECT_EQ(x.starts[j], y.starts[j]);
@@ -625,7 +628,8 @@ TEST(Scenario, DumpRoundTrips) {
       "[team]\nclasses = a b\n"
       "[a]\nstarts = \"0.1 0.2; 3.3 4.4\"\nradius = 2.2\nmax_speed = 0\nbeta = 0.7\n"
       "shape = disk\nC = 1.5e5\nq = 3\nK_min = 10\nK_max = 20\n"
-      "[b]\ncount = 9\npower = constant\nK = 321.5\n"
+      "[b]\ncount = 9\npower = constant\nK = 321.5\nkinematics = unicycle\noffset = 0.25\n"
+      "omega_max = 1.5\n"
       "[compare]\npower = 0 variable 1.25\n";
   const Scenario s = Scenario::parse(text, "rich.ini", dir.string());
   EXPECT_EQ(s.seed, 18446744073709551615ULL);
@@ -633,6 +637,40 @@ TEST(Scenario, DumpRoundTrips) {
   const Scenario back = Scenario::parse(s.dump(), "rich.ini", "/nonexistent-folder");
   expectSameScenario(s, back);
   EXPECT_EQ(back.dump(), s.dump());
+}
+
+TEST(Scenario, KinematicsKeysParseWithTheirDefaults) {
+  const Scenario si = Scenario::parse(kMinimal, "<memory>");
+  EXPECT_EQ(si.classes[0].kinematics.model, "single_integrator");
+  EXPECT_FALSE(si.classes[0].kinematics.unicycle());
+  const Scenario u = Scenario::parse(kMinimal + "kinematics = unicycle\n", "<memory>");
+  EXPECT_TRUE(u.classes[0].kinematics.unicycle());
+  EXPECT_EQ(u.classes[0].kinematics.offset, 0.5);
+  EXPECT_EQ(u.classes[0].kinematics.omegaMax, 2.0);
+  const Scenario v =
+      Scenario::parse(kMinimal, "<memory>", ".",
+                      {"robot.kinematics=unicycle", "robot.offset=0.75", "robot.omega_max=3.5"});
+  EXPECT_EQ(v.classes[0].kinematics.offset, 0.75);
+  EXPECT_EQ(v.classes[0].kinematics.omegaMax, 3.5);
+}
+
+TEST(Scenario, BadKinematicsKeysAreErrors) {
+  expectTextError(
+      kMinimal + "kinematics = diff_drive\n",
+      {"bad.ini", "[robot]", "kinematics", "diff_drive", "single_integrator or unicycle"});
+  expectTextError(kMinimal + "kinematics = unicycle\noffset = 0\n",
+                  {"bad.ini", "[robot]", "offset", "\"0\"", "must be > 0"});
+  expectTextError(kMinimal + "kinematics = unicycle\noffset = -0.5\n",
+                  {"[robot]", "offset", "-0.5", "must be > 0"});
+  expectTextError(kMinimal + "kinematics = unicycle\nomega_max = 0\n",
+                  {"[robot]", "omega_max", "must be > 0"});
+  expectTextError(kMinimal + "kinematics = unicycle\nomega_max = fast\n",
+                  {"[robot]", "omega_max", "fast"});
+  // The unicycle's keys mean nothing to a single integrator: a forgotten kinematics line.
+  expectTextError(kMinimal + "offset = 0.5\n",
+                  {"[robot]", "offset", "only with kinematics = unicycle"});
+  expectTextError(kMinimal + "omega_max = 2\n",
+                  {"[robot]", "omega_max", "only with kinematics = unicycle"});
 }
 
 TEST(Scenario, DumpOfAClassBuiltWithStartsAndNoCountParsesBack) {

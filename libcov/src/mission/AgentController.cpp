@@ -11,8 +11,12 @@ namespace cov {
 
 AgentController::AgentController(std::unique_ptr<ActionShape> shape,
                                  std::unique_ptr<PowerLaw> power, const MotionParams& motion,
-                                 double bodyRadius)
-    : shape_(std::move(shape)), power_(std::move(power)), motion_(motion), bodyRadius_(bodyRadius) {
+                                 double bodyRadius, const KinematicsParams& kinematics)
+    : shape_(std::move(shape)),
+      power_(std::move(power)),
+      motion_(motion),
+      bodyRadius_(bodyRadius),
+      kinematics_(kinematics, motion.maxSpeed) {
   if (!shape_ || !power_) throw std::invalid_argument("AgentController: null shape or power law");
 }
 
@@ -43,6 +47,16 @@ const AgentDecision& AgentController::decide(const CoverageMap& map, const Vec2&
   lanes::scale(deposit_.increments.data(), deposit_.increments.size(), scale);
   deposit_.stamp = map.time() + dt;
   return d;
+}
+
+const AgentDecision& AgentController::decide(const CoverageMap& map, const Pose& pose,
+                                             const std::optional<Vec2>& objective, double dt) {
+  return decide(map, kinematics_.controlledPoint(pose), objective, dt);
+}
+
+const BaseCommand& AgentController::drive(const Pose& pose) {
+  decision_.base = kinematics_.command(decision_.motion.u, pose.theta);
+  return decision_.base;
 }
 
 }  // namespace cov

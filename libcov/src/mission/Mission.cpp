@@ -24,7 +24,9 @@ Mission::Mission(const Scenario& scenario, std::shared_ptr<const Domain> domain,
     agents_.push_back(
         makeAgentController(scenario_.classes[static_cast<std::size_t>(ci)], options.power));
   if (agents_.empty()) throw std::invalid_argument("Mission: the team has no agent");
-  positions_ = teamStarts(scenario_, map_.domain(), seed_);
+  poses_ = teamPoses(scenario_, map_.domain(), seed_);
+  for (std::size_t i = 0; i < poses_.size(); ++i)
+    positions_.push_back(agents_[i].kinematics().controlledPoint(poses_[i]));
   pathLengths_.assign(agents_.size(), 0.0);
   selector_ = makeObjectiveSelector(scenario_.objectives);
   assignments_.assign(agents_.size(), ObjectiveAssignment{});
@@ -37,21 +39,28 @@ std::string Mission::powerName() const { return agents_.front().powerLaw().name(
 void Mission::step() {
   if (stepIndex_ % objectivePeriodSteps_ == 0) selector_->update(map_, positions_, assignments_);
 
-  // Every agent decides from the same map Λ(t); then the map moves to t + dt by the exact
-  // step of eq. (1): decay everything, then add each deposit (docs/MODEL.md §4).
+  // Every agent decides from the same map Λ(t), at its controlled point, in the stages of
+  // docs/ARCHITECTURE.md "One agent's step"; then the map moves to t + dt by the exact step
+  // of eq. (1): decay everything, then add each deposit (docs/MODEL.md §4).
+  const Domain& domain = map_.domain();
   double powerSum = 0.0;
-  for (std::size_t i = 0; i < agents_.size(); ++i)
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
     powerSum += agents_[i].decide(map_, positions_[i], assignments_[i].point, dt_).power;
+    // Stage 2 (safety filter) changes motion.u here.
+    agents_[i].guardWalls(domain, poses_[i].p, dt_);
+    agents_[i].drive(poses_[i]);
+  }
   map_.advanceTo(startTime_ + static_cast<double>(stepIndex_ + 1) * dt_);
   for (const AgentController& a : agents_) map_.applyPatch(a.deposit());
 
-  const Domain& domain = map_.domain();
   for (std::size_t i = 0; i < agents_.size(); ++i) {
-    const Vec2 u = agents_[i].guardWalls(domain, positions_[i], dt_).motion.u;
-    positions_[i] += u * dt_;  // ṗ = u (holonomic); D_p = R²
-    pathLengths_[i] += u.norm() * dt_;
+    const AgentDecision& d = agents_[i].last();
+    const Kinematics& k = agents_[i].kinematics();
+    poses_[i] = k.step(poses_[i], d.motion.u, d.base, dt_);  // docs/MODEL.md §8
+    positions_[i] = k.controlledPoint(poses_[i]);
+    pathLengths_[i] += k.distance(d.motion.u, d.base, dt_);
     // O((2r/h + 3)²) cells per agent, with obstacles only.
-    if (overlapsObstacle(domain, positions_[i], agents_[i].bodyRadius())) ++obstacleIncursions_;
+    if (overlapsObstacle(domain, poses_[i].p, agents_[i].bodyRadius())) ++obstacleIncursions_;
   }
   ++stepIndex_;
   metrics_.record(map_, powerSum / static_cast<double>(agents_.size()),

@@ -42,6 +42,34 @@ std::vector<Vec2> teamStarts(const Scenario& scenario, const Domain& domain, std
   return starts;
 }
 
+std::vector<double> teamHeadings(const Scenario& scenario, std::uint64_t seed) {
+  std::mt19937_64 rng(seed ^ kHeadingStream);
+  std::vector<double> out;
+  for (const int ci : teamClasses(scenario)) {
+    const double theta = -kPi + 2.0 * kPi * unit(rng);
+    out.push_back(scenario.classes[static_cast<std::size_t>(ci)].kinematics.unicycle() ? theta
+                                                                                       : 0.0);
+  }
+  return out;
+}
+
+std::vector<Pose> teamPoses(const Scenario& scenario, const Domain& domain, std::uint64_t seed) {
+  const std::vector<Vec2> starts = teamStarts(scenario, domain, seed);
+  const std::vector<double> headings = teamHeadings(scenario, seed);
+  std::vector<Pose> out(starts.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = Pose{starts[i], headings[i]};
+  return out;
+}
+
+std::vector<Kinematics> teamKinematics(const Scenario& scenario) {
+  std::vector<Kinematics> out;
+  for (const int ci : teamClasses(scenario)) {
+    const AgentClass& c = scenario.classes[static_cast<std::size_t>(ci)];
+    out.emplace_back(c.kinematics, c.motion.maxSpeed);
+  }
+  return out;
+}
+
 std::vector<int> teamClasses(const Scenario& scenario) {
   std::vector<int> out;
   for (std::size_t ci = 0; ci < scenario.classes.size(); ++ci)
@@ -52,7 +80,7 @@ std::vector<int> teamClasses(const Scenario& scenario) {
 
 AgentController makeAgentController(const AgentClass& c, const std::optional<PowerParams>& power) {
   return AgentController(makeActionShape(c.shape), makePowerLaw(power.value_or(c.power)), c.motion,
-                         c.bodyRadius);
+                         c.bodyRadius, c.kinematics);
 }
 
 AgentController makeAgentController(const Scenario& scenario, int id,

@@ -9,7 +9,6 @@
 namespace cov {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 // Columns (or rows) whose cell centre lo + (c + 0.5)h lies in [a, b], clipped to [0, n).
 inline void cellRange(double a, double b, double lo, double h, int n, int& first, int& last) {

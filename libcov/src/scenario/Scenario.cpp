@@ -29,9 +29,9 @@ const std::vector<std::string> kMissionKeys{"dt", "duration", "seed"};
 const std::vector<std::string> kObjectivesKeys{"rule", "assignment", "period", "tolerance",
                                                "merge_distance"};
 const std::vector<std::string> kTeamKeys{"classes"};
-const std::vector<std::string> kClassKeys{"count", "starts", "radius", "max_speed",
-                                          "beta",  "shape",  "power",  "C",
-                                          "q",     "K_min",  "K_max",  "K"};
+const std::vector<std::string> kClassKeys{
+    "count", "starts", "radius", "max_speed", "beta",       "shape",  "power",    "C",
+    "q",     "K_min",  "K_max",  "K",         "kinematics", "offset", "omega_max"};
 const std::vector<std::string> kCompareKeys{"power"};
 const std::array<const char*, 6> kFixedSections{"domain",     "coverage", "mission",
                                                 "objectives", "team",     "compare"};
@@ -242,6 +242,20 @@ AgentClass readClass(const ScenarioIni& ini, const std::string& sec, const Domai
   m.beta = ini.getDouble(sec, "beta", m.beta);
   if (!(m.beta > 0.0)) ini.fail(sec, "beta", "must be > 0");
   c.shape = oneOf(ini, sec, "shape", c.shape, actionShapes());
+
+  KinematicsParams& k = c.kinematics;
+  k.model = ini.getString(sec, "kinematics", k.model);
+  if (k.model != KinematicsParams::kSingleIntegrator && k.model != KinematicsParams::kUnicycle)
+    ini.fail(sec, "kinematics",
+             std::string("must be ") + KinematicsParams::kSingleIntegrator + " or " +
+                 KinematicsParams::kUnicycle);
+  for (const char* key : {"offset", "omega_max"})
+    if (ini.has(sec, key) && !k.unicycle())
+      ini.fail(sec, key, std::string("only with kinematics = ") + KinematicsParams::kUnicycle);
+  k.offset = ini.getDouble(sec, "offset", k.offset);
+  if (!(k.offset > 0.0)) ini.fail(sec, "offset", "must be > 0");
+  k.omegaMax = ini.getDouble(sec, "omega_max", k.omegaMax);
+  if (!(k.omegaMax > 0.0)) ini.fail(sec, "omega_max", "must be > 0");
 
   PowerParams& p = c.power;
   p.law = oneOf(ini, sec, "power", p.law, powerLaws());
@@ -579,6 +593,10 @@ std::string Scenario::dump() const {
       << "K_min = " << shortestText(c.power.kMin) << "\n"
       << "K_max = " << shortestText(c.power.kMax) << "\n";
     if (c.power.law == kConstantLaw) o << "K = " << shortestText(c.power.k) << "\n";
+    o << "kinematics = " << c.kinematics.model << "\n";
+    if (c.kinematics.unicycle())
+      o << "offset = " << shortestText(c.kinematics.offset) << "\n"
+        << "omega_max = " << shortestText(c.kinematics.omegaMax) << "\n";
   }
 
   if (!compare.empty()) {

@@ -19,8 +19,8 @@ TeamView::TeamView(const Scenario& scenario, double sampleEvery, int lagSteps)
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     const AgentClass& c = scenario.classes[static_cast<std::size_t>(classes[i])];
     agents_[i].radius = c.motion.radius;
-    maxSpeed_.push_back(c.motion.maxSpeed);
   }
+  kinematics_ = teamKinematics(scenario);
 }
 
 void TeamView::startTracking() {
@@ -136,9 +136,9 @@ void TeamView::step(std::int64_t k, const std::vector<int>& contributors) {
     powerSum += commanded.power;
     a.power = commanded.power;
     a.u = commanded.motion.u;
-    if (poses == poses_.end()) {  // no cov-sim: the commanded speed, limited as cov-sim does
-      const double speed = a.u.norm(), vmax = maxSpeed_[static_cast<std::size_t>(c)];
-      a.pathLength += std::min(speed, vmax * (1.0 + 1e-9)) * dt_;
+    if (poses == poses_.end()) {  // no cov-sim: the commanded motion, limited as cov-sim does
+      const Kinematics& kin = kinematics_[static_cast<std::size_t>(c)];
+      a.pathLength += kin.distance(kin.bounded(a.u), kin.bounded(commanded.base), dt_);
     }
   }
   if (poses != poses_.end()) {
@@ -147,7 +147,7 @@ void TeamView::step(std::int64_t k, const std::vector<int>& contributors) {
       AgentView& a = agents_[static_cast<std::size_t>(p.agent)];
       a.seen = true;
       a.poseKnown = true;
-      a.position = Vec2(p.x, p.y);
+      a.position = kinematics_[static_cast<std::size_t>(p.agent)].controlledPoint(net::poseOf(p));
       a.pathLength += std::hypot(p.vx, p.vy) * dt_;  // cov-sim's sum: |velocity held| · dt
     }
   }

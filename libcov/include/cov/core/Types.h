@@ -13,6 +13,9 @@ namespace cov {
 /// A point or a vector in the world frame [units]. x to the right, y up.
 using Vec2 = Eigen::Vector2d;
 
+/// π, to the double nearest it.
+inline constexpr double kPi = 3.14159265358979323846;
+
 /// MRPT's grid, with moves. CDynamicGrid declares a virtual destructor, which switches off its
 /// implicit moves: a class holding one would copy every cell on a move. This one copies the
 /// geometry and takes the cells; copies stay deep. A moved-from grid is empty (0 × 0).

@@ -45,12 +45,16 @@ class Mission {
 
   const Scenario& scenario() const { return scenario_; }
   const CoverageMap& map() const { return map_; }
+  /// The controlled points z, where each footprint is centred (docs/MODEL.md §8): the
+  /// positions for a single integrator.
   const std::vector<Vec2>& positions() const { return positions_; }
+  /// Each agent's pose: its body's point p and heading θ.
+  const std::vector<Pose>& poses() const { return poses_; }
   const std::vector<AgentController>& agents() const { return agents_; }
   const std::vector<ObjectiveAssignment>& assignments() const { return assignments_; }
   const ObjectiveSelector& selector() const { return *selector_; }
   const MetricsTracker& metrics() const { return metrics_; }
-  /// Distance travelled by each agent so far [units].
+  /// Distance travelled by each agent's body so far [units].
   const std::vector<double>& pathLengths() const { return pathLengths_; }
   /// Agent-steps that ended with a body overlapping an occupied cell (docs/MODEL.md §10):
   /// the wall guard keeps it 0.
@@ -69,7 +73,8 @@ class Mission {
   CoverageMap map_;
   std::vector<AgentController> agents_;
   std::vector<int> classOf_;
-  std::vector<Vec2> positions_;
+  std::vector<Pose> poses_;
+  std::vector<Vec2> positions_;  // z of each pose
   std::vector<double> pathLengths_;
   std::unique_ptr<ObjectiveSelector> selector_;
   std::vector<ObjectiveAssignment> assignments_;

@@ -33,6 +33,17 @@ std::string teamPowerName(const Scenario& scenario, const std::optional<PowerPar
 /// Starts for a team: explicit ones where a class gives them, else uniform over D_x (cells
 /// inside the mask) from a 64-bit Mersenne Twister seeded with `seed`. Same seed, same starts.
 std::vector<Vec2> teamStarts(const Scenario& scenario, const Domain& domain, std::uint64_t seed);
+/// Start headings: 0 for a single integrator (it has none); a unicycle's uniform in [−π, π)
+/// from a stream of its own (a 64-bit Mersenne Twister seeded with seed ^ kHeadingStream),
+/// one draw per agent in team order, so that teamStarts' numbers do not change.
+std::vector<double> teamHeadings(const Scenario& scenario, std::uint64_t seed);
+/// The start poses: teamStarts with teamHeadings.
+std::vector<Pose> teamPoses(const Scenario& scenario, const Domain& domain, std::uint64_t seed);
+/// The headings' stream: the seed XOR this (the golden ratio's 64-bit fraction).
+inline constexpr std::uint64_t kHeadingStream = 0x9E3779B97F4A7C15ULL;
+
+/// Each agent's kinematics, in team order.
+std::vector<Kinematics> teamKinematics(const Scenario& scenario);
 
 /// Steps between events every `interval` time units (objective updates, keyframes, samples):
 /// round(interval / dt), at least 1.

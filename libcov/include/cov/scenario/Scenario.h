@@ -4,6 +4,7 @@
 #include <cov/action/PowerLaw.h>
 #include <cov/core/Domain.h>
 #include <cov/core/Types.h>
+#include <cov/motion/Kinematics.h>
 #include <cov/motion/MotionLaw.h>
 #include <cov/objectives/ObjectiveSelector.h>
 
@@ -34,6 +35,7 @@ struct AgentClass {
   std::string name;                          //!< its section in the file
   std::string shape{QuadraticShape::kName};  //!< σ: a name in actionShapes()
   MotionParams motion;                       //!< k_i, β, R
+  KinematicsParams kinematics;               //!< single integrator or unicycle (docs/MODEL.md §8)
   PowerParams power;                         //!< eq. (6) or constant
   int count{0};                              //!< agents in the class
   std::vector<Vec2> starts;  //!< explicit starts (count of them), else random starts
@@ -50,7 +52,8 @@ struct AgentClass {
 ///   [mission]    dt duration seed
 ///   [objectives] rule assignment period tolerance [merge_distance]
 ///   [team]       classes = name1 name2 ...      (each a section of its own)
-///   [<class>]    count | starts, radius, max_speed, beta, shape, power, C, q, K_min, K_max, K
+///   [<class>]    count | starts, radius, max_speed, beta, shape, power, C, q, K_min, K_max, K,
+///                kinematics [offset omega_max]
 ///   [compare]    power = variable 100 300 ...  (optional: settings a study runs side by side)
 struct Scenario {
   std::string file;  //!< path it was read from ("<memory>" for text)

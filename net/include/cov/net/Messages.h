@@ -40,6 +40,14 @@ void fromMessage(const command_t& msg, AgentDecision& out);
 /// The objective a validated command_t heads for.
 ObjectiveAssignment objectiveOf(const command_t& msg);
 
+/// The pose of a pose_t: its position and heading.
+Pose poseOf(const pose_t& msg);
+/// The controlled point z of every pose of a validated tick (docs/MODEL.md §8), agent i's
+/// with kinematics[i], into `out` (its size: the team's): what Algorithm 1 and a footprint
+/// use.
+void controlledPoints(const tick_t& m, const std::vector<Kinematics>& kinematics,
+                      std::vector<Vec2>& out);
+
 /// An update of the global strategy (Algorithm 1, docs/MODEL.md §6) as objectives_t: agent i's
 /// assignment at index i, then the live objectives (header fields are the Endpoint's).
 /// Objective::cell is not sent: a receiver has the position.

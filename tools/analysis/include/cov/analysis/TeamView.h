@@ -74,7 +74,7 @@ class TeamView {
   std::optional<std::vector<int>> contributors(std::int64_t k, bool force) const;
   void step(std::int64_t k, const std::vector<int>& contributors);
 
-  std::vector<double> maxSpeed_;
+  std::vector<Kinematics> kinematics_;  // each agent's: its footprint centre and path
   double dt_;
   std::int64_t total_;
   std::int64_t sampleSteps_;
