@@ -4,7 +4,6 @@
 #include <cov/net/Messages.h>
 
 #include <cinttypes>
-#include <cmath>
 
 namespace cov::base {
 
@@ -13,20 +12,13 @@ WheelSpeeds wheelSpeeds(double v, double omega, const BaseGeometry& base) {
   return {(v + turn) / base.wheelRadius, (v - turn) / base.wheelRadius};
 }
 
-BaseCommand baseCommand(const command_t& m) {
-  // The single integrator's base command (docs/ARCHITECTURE.md "Messages"): forward at |u|,
-  // no turn.
-  return {std::hypot(m.ux, m.uy), 0.0};
-}
-
 CommandFollower::CommandFollower(int agent, const BaseGeometry& base, double timeout, double rtf)
     : agent_(agent), base_(base), timeout_(timeout), rtf_(rtf) {}
 
 bool CommandFollower::take(const command_t& m, double now) {
   if (m.agent != agent_ || m.tick < tick_) return false;
-  const BaseCommand c = baseCommand(m);
   // Per wall second: a time unit lasts 1/rtf s.
-  wheels_ = wheelSpeeds(c.v * rtf_, c.omega * rtf_, base_);
+  wheels_ = wheelSpeeds(m.v * rtf_, m.omega * rtf_, base_);
   tick_ = m.tick;
   takenAt_ = now;
   return true;

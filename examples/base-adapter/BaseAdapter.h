@@ -32,14 +32,6 @@ struct WheelSpeeds {
 /// positive: ω_r = (v + ω·L/2)/r, ω_l = (v − ω·L/2)/r.
 WheelSpeeds wheelSpeeds(double v, double omega, const BaseGeometry& base);
 
-/// What a base receives from a command (docs/ROBOTS.md "What the base receives"): its forward
-/// speed and turn rate.
-struct BaseCommand {
-  double v{0.0};      //!< [units/time]
-  double omega{0.0};  //!< [rad/time]
-};
-BaseCommand baseCommand(const command_t& m);
-
 /// One agent's commands followed over wall time: the newest command's wheels until it is older
 /// than `timeout`, then zero. Time is the caller's monotonic clock [s].
 class CommandFollower {
@@ -47,8 +39,9 @@ class CommandFollower {
   /// @param rtf mission time units per wall second (the team's --rtf): wheels in rad/s
   CommandFollower(int agent, const BaseGeometry& base, double timeout, double rtf = 1.0);
 
-  /// Takes `m`, received at `now`, unless it is another agent's or of a tick before the
-  /// newest taken (a late copy). @return whether it was taken.
+  /// Takes `m`'s (v, ω) (docs/ROBOTS.md "What the base receives"), received at `now`, unless
+  /// it is another agent's or of a tick before the newest taken (a late copy). @return whether
+  /// it was taken.
   bool take(const command_t& m, double now);
 
   struct Output {

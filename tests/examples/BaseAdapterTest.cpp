@@ -1,9 +1,10 @@
 // The base adapter of examples/base-adapter/: wheel speeds of a differential-drive base from
-// (v, ω), the commands of one agent followed and held at zero after the timeout, and the
-// adapter on an LCM bus (memq://) with the receivers' checks and the team key.
+// command_t's (v, ω), the commands of one agent followed and held at zero after the timeout,
+// and the adapter on an LCM bus (memq://) with the receivers' checks and the team key.
 #include <cov/net/Channels.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -37,19 +38,19 @@ TEST(WheelSpeeds, FollowTheDifferentialDriveFormula) {
   EXPECT_NEAR(w.left, -8.5, 1e-12);
 }
 
-command_t commandOf(int agent, std::int64_t tick, double ux, double uy) {
+// What the base receives: v [units/time] and ω [rad/time] (u is for the logs here).
+command_t commandOf(int agent, std::int64_t tick, double v, double omega) {
   command_t m{};
   m.agent = agent;
   m.tick = tick;
   m.t = static_cast<double>(tick) * 0.1;
-  m.ux = ux;
-  m.uy = uy;
+  m.v = v;
+  m.omega = omega;
   m.power = 300.0;
   m.objective_id = -1;
   return m;
 }
 
-// A single integrator's command: v = |u|, ω = 0 (docs/ARCHITECTURE.md "Messages").
 TEST(CommandFollower, FollowsTheNewestCommandAndHoldsAtZeroAfterTheTimeout) {
   CommandFollower f(1, BaseGeometry{0.4, 0.1}, 0.5, 2.0);  // rtf 2: a time unit is 0.5 s
   CommandFollower::Output o = f.at(0.0);
@@ -57,12 +58,14 @@ TEST(CommandFollower, FollowsTheNewestCommandAndHoldsAtZeroAfterTheTimeout) {
   EXPECT_EQ(o.tick, -1);
   EXPECT_EQ(o.wheels.right, 0.0);
 
-  ASSERT_TRUE(f.take(commandOf(1, 7, 0.3, 0.4), 10.0));  // |u| = 0.5 units/time = 1 unit/s
+  // v = 0.5 units/time, ω = 1 rad/time: 1 unit/s and 2 rad/s; 2·0.4/2 = 0.4, so right
+  // (1 + 0.4)/0.1 = 14 rad/s, left (1 − 0.4)/0.1 = 6.
+  ASSERT_TRUE(f.take(commandOf(1, 7, 0.5, 1.0), 10.0));
   o = f.at(10.2);
   EXPECT_FALSE(o.holding);
   EXPECT_EQ(o.tick, 7);
-  EXPECT_NEAR(o.wheels.right, 10.0, 1e-12);  // 1/0.1 rad/s
-  EXPECT_NEAR(o.wheels.left, 10.0, 1e-12);
+  EXPECT_NEAR(o.wheels.right, 14.0, 1e-12);
+  EXPECT_NEAR(o.wheels.left, 6.0, 1e-12);
   EXPECT_FALSE(f.at(10.5).holding);  // exactly the timeout old: still followed
 
   EXPECT_FALSE(f.take(commandOf(0, 8, 1.0, 0.0), 10.3));  // another agent's
@@ -75,10 +78,11 @@ TEST(CommandFollower, FollowsTheNewestCommandAndHoldsAtZeroAfterTheTimeout) {
   EXPECT_EQ(o.wheels.left, 0.0);
   EXPECT_EQ(o.tick, 7);
 
-  ASSERT_TRUE(f.take(commandOf(1, 9, 0.0, -0.25), 11.0));  // back: |u| = 0.25 → 5 rad/s
+  ASSERT_TRUE(f.take(commandOf(1, 9, -0.25, 0.0), 11.0));  // back: −0.5 unit/s, −5 rad/s
   o = f.at(11.1);
   EXPECT_FALSE(o.holding);
-  EXPECT_NEAR(o.wheels.right, 5.0, 1e-12);
+  EXPECT_NEAR(o.wheels.right, -5.0, 1e-12);
+  EXPECT_NEAR(o.wheels.left, -5.0, 1e-12);
 }
 
 std::string lineOf(const CommandFollower::Output& o) {
@@ -115,7 +119,7 @@ TEST(BaseAdapter, ACommandOnTheBusDrivesTheWheelsAndSilenceStopsThem) {
   BaseAdapter adapter(stage.lcm, scenario, o, [&clock] { return clock; });
   EXPECT_TRUE(adapter.output().holding);
 
-  command_t m = commandOf(1, 3, 0.3, 0.4);  // v = 0.5: 5 rad/s each
+  command_t m = commandOf(1, 3, 0.5, 1.0);  // (0.5 ± 0.2)/0.1: 7 and 3 rad/s
   stage.agent1.publish(net::kCommandChannel, m);
   test::pump(stage.lcm);
   EXPECT_TRUE(adapter.fresh());
@@ -123,8 +127,8 @@ TEST(BaseAdapter, ACommandOnTheBusDrivesTheWheelsAndSilenceStopsThem) {
   CommandFollower::Output out = adapter.output();
   EXPECT_FALSE(out.holding);
   EXPECT_EQ(out.tick, 3);
-  EXPECT_NEAR(out.wheels.right, 5.0, 1e-12);
-  EXPECT_NEAR(out.wheels.left, 5.0, 1e-12);
+  EXPECT_NEAR(out.wheels.right, 7.0, 1e-12);
+  EXPECT_NEAR(out.wheels.left, 3.0, 1e-12);
 
   net::Endpoint other(stage.lcm, "another", net::agentName(1), test::kQueue);
   command_t fast = commandOf(1, 4, 3.0, 0.0);
@@ -137,7 +141,7 @@ TEST(BaseAdapter, ACommandOnTheBusDrivesTheWheelsAndSilenceStopsThem) {
   test::pump(stage.lcm);
   EXPECT_FALSE(adapter.fresh());
   EXPECT_EQ(adapter.output().tick, 3);
-  EXPECT_NEAR(adapter.output().wheels.right, 5.0, 1e-12);
+  EXPECT_NEAR(adapter.output().wheels.right, 7.0, 1e-12);
   EXPECT_EQ(adapter.counters().rejectedMission, 1);
   EXPECT_EQ(adapter.counters().rejectedInvalid, 2);
 
@@ -173,7 +177,7 @@ TEST(BaseAdapter, WithTheTeamKeyTakesOnlySealedCommands) {
   EXPECT_TRUE(adapter.output().holding);
   EXPECT_EQ(adapter.counters().rejectedUnsigned, 1);
 
-  command_t m = commandOf(0, 2, 0.0, 0.1);  // v = 0.1: 0.1/0.05 = 2 rad/s
+  command_t m = commandOf(0, 2, 0.1, 0.0);  // v = 0.1: 0.1/0.05 = 2 rad/s
   sealed.publish(net::kCommandChannel, m);
   test::pump(lcm);
   EXPECT_FALSE(adapter.output().holding);
