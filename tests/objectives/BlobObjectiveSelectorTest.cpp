@@ -1,6 +1,7 @@
 #include <cov/objectives/BlobObjectiveSelector.h>
 #include <cov/objectives/NearestUncoveredSelector.h>
 #include <gtest/gtest.h>
+#include <helpers/Domains.h>
 #include <helpers/MapBuilders.h>
 
 #include <numeric>
@@ -68,6 +69,38 @@ TEST(BlobObjectiveSelector, TwoSeparatedSquaresGiveTwoObjectivesAtTheirCentroids
   ASSERT_TRUE(out[0].point);
   EXPECT_EQ(out[0].objectiveId, 0);
   EXPECT_DOUBLE_EQ(out[0].point->x(), 4.0);
+}
+
+TEST(BlobObjectiveSelector, AnObjectiveLiesWhereTheTeamsBodyFits) {
+  // A wall at cx = 10 (x ∈ [10, 11)) on a covered 20×20 map, and an uncovered strip
+  // cx = 6..9 beside it, the whole height: centroid pixel (7.5, 9.5), so the objective is at
+  // (8, 10) in cell (8, 10). A body of radius 1.5 centred in cell 8 (x = 8.5) would touch the
+  // wall (1.5 from it): the objective goes to the strip's cell nearest the centroid where it
+  // fits, x = 7 (2.5 from the wall), y = 9 (ties with 10, first in raster order).
+  auto d = test::squareDomain(20, 20, 50.0);
+  test::addWall(*d, 10, 0, 10, 19);
+  std::vector<double> v = test::coveredValues(*d);
+  fillRect(*d, v, 6, 0, 9, 19);
+  const CoverageMap map = mapWith(d, v, 1.0);
+  std::vector<ObjectiveAssignment> out;
+
+  BlobObjectiveSelector free{ObjectiveParams{}};
+  free.update(map, {Vec2(0, 0)}, out);
+  ASSERT_EQ(free.objectives().size(), 1u);
+  EXPECT_EQ(free.objectives()[0].cell, (CellIndex{8, 10}));
+  EXPECT_EQ(free.objectives()[0].position, Vec2(8.0, 10.0));
+
+  ObjectiveParams p;
+  p.bodyRadius = 1.5;
+  BlobObjectiveSelector body{p};
+  body.update(map, {Vec2(0, 0)}, out);
+  ASSERT_EQ(body.objectives().size(), 1u);
+  EXPECT_EQ(body.objectives()[0].cell, (CellIndex{7, 9}));
+  EXPECT_EQ(body.objectives()[0].position, Vec2(7.5, 9.5));
+  EXPECT_EQ(body.objectives()[0].cells, 80u);  // the blob is the same
+  EXPECT_EQ(body.ownerOf(7, 9), 0);
+  ASSERT_TRUE(out[0].point);
+  EXPECT_EQ(*out[0].point, Vec2(7.5, 9.5));
 }
 
 TEST(BlobObjectiveSelector, WorldPositionFollowsTheGridOriginAndResolution) {

@@ -609,8 +609,8 @@ TEST(Scenario, BadOverrideIsAnError) {
 }
 
 TEST(Scenario, DumpRoundTrips) {
-  for (const char* name :
-       {"paper-sim1.ini", "paper-sim2.ini", "paper-sim3.ini", "paper-sim4.ini"}) {
+  for (const char* name : {"paper-sim1.ini", "paper-sim2.ini", "paper-sim3.ini", "paper-sim4.ini",
+                           "office.ini", "field-with-obstacles.ini"}) {
     SCOPED_TRACE(name);
     const Scenario s = Scenario::load(preset(name));
     expectSameScenario(s, Scenario::parse(s.dump(), s.file));

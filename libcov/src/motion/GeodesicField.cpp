@@ -32,21 +32,32 @@ GeodesicField::GeodesicField(std::shared_ptr<const Domain> domain, double bodyRa
   const Domain& d = *domain_;
   clearance_ = wallClearance(d, bodyRadius_);
   const std::size_t n = d.cellCount();
-  drivable_.assign(n, 0);
-  for (int cy = 0; cy < d.sizeY(); ++cy)
-    for (int cx = 0; cx < d.sizeX(); ++cx) {
-      const std::size_t i = d.linearIndex(cx, cy);
-      const Vec2 c = d.cellCentre(cx, cy);
-      drivable_[i] = !d.occupied(i) && !(obstacleDistance(d, c, c, clearance_) < clearance_);
-    }
+  drivable_ = drivableCells(d, bodyRadius_);
+  open_ = drivableCells(d, bodyRadius_ + d.resolution());
   dist_.assign(n, kUnreached);
   next_.assign(n, -1);
   heap_.assign(n, 0);
   heapAt_.assign(n, -1);
 }
 
+bool GeodesicField::openLine(const Vec2& a, const Vec2& b) const {
+  // Points every h/2 from a to b, each in an open cell: a point of the segment is within h/4
+  // of one, which is within h/√2 of its cell's centre, so within 0.96h < h of an open centre,
+  // whose disc of radius r + h is clear: the body is clear all along.
+  const Domain& d = *domain_;
+  const double length = (b - a).norm();
+  if (!std::isfinite(length)) return false;
+  const int n = static_cast<int>(std::ceil(2.0 * length / d.resolution()));
+  for (int k = 0; k <= n; ++k) {
+    const Vec2 q = n > 0 ? a + (b - a) * (static_cast<double>(k) / n) : a;
+    const std::optional<CellIndex> c = d.cellAt(q);
+    if (!c || !open_[d.linearIndex(c->cx, c->cy)]) return false;
+  }
+  return true;
+}
+
 bool GeodesicField::clearPath(const Vec2& a, const Vec2& b) const {
-  return !(obstacleDistance(*domain_, a, b, clearance_) < clearance_);
+  return openLine(a, b) || !(obstacleDistance(*domain_, a, b, clearance_) < clearance_);
 }
 
 void GeodesicField::heapSift(std::size_t at) {
@@ -155,7 +166,9 @@ std::optional<GlobalPull> GeodesicField::guide(const Vec2& p, int lookahead) {
     if (!(n > 0.0)) return std::nullopt;
     return GlobalPull{v / n, n + rest};
   };
-  if ((goal - p).norm() <= lookahead * h && clearPath(p, goal)) return toward(goal, 0.0);
+  // The goal in open view (O(|goal − p|/h) cells), or near and in clear view: eq. (11).
+  if (openLine(p, goal) || ((goal - p).norm() <= lookahead * h && clearPath(p, goal)))
+    return toward(goal, 0.0);
   const std::optional<CellIndex> pc = d.cellAt(p);
   if (!pc) return std::nullopt;
   // Dijkstra runs on only as far as p needs (docs/MODEL.md §10): until a cell of p's 3 × 3

@@ -125,6 +125,18 @@ bool overlapsObstacle(const Domain& d, const Vec2& p, double bodyRadius) {
   return obstacleDistance(d, p, p, bodyRadius) < bodyRadius;
 }
 
+std::vector<std::uint8_t> drivableCells(const Domain& d, double bodyRadius) {
+  const double need = wallClearance(d, bodyRadius);
+  std::vector<std::uint8_t> out(d.cellCount(), 0);
+  for (int cy = 0; cy < d.sizeY(); ++cy)
+    for (int cx = 0; cx < d.sizeX(); ++cx) {
+      const std::size_t i = d.linearIndex(cx, cy);
+      const Vec2 c = d.cellCentre(cx, cy);
+      out[i] = !d.occupied(i) && !(obstacleDistance(d, c, c, need) < need);
+    }
+  return out;
+}
+
 double wallClearance(const Domain& d, double bodyRadius) {
   return bodyRadius + 1e-6 * d.resolution();
 }

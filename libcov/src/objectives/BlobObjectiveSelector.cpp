@@ -39,7 +39,7 @@ void BlobObjectiveSelector::update(const CoverageMap& map, const std::vector<Vec
   blob::Workspace& w = *work_;
   if (w.domain != map.domainPtr()) {
     // π_j are cells of one grid: they mean nothing on another. Ids keep increasing.
-    w.reset(map.domainPtr());
+    w.reset(map.domainPtr(), params_.bodyRadius);
     objectives_.clear();
   }
   // π⁰ (Section III) and line 14's D_blob = D_x − Π − π⁰ as Π stands before the drops; listed

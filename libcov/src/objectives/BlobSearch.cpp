@@ -1,6 +1,7 @@
 #include "objectives/BlobSearch.h"
 
 #include <cmath>
+#include <limits>
 
 #include "objectives/BlobErosion.h"
 #include "objectives/BlobLabelling.h"
@@ -35,13 +36,34 @@ bool acceptComponent(const CoverageMap& map, const Component& c, const Box& roi,
   }
   // Cell-centre convention: pixel c is the cell whose centre is at xMin + (c + ½)·h.
   const double h = d.resolution();
+  Vec2 position(d.geometry().xMin + (roi.x0 + px + 0.5) * h,
+                d.geometry().yMin + (roi.y0 + py + 0.5) * h);
+  CellIndex at{roi.x0 + col, roi.y0 + row};
+  if (!w.drivable.empty() && !w.drivable[d.linearIndex(at.cx, at.cy)]) {
+    // A body does not fit there (docs/MODEL.md §10): the blob's cell nearest the centroid
+    // where one does, the first in raster order on a tie; none, and the blob is rejected
+    // (eroded like a blob whose centroid is outside it). O(the blob's box).
+    double best = std::numeric_limits<double>::infinity();
+    for (int y = c.box.y0; y <= c.box.y1; ++y)
+      for (int x = c.box.x0; x <= c.box.x1; ++x) {
+        if (w.label[static_cast<std::size_t>(w.padded(x, y))] != c.label ||
+            !w.drivable[d.linearIndex(x, y)])
+          continue;
+        const double dx = x - (roi.x0 + px), dy = y - (roi.y0 + py);
+        if (dx * dx + dy * dy < best) {
+          best = dx * dx + dy * dy;
+          at = CellIndex{x, y};
+        }
+      }
+    if (!(best < std::numeric_limits<double>::infinity())) return false;
+    position = d.cellCentre(at.cx, at.cy);
+  }
   const int index = static_cast<int>(objectives.size());
   const int slot = w.allocateSlot(index);
   Objective o;
   o.id = nextId++;
-  o.position = Vec2(d.geometry().xMin + (roi.x0 + px + 0.5) * h,
-                    d.geometry().yMin + (roi.y0 + py + 0.5) * h);
-  o.cell = CellIndex{roi.x0 + col, roi.y0 + row};
+  o.position = position;
+  o.cell = at;
   o.born = map.time();
   o.cells = c.area;
   double error = 0.0;

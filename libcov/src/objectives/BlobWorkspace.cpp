@@ -1,9 +1,13 @@
 #include "objectives/BlobWorkspace.h"
 
+#include <cov/motion/WallGuard.h>
+
 namespace cov::blob {
 
-void Workspace::reset(const std::shared_ptr<const Domain>& d) {
+void Workspace::reset(const std::shared_ptr<const Domain>& d, double bodyRadius) {
   domain = d;
+  drivable.clear();
+  if (d->hasObstacles()) drivable = drivableCells(*d, bodyRadius);
   rows = d->sizeY();
   cols = d->sizeX();
   stride = cols + 2;

@@ -88,7 +88,8 @@ struct Workspace {
   std::vector<std::pair<int, int>> rowSpan;  // per row: first and last column of D_blob
   std::vector<std::uint8_t> blob;            // padded: D_blob (lines 14–24)
   std::vector<int> label;                    // padded (and kLabelSlack more): component labels
-  int nextLabel{1};                          // labels only grow: older passes never clash
+  std::vector<std::uint8_t> drivable;  // where a body fits (docs/MODEL.md §10); empty: anywhere
+  int nextLabel{1};                    // labels only grow: older passes never clash
 
   // D_blob of the coming pass: its pixel count, its bounding box, whether it is listed.
   std::size_t blobCount{0};
@@ -128,7 +129,7 @@ struct Workspace {
   int padded(int x, int y) const { return (y + 1) * stride + (x + 1); }
 
   // Empty images and tables for the grid of `d`.
-  void reset(const std::shared_ptr<const Domain>& d);
+  void reset(const std::shared_ptr<const Domain>& d, double bodyRadius);
   // A free slot (or a new one) for the objective at `index`.
   int allocateSlot(int index);
 };

@@ -509,6 +509,7 @@ Scenario Scenario::parse(const std::string& text, const std::string& origin,
   double smallestRadius = std::numeric_limits<double>::infinity();
   for (const AgentClass& c : s.classes) smallestRadius = std::min(smallestRadius, c.motion.radius);
   o.mergeDistance = ini.getDouble("objectives", "merge_distance", smallestRadius);
+  for (const AgentClass& c : s.classes) o.bodyRadius = std::max(o.bodyRadius, c.bodyRadius);
   if (!(o.mergeDistance > 0.0)) ini.fail("objectives", "merge_distance", "must be > 0");
 
   // [compare]: each entry is the first class's law with `law` (and K) replaced.

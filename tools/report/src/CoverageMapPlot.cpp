@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <fstream>
 #include <stdexcept>
 
 #include "Gnuplot.h"
@@ -31,6 +32,11 @@ PlotResult plotCoverageMap(const std::string& dir, const std::string& snapshotSt
   if (err.empty()) err = readCsv(dir, agentsFile, {"agent", "x", "y", "radius"}, false, agents);
   if (err.empty()) err = readCsv(dir, objectivesFile, {"x", "y", "assigned"}, false, objectives);
   if (err.empty()) err = readCsv(dir, domainFile, {"x", "y"}, true, domain);
+  // Obstacles (docs/MODEL.md §10): a file only for a domain that has them.
+  CsvTable obstacles;
+  const std::string obstaclesFile = snapshotStem + "-obstacles.csv";
+  if (err.empty() && std::ifstream(joinPath(dir, obstaclesFile)).good())
+    err = readCsv(dir, obstaclesFile, {"x", "y", "half"}, true, obstacles);
   if (!err.empty()) return failure(png, std::string(fn) + ": " + err);
 
   auto s = scriptStream();
@@ -60,6 +66,9 @@ PlotResult plotCoverageMap(const std::string& dir, const std::string& snapshotSt
   if (haveObjectives)
     s << "set table $objectives\nplot " << gpQuote(objectivesFile, fn)
       << " using \"x\":\"y\":\"assigned\" with table\n";
+  if (!obstacles.rows.empty())
+    s << "set table $obstacles\nplot " << gpQuote(obstaclesFile, fn)
+      << " using \"x\":\"y\":\"half\" with table\n";
   s << "set table $domain\nplot " << gpQuote(domainFile, fn) << " using \"x\":\"y\" with table\n"
     << "unset table\n"
     << "set datafile separator whitespace\n"
@@ -87,6 +96,9 @@ PlotResult plotCoverageMap(const std::string& dir, const std::string& snapshotSt
 
   s << "plot " << gpQuote(mapFile, fn) << " using 1:2:3 with image notitle, \\\n"
     << "  $domain using 1:2 with lines lw 2 lc rgb 'black' title 'domain boundary', \\\n";
+  if (!obstacles.rows.empty())
+    s << "  $obstacles using 1:2:3:3 with boxxyerror fs solid 1.0 noborder lc rgb '#404040' "
+         "title 'obstacle', \\\n";
   if (haveAction)
     s << "  $agents using 1:2:($5 * " << num(maxR / maxU) << "):($6 * " << num(maxR / maxU)
       << ") with vectors nohead lw 2 lc rgb '#00a000' title 'motion action u (largest = R)', \\\n";

@@ -161,6 +161,16 @@ void writeSnapshot(const std::string& dir, const std::string& stem, const Covera
         << (assigned ? 1 : 0) << '\n';
     }
   }
+  if (d.hasObstacles()) {  // the occupied cells' centres and half side, for Fig. 1
+    auto f = openOut(dir + "/" + stem + "-obstacles.csv");
+    f << "x,y,half\n";
+    for (int cy = 0; cy < d.sizeY(); ++cy)
+      for (int cx = 0; cx < d.sizeX(); ++cx)
+        if (d.occupied(cx, cy)) {
+          const Vec2 c = d.cellCentre(cx, cy);
+          f << c.x() << ',' << c.y() << ',' << 0.5 * d.resolution() << '\n';
+        }
+  }
   {
     const auto& g = d.geometry();
     auto f = openOut(dir + "/" + stem + "-domain.csv");

@@ -38,11 +38,12 @@ class GeodesicField {
   /// field), Dijkstra run on until that cell is settled.
   double distance(std::size_t index);
 
-  /// The pull of the goal at p (its distance: the path's length from p): toward the goal itself
-  /// when the straight segment to it is clear for the body and within `lookahead`; else toward the
-  /// farthest cell, at most `lookahead` cells down the field's descent from p, that the body
-  /// reaches in a straight clear line. Nothing when p sees no drivable neighbour with a finite
-  /// distance. Costs O(lookahead) obstacleDistance() tests at most; allocates nothing.
+  /// The pull of the goal at p (its distance: the path's length from p): toward the goal
+  /// itself when the straight segment to it is clear for the body (wide open all along, or
+  /// within `lookahead` cells); else toward the farthest cell, at most `lookahead` cells down
+  /// the field's descent from p, that the body reaches in a straight clear line. Nothing when
+  /// p sees no drivable neighbour with a finite distance. Costs O(|goal − p|/h) cell reads
+  /// and O(lookahead) obstacleDistance() tests at most; allocates nothing.
   std::optional<GlobalPull> guide(const Vec2& p, int lookahead);
 
  private:
@@ -50,7 +51,8 @@ class GeodesicField {
   static constexpr std::int32_t kSettled = -2;  // heapAt_ of a cell whose distance is final
   void expand();
   bool settled(std::size_t index) const;
-  bool clearPath(const Vec2& a, const Vec2& b) const;
+  bool openLine(const Vec2& a, const Vec2& b) const;   // a sufficient test, O(|b − a|/h)
+  bool clearPath(const Vec2& a, const Vec2& b) const;  // exact
   void heapPush(std::int32_t cell);
   void heapSift(std::size_t at);
   std::int32_t heapPop();
@@ -59,6 +61,7 @@ class GeodesicField {
   double bodyRadius_;
   double clearance_;
   std::vector<std::uint8_t> drivable_;
+  std::vector<std::uint8_t> open_;  // drivable for a body of radius r + h
   std::vector<double> dist_;
   std::vector<std::int32_t> next_;  // the neighbour down the field (−1: the goal's cell)
   std::vector<std::int32_t> heap_;  // an indexed binary heap on dist_

@@ -6,6 +6,9 @@
 #include <cov/core/Domain.h>
 #include <cov/core/Types.h>
 
+#include <cstdint>
+#include <vector>
+
 namespace cov {
 
 /// The distance from the segment [a, b] to the nearest occupied cell (a closed square of side
@@ -20,6 +23,10 @@ bool overlapsObstacle(const Domain& domain, const Vec2& p, double bodyRadius);
 /// The clearance the wall guard keeps between a body and the walls: its radius and a margin
 /// far below the grid's resolution, so that rounding never lets the body touch a wall.
 double wallClearance(const Domain& domain, double bodyRadius);
+
+/// The cells a body of radius r may stand on (1), centred at their centre: not occupied and
+/// at wallClearance() from every occupied cell. O(N·(2r/h + 3)²) for the N cells.
+std::vector<std::uint8_t> drivableCells(const Domain& domain, double bodyRadius);
 
 /// The wall guard (docs/MODEL.md §10): the velocity closest to u that keeps the body of radius
 /// r on the segment p → p + u·dt at wallClearance() from every occupied cell. u itself when
