@@ -119,7 +119,7 @@ void AgentNode::decide(const tick_t& m) {
   const Pose pose = net::poseOf(m.poses[static_cast<std::size_t>(id_)]);
   controller_.decide(replica_.map(), pose, assignment_.point, dt_);
   // Stage 2 (safety filter) changes motion.u here.
-  controller_.guardWalls(replica_.map().domain(), pose.p, dt_);
+  controller_.guardWalls(replica_.map().domain(), pose, dt_);
   const AgentDecision& d = controller_.last();
   controller_.drive(pose);
   decidedTick_ = m.tick;

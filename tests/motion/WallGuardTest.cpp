@@ -69,6 +69,30 @@ TEST(WallGuard, IntoACornerItMovesAsFarAsIsClearAndNoFurther) {
   EXPECT_GT(p.y(), 9.0);
 }
 
+TEST(WallGuard, AUnicyclePushedIntoAWallNeverEntersItAlongItsArcs) {
+  // The wall of the test above; a unicycle (offset 0.5, ω_max 2, k = 3) with a body of radius
+  // 0.5 at (8, 5) heading 0.3 rad, its controlled point pushed at (3, 1) for 400 steps: its
+  // exact arcs (Kinematics::step) never put the body into the wall, and it still gets along
+  // the wall (y grows by more than 10) instead of stopping against it.
+  auto d = test::squareDomain(20.0, 60.0);
+  test::addWall(*d, 10, 0, 10, 59);
+  const Kinematics k(KinematicsParams{KinematicsParams::kUnicycle, 0.5, 2.0}, 3.0);
+  const double r = 0.5;
+  const double dt = 0.1;
+  Pose pose{Vec2(8.0, 5.0), 0.3};
+  double nearest = 1e9;
+  for (int n = 0; n < 400; ++n) {
+    const Vec2 u = guardWalls(*d, r, pose, Vec2(3.0, 1.0), dt, k);
+    const BaseCommand c = k.command(u, pose.theta);
+    pose = k.step(pose, u, c, dt);
+    ASSERT_FALSE(overlapsObstacle(*d, pose.p, r)) << "step " << n << " at " << pose.p.transpose();
+    nearest = std::min(nearest, 10.0 - r - pose.p.x());
+  }
+  EXPECT_GE(nearest, 0.0);
+  EXPECT_LT(nearest, 0.3);  // it did reach the wall
+  EXPECT_GT(pose.p.y(), 15.0);
+}
+
 TEST(WallGuard, WithoutObstaclesTheVelocityIsUntouched) {
   auto d = test::squareDomain(10.0, 10.0);
   const Vec2 u(1e3, -2e3);  // even one that leaves the grid

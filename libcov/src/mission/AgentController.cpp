@@ -63,9 +63,12 @@ const BaseCommand& AgentController::drive(const Pose& pose) {
 
 namespace cov {
 
-const AgentDecision& AgentController::guardWalls(const Domain& domain, const Vec2& position,
+const AgentDecision& AgentController::guardWalls(const Domain& domain, const Pose& pose,
                                                  double dt) {
-  decision_.motion.u = cov::guardWalls(domain, bodyRadius_, position, decision_.motion.u, dt);
+  decision_.motion.u =
+      kinematics_.unicycle()
+          ? cov::guardWalls(domain, bodyRadius_, pose, decision_.motion.u, dt, kinematics_)
+          : cov::guardWalls(domain, bodyRadius_, pose.p, decision_.motion.u, dt);
   return decision_;
 }
 

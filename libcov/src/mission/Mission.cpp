@@ -47,7 +47,7 @@ void Mission::step() {
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     powerSum += agents_[i].decide(map_, positions_[i], assignments_[i].point, dt_).power;
     // Stage 2 (safety filter) changes motion.u here.
-    agents_[i].guardWalls(domain, poses_[i].p, dt_);
+    agents_[i].guardWalls(domain, poses_[i], dt_);
     agents_[i].drive(poses_[i]);
   }
   map_.advanceTo(startTime_ + static_cast<double>(stepIndex_ + 1) * dt_);

@@ -172,4 +172,48 @@ Vec2 guardWalls(const Domain& d, double bodyRadius, const Vec2& p, const Vec2& u
   return v * lo;
 }
 
+Vec2 guardWalls(const Domain& d, double bodyRadius, const Pose& pose, const Vec2& u, double dt,
+                const Kinematics& k) {
+  if (!d.hasObstacles()) return u;
+  const double need = wallClearance(d, bodyRadius);
+  const auto clear = [&](const Vec2& v) {
+    const BaseCommand c = k.command(v, pose.theta);
+    const Pose next = k.step(pose, v, c, dt);
+    const double arc = std::abs(c.v) * dt;
+    const double turn = std::abs(c.omega) * dt;
+    // The arc's farthest point from its chord: the sagitta (radius |v/ω|) for a turn up to
+    // π, and never more than half the arc from the chord's nearer end.
+    double bulge = 0.5 * arc;
+    if (turn > 0.0 && turn <= 3.141592653589793)
+      bulge = std::min(bulge, arc / turn * (1.0 - std::cos(0.5 * turn)));
+    const double margin = need + bulge;
+    return !(obstacleDistance(d, pose.p, next.p, margin) < margin);
+  };
+  if (clear(u)) return u;
+  const Vec2 heading(std::cos(pose.theta), std::sin(pose.theta));
+  const Vec2 side(-heading.y(), heading.x());
+  const double reach = need + k.params().offset + u.norm() * dt + d.resolution();
+  const Vec2 wall = nearestWallPoint(d, pose.p, reach);
+  Vec2 v = u;
+  const Vec2 away = pose.p - wall;
+  if (const double n = away.norm(); n > 0.0) {
+    const Vec2 normal = away / n;
+    const double into = v.dot(normal);
+    if (into < 0.0) v -= into * normal;
+    if (clear(v)) return v;
+  }
+  // From the turn alone (v·side: no forward speed, clear) toward v, the last clear point.
+  const Vec2 turnOnly = v.dot(side) * side;
+  double lo = 0.0;
+  double hi = 1.0;
+  for (int n = 0; n < 40; ++n) {
+    const double mid = 0.5 * (lo + hi);
+    if (clear(turnOnly + (v - turnOnly) * mid))
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return turnOnly + (v - turnOnly) * lo;
+}
+
 }  // namespace cov

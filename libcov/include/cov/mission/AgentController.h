@@ -48,9 +48,9 @@ class AgentController {
   const BaseCommand& drive(const Pose& pose);
 
   /// The wall guard (docs/MODEL.md §10) on the decided u, after any other filter of u and
-  /// before the kinematics: u limited so that the body at `position` enters no occupied
-  /// cell over the step. Without obstacles nothing changes.
-  const AgentDecision& guardWalls(const Domain& domain, const Vec2& position, double dt);
+  /// before the kinematics: u limited so that the body at `pose` enters no occupied cell over
+  /// the step, along its actual path (the unicycle's arc). Without obstacles nothing changes.
+  const AgentDecision& guardWalls(const Domain& domain, const Pose& pose, double dt);
 
   const AgentDecision& last() const { return decision_; }
   const CoveragePatch& deposit() const { return deposit_; }

@@ -5,6 +5,7 @@
 
 #include <cov/core/Domain.h>
 #include <cov/core/Types.h>
+#include <cov/motion/Kinematics.h>
 
 #include <cstdint>
 #include <vector>
@@ -35,5 +36,14 @@ std::vector<std::uint8_t> drivableCells(const Domain& domain, double bodyRadius)
 /// at p is assumed clear (a start in a wall is refused, and the guard keeps it so). Costs a
 /// few obstacleDistance() calls; allocates nothing. Without obstacles, u unchanged.
 Vec2 guardWalls(const Domain& domain, double bodyRadius, const Vec2& p, const Vec2& u, double dt);
+
+/// The wall guard for a unicycle (docs/MODEL.md §10): u is the controlled point's velocity,
+/// and the body at pose.p follows the arc of the base command `kinematics` makes of it over dt
+/// (Kinematics::step). The arc lies within min(sagitta, arc/2) of its chord, so the chord is
+/// kept at wallClearance() plus that from the walls. u itself when clear; else u without its
+/// component into the nearest wall; else, by bisection, the most of that whose forward part
+/// is clear, down to its turning part alone (v = 0: a turn in place never moves the body).
+Vec2 guardWalls(const Domain& domain, double bodyRadius, const Pose& pose, const Vec2& u, double dt,
+                const Kinematics& kinematics);
 
 }  // namespace cov
