@@ -153,6 +153,12 @@ strip_names() { grep -vE '"(scenario|wall_seconds)"' "$1"; }
 diff <(strip_names "$WORK/run-deb/summary.json") <(strip_names "$WORK/run-build/summary.json") ||
   fail "the unpacked cov-run's summary.json differs from the build's"
 grep -o '"steady_error": [^,]*' "$WORK/run-deb/summary.json"
+# every scenario of the package loads from where it is installed (its PNGs beside it)
+for scen in "$root"/usr/share/cov/scenarios/*.ini; do
+  "$root/usr/bin/cov-run" "$scen" --set mission.duration=1 --no-plots --quiet \
+    --out "$WORK/run-$(basename "$scen" .ini)" > /dev/null ||
+    fail "the unpacked cov-run on the unpacked $(basename "$scen")"
+done
 
 # --- cov-dev: the consumer project configured against the unpacked /usr, built and run; each
 # package its configure found (Eigen, MRPT, OpenCV, LCM's .pc and pkg-config) is in Depends
