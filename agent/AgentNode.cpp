@@ -148,6 +148,36 @@ void AgentNode::onRepeatedTick(const tick_t& m) {
   ++repair_.answers;
 }
 
+void AgentNode::onPoll(double now) {
+  // Realtime: a robot that no longer knows where it is stops (docs/ARCHITECTURE.md
+  // "Realtime"): its own pose, the last tick, older than --pose-timeout gives zero speed and
+  // power, again every timeout while it lasts. Lockstep has no wall clock: it waits.
+  if (options_.mode != net::Mode::kRealtime || decidedTick_ < 0) return;
+  const double age = tickAge(now);
+  if (age <= options_.poseTimeout) {
+    if (stopSaid_)
+      std::fprintf(stderr, "cov-agent-%d: a pose again (tick %lld): commanding again\n", id_,
+                   static_cast<long long>(newestTick() ? newestTick()->tick : decidedTick_));
+    stopSaid_ = false;
+    stopSentAt_ = -1e300;
+    return;
+  }
+  if (now - stopSentAt_ < options_.poseTimeout) return;
+  stopSentAt_ = now;
+  stopMsg_ = commandMsg_;  // the last command's tick and objective, nothing moving
+  stopMsg_.ux = stopMsg_.uy = 0.0;
+  stopMsg_.v = stopMsg_.omega = 0.0;
+  stopMsg_.power = 0.0;
+  endpoint_.publish(net::kCommandChannel, stopMsg_);
+  ++stopCommands_;
+  if (!stopSaid_)
+    std::fprintf(stderr,
+                 "cov-agent-%d: own pose %.2f s old (tick %lld), more than --pose-timeout %g s: "
+                 "commanding zero speed and power\n",
+                 id_, age, static_cast<long long>(decidedTick_), options_.poseTimeout);
+  stopSaid_ = true;
+}
+
 void AgentNode::answerRepair(const repair_t& m) {
   if (m.kind != repair_t::DELTA || m.agent != id_) return;
   const double now = net::nowSeconds();
@@ -171,6 +201,8 @@ void AgentNode::printSummary(bool interrupted) const {
       static_cast<long long>(replica_.missingDeltas()), static_cast<long long>(resyncs_),
       static_cast<long long>(localAgreed_), static_cast<long long>(localCompared_),
       static_cast<long long>(localUsed_));
+  std::fprintf(stderr, "cov-agent-%d: zero commands of a stale pose (--pose-timeout) %lld\n", id_,
+               static_cast<long long>(stopCommands_));
 }
 
 }  // namespace cov

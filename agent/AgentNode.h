@@ -35,6 +35,8 @@ class AgentNode final : public net::ReplicaNode {
   std::int64_t localAgreed() const { return localAgreed_; }
   /// Objective ticks decided with its own choice (the coordinator gone).
   std::int64_t localUsed() const { return localUsed_; }
+  /// Zero commands sent because its own pose was older than --pose-timeout (realtime).
+  std::int64_t stopCommands() const { return stopCommands_; }
 
  private:
   void onObjectives(const objectives_t& m);
@@ -44,6 +46,7 @@ class AgentNode final : public net::ReplicaNode {
   void printSummary(bool interrupted) const override;
   int keyframeSource() override { return -1; }  // the coordinator's map
   void onRepeatedTick(const tick_t& m) override;
+  void onPoll(double now) override;
   void answerRepair(const repair_t& m) override;
   void decide(const tick_t& m);
   void chooseLocally(const tick_t& m);
@@ -64,6 +67,10 @@ class AgentNode final : public net::ReplicaNode {
   double deposited_{0.0};
   coverage_delta_t deltaMsg_;
   command_t commandMsg_;
+  command_t stopMsg_;          // the zero command of a stale pose
+  double stopSentAt_{-1e300};  // [s, steady]
+  bool stopSaid_{false};
+  std::int64_t stopCommands_{0};
   // Algorithm 1 on our own map, on every objective tick (docs/ARCHITECTURE.md "Restarts").
   std::unique_ptr<ObjectiveSelector> selector_;
   std::vector<ObjectiveAssignment> localAssignments_;

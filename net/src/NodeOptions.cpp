@@ -28,7 +28,12 @@ const std::string& nodeOptionsHelp() {
       "  --power P           variable or a constant K: replaces every class's power law\n"
       "  --rtf X             realtime: real-time factor, mission time per wall time (1)\n"
       "  --deadline S        wall seconds an agent may take on a tick (lockstep) or stay\n"
-      "                      silent (realtime) before it is absent (2)\n"
+      "                      silent (realtime) before it is absent (2); realtime, the\n"
+      "                      command timeout: cov-sim holds still a robot whose last\n"
+      "                      command is older\n"
+      "  --pose-timeout S    cov-agent, realtime: when its own pose (the last tick_t) is\n"
+      "                      older than S wall seconds it commands zero speed and power,\n"
+      "                      again every S until a tick comes (1)\n"
       "  --start-timeout S   cov-sim waits this long for the team to be ready (15)\n"
       "  --keyframe-every T  coordinator keyframes [time units] (10)\n"
       "  --tile N            keyframe tile side [cells] (64)\n"
@@ -86,6 +91,8 @@ NodeOptions parseNodeOptions(int argc, char** argv, bool needsId) {
       o.rtf = parseNumber(a, value(), 1e-6);
     else if (a == "--deadline")
       o.deadline = parseNumber(a, value(), 1e-3);
+    else if (a == "--pose-timeout")
+      o.poseTimeout = parseNumber(a, value(), 1e-3);
     else if (a == "--start-timeout")
       o.startTimeout = parseNumber(a, value(), 0.0);
     else if (a == "--keyframe-every")
@@ -131,10 +138,11 @@ std::vector<std::string> nodeArguments(const NodeOptions& o) {
   if (o.seed) a.insert(a.end(), {"--seed", std::to_string(*o.seed)});
   for (const auto& s : o.overrides) a.insert(a.end(), {"--set", s});
   if (o.power) a.insert(a.end(), {"--power", powerSettingName(*o.power)});
-  a.insert(a.end(), {"--rtf", fmt(o.rtf), "--deadline", fmt(o.deadline), "--start-timeout",
-                     fmt(o.startTimeout), "--keyframe-every", fmt(o.keyframeEvery), "--tile",
-                     std::to_string(o.tileSize), "--sample-every", fmt(o.sampleEvery), "--drain",
-                     fmt(o.drain), "--queue", std::to_string(o.queueCapacity)});
+  a.insert(a.end(), {"--rtf", fmt(o.rtf), "--deadline", fmt(o.deadline), "--pose-timeout",
+                     fmt(o.poseTimeout), "--start-timeout", fmt(o.startTimeout), "--keyframe-every",
+                     fmt(o.keyframeEvery), "--tile", std::to_string(o.tileSize), "--sample-every",
+                     fmt(o.sampleEvery), "--drain", fmt(o.drain), "--queue",
+                     std::to_string(o.queueCapacity)});
   if (o.quiet) a.push_back("--quiet");
   if (!o.keyFile.empty()) a.insert(a.end(), {"--key-file", o.keyFile});
   return a;

@@ -29,6 +29,7 @@ ReplicaNode::ReplicaNode(lcm::LCM& lcm, const Scenario& scenario, const NodeOpti
       window_(TickWindow::of(options, scenario.dt)),
       keyframeNotBefore_(nowUtime() + kKeyframeGuard),
       simSeen_(nowSeconds()),
+      tickHeard_(nowSeconds()),
       coordinatorSeen_(nowSeconds()) {
   limits_ = messageLimits(scenario, replica_.map().domain());
   poses_.resize(static_cast<std::size_t>(scenario.agentCount()));
@@ -54,10 +55,13 @@ void ReplicaNode::onRepeatedTick(const tick_t&) {}
 
 void ReplicaNode::onDeltaHeard(const coverage_delta_t&) {}
 
+void ReplicaNode::onPoll(double) {}
+
 void ReplicaNode::answerRepair(const repair_t&) {}
 
 void ReplicaNode::onTick(const tick_t& m) {
   simSeen_.heard(nowSeconds());
+  tickHeard_ = nowSeconds();
   if (simSilentSaid_) {
     simSilentSaid_ = false;
     std::fprintf(stderr, "%s: cov-sim is back (tick %lld): carrying on\n", identity_.sender.c_str(),
@@ -336,6 +340,7 @@ void ReplicaNode::poll() {
         stderr, "%s: cov-sim silent for %.1f s: holding still at tick %lld until it is back\n",
         identity_.sender.c_str(), simSeen_.silentFor(now), static_cast<long long>(replica_.tick()));
   }
+  if (life_.isStarted() && !life_.ended()) onPoll(now);
   // Lockstep waits (deltas of a step, objectives of a tick) end after the deadline: what has
   // not come by then was lost on the bus, counted.
   const bool atEnd = replica_.tick() >= static_cast<std::int64_t>(scenario_.steps());

@@ -8,6 +8,7 @@
 #include <cov/net/ProcessNames.h>
 #include <cov/scenario/Scenario.h>
 
+#include <cov/command_t.hpp>
 #include <cov/tick_t.hpp>
 #include <string>
 #include <utility>
@@ -76,6 +77,21 @@ inline tick_t tickOf(std::int64_t k, const std::vector<Vec2>& poses, std::vector
   m.n_contributors = static_cast<std::int32_t>(contributors.size());
   m.contributors = std::move(contributors);
   return m;
+}
+
+/// Agent `agent`'s command of step `tick` (t = 0.1·tick): u, a single integrator's base
+/// command (v = |u|, ω = 0) and K, no objective.
+inline command_t commandOf(int agent, std::int64_t tick, Vec2 u, double power) {
+  command_t c{};
+  c.agent = agent;
+  c.tick = tick;
+  c.t = static_cast<double>(tick) * 0.1;
+  c.ux = u.x();
+  c.uy = u.y();
+  c.v = u.norm();
+  c.power = power;
+  c.objective_id = -1;
+  return c;
 }
 
 /// Delivers every message queued on `lcm`.

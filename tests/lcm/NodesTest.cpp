@@ -40,17 +40,7 @@ using test::tickOf;
 /// Two agents at (5, 5) and (15, 5) on 20 × 10, 30 steps.
 Scenario twoAgents() { return test::twoAgents(3.0); }
 
-command_t commandOf(int agent, std::int64_t tick, Vec2 u, double power) {
-  command_t c{};
-  c.agent = agent;
-  c.tick = tick;
-  c.t = static_cast<double>(tick) * 0.1;
-  c.ux = u.x();
-  c.uy = u.y();
-  c.power = power;
-  c.objective_id = -1;
-  return c;
-}
+using test::commandOf;
 
 /// A deposit of `value` on the single cell (cx, cy) over step `tick`.
 coverage_delta_t cellDelta(int agent, std::int64_t tick, int cx, int cy, double value) {

@@ -87,6 +87,28 @@ TEST(Plots, CoverageMapWritesAPng) {
   EXPECT_TRUE(fs::exists(fs::path(dir) / "snapshot-t0200.gp"));
 }
 
+TEST(Plots, CoverageMapDrawsAUnicyclesBodyAndHeading) {
+  // body_x, body_y, theta (writeSnapshot, for unicycles; NaN for a single integrator): an
+  // arrow from the body along the heading, with and without the motion action's columns.
+  for (const std::string& action : {std::string(",ux,uy"), std::string()}) {
+    const std::string dir = freshDir("map-heading" + action.substr(0, 3));
+    writeSnapshot(dir, "s", 50.0);
+    const std::string u1 = action.empty() ? "" : ",2,1.5", u2 = action.empty() ? "" : ",-0.5,-1";
+    writeFile(dir, "s-agents.csv",
+              "agent,x,y,radius,power" + action + ",body_x,body_y,theta\n0,30,40,10,480" + u1 +
+                  ",29.5,40,0\n1,60,60,10,510" + u2 + ",NaN,NaN,NaN\n");
+    const PlotResult r = plotCoverageMap(dir, "s", 50.0, "Coverage at t = 200");
+    ASSERT_TRUE(r.ok) << r.message;
+    EXPECT_TRUE(isNonEmptyPng(r.png));
+    std::ifstream gp(fs::path(dir) / "s.gp");
+    std::string script, line;
+    while (std::getline(gp, line)) script += line + "\n";
+    EXPECT_NE(script.find("body and heading"), std::string::npos);
+    EXPECT_NE(script.find(action.empty() ? "using 5:6:(5*cos($7))" : "using 7:8:(5*cos($9))"),
+              std::string::npos);
+  }
+}
+
 TEST(Plots, CoverageMapWithoutAgentsOrObjectivesStillDraws) {
   const std::string dir = freshDir("map-empty");
   writeSnapshot(dir, "s", 50.0);

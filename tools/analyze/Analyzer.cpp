@@ -187,7 +187,7 @@ void Analyzer::recordFrame(const analysis::TeamView& v) {
     const analysis::AgentView& a = v.agents()[static_cast<std::size_t>(i)];
     assigned.push_back(a.objectiveId);
     if (analysis::isListed(o_.agents, i) && a.seen)
-      drawn.push_back({a.position, a.radius, a.power});
+      drawn.push_back({a.position, a.radius, a.power, std::nullopt});
   }
   char stem[32];
   std::snprintf(stem, sizeof stem, "frame-%04zu", frames_.size());

@@ -33,8 +33,8 @@ constexpr const char* kUsage =
     "                    command, at most 10 times, 1 s apart); reported on stderr and in\n"
     "                    DIR/processes.csv\n"
     "  --on-exit-sim P   the same for cov-sim, the world: stop (default) or restart\n"
-    "node options, handed to every child (cov-sim --help): --rtf --deadline --start-timeout\n"
-    "  --keyframe-every --tile --sample-every --drain --queue --power --quiet\n";
+    "node options, handed to every child (cov-sim --help): --rtf --deadline --pose-timeout\n"
+    "  --start-timeout --keyframe-every --tile --sample-every --drain --queue --power --quiet\n";
 
 }  // namespace
 

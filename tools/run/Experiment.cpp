@@ -88,7 +88,9 @@ void SingleRunRecorder::snapshot(const Mission& m) {
   std::vector<report::SnapshotAgent> agents;
   std::vector<int> assigned;
   for (std::size_t i = 0; i < m.agents().size(); ++i) {
-    agents.push_back({m.positions()[i], m.agents()[i].radius(), m.agents()[i].last().power});
+    const bool unicycle = m.agents()[i].kinematics().unicycle();
+    agents.push_back({m.positions()[i], m.agents()[i].radius(), m.agents()[i].last().power,
+                      unicycle ? std::optional<Pose>(m.poses()[i]) : std::nullopt});
     assigned.push_back(m.assignments()[i].objectiveId);
   }
   report::writeSnapshot(dir_, stem, m.map(), agents, m.selector().objectives(), assigned);

@@ -49,7 +49,9 @@ void TeamView::onTick(const tick_t& m) {
 
 void TeamView::onCommand(const command_t& m) {
   if (synced() && m.tick < tick()) return;
-  commands_[m.tick][m.agent] = m;
+  // The first command of a tick is the one cov-sim stepped with: a copy sent again is the
+  // same, a pose timeout's zero command (docs/ARCHITECTURE.md "Realtime") comes after it.
+  commands_[m.tick].try_emplace(m.agent, m);
 }
 
 void TeamView::onDelta(const coverage_delta_t& m) {

@@ -59,10 +59,14 @@ PlotResult plotCoverageMap(const std::string& dir, const std::string& snapshotSt
     }
   }
   const bool haveAction = haveAgents && std::isfinite(maxU) && maxU > 0.0 && maxR > 0.0;
+  // Optional columns body_x, body_y, theta (unicycles, docs/MODEL.md §8): the body and an
+  // arrow along its heading, half a footprint radius long.
+  const bool haveHeading = haveAgents && agents.column("theta") >= 0 && maxR > 0.0;
+  const int bodyColumn = haveAction ? 7 : 5;  // in the datablock, after x y radius agent [ux uy]
   if (haveAgents)
     s << "set table $agents\nplot " << gpQuote(agentsFile, fn)
       << " using \"x\":\"y\":\"radius\":\"agent\"" << (haveAction ? ":\"ux\":\"uy\"" : "")
-      << " with table\n";
+      << (haveHeading ? ":\"body_x\":\"body_y\":\"theta\"" : "") << " with table\n";
   if (haveObjectives)
     s << "set table $objectives\nplot " << gpQuote(objectivesFile, fn)
       << " using \"x\":\"y\":\"assigned\" with table\n";
@@ -102,6 +106,13 @@ PlotResult plotCoverageMap(const std::string& dir, const std::string& snapshotSt
   if (haveAction)
     s << "  $agents using 1:2:($5 * " << num(maxR / maxU) << "):($6 * " << num(maxR / maxU)
       << ") with vectors nohead lw 2 lc rgb '#00a000' title 'motion action u (largest = R)', \\\n";
+  if (haveHeading) {
+    const std::string bx = std::to_string(bodyColumn), by = std::to_string(bodyColumn + 1),
+                      th = "$" + std::to_string(bodyColumn + 2), len = num(0.5 * maxR);
+    s << "  $agents using " << bx << ":" << by << ":(" << len << "*cos(" << th << ")):(" << len
+      << "*sin(" << th << ")) with vectors head filled size screen 0.01,25 lw 2 "
+      << "lc rgb '#e07000' title 'body and heading θ (unicycle)', \\\n";
+  }
   if (haveAgents)
     s << "  $agents using 1:2:3 with circles lw 1.5 dt 2 lc rgb 'black' fs empty notitle, \\\n"
       << "  $agents using 1:2 with points pt 7 ps 1.1 lc rgb 'black' title 'agent', \\\n"

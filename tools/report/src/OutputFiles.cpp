@@ -146,10 +146,18 @@ void writeSnapshot(const std::string& dir, const std::string& stem, const Covera
   }
   {
     auto f = openOut(dir + "/" + stem + "-agents.csv");
-    f << "agent,x,y,radius,power\n";
-    for (std::size_t i = 0; i < agents.size(); ++i)
+    const bool bodies = std::any_of(agents.begin(), agents.end(),
+                                    [](const SnapshotAgent& a) { return a.body.has_value(); });
+    f << "agent,x,y,radius,power" << (bodies ? ",body_x,body_y,theta" : "") << "\n";
+    for (std::size_t i = 0; i < agents.size(); ++i) {
       f << i << ',' << agents[i].position.x() << ',' << agents[i].position.y() << ','
-        << agents[i].radius << ',' << agents[i].power << '\n';
+        << agents[i].radius << ',' << agents[i].power;
+      if (const std::optional<Pose>& b = agents[i].body)
+        f << ',' << b->p.x() << ',' << b->p.y() << ',' << b->theta;
+      else if (bodies)
+        f << ",NaN,NaN,NaN";
+      f << '\n';
+    }
   }
   {
     auto f = openOut(dir + "/" + stem + "-objectives.csv");

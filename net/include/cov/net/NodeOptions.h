@@ -35,10 +35,11 @@ struct NodeOptions {
   std::optional<PowerParams> power;   //!< --power variable|K: replaces every class's law
   double rtf{1.0};                    //!< --rtf: mission time units per wall second (realtime)
   double deadline{2.0};               //!< --deadline: wall s before an agent is marked absent
-  double startTimeout{15.0};          //!< --start-timeout: cov-sim waits this for the team [s]
-  double keyframeEvery{10.0};         //!< --keyframe-every: between keyframes [time units]
-  int tileSize{64};                   //!< --tile: keyframe tiles are tile×tile cells
-  double sampleEvery{5.0};            //!< --sample-every: Λ quantiles in metrics_t [time units]
+  double poseTimeout{1.0};     //!< --pose-timeout: an agent's own pose this old [s]: zero command
+  double startTimeout{15.0};   //!< --start-timeout: cov-sim waits this for the team [s]
+  double keyframeEvery{10.0};  //!< --keyframe-every: between keyframes [time units]
+  int tileSize{64};            //!< --tile: keyframe tiles are tile×tile cells
+  double sampleEvery{5.0};     //!< --sample-every: Λ quantiles in metrics_t [time units]
   double drain{
       0.3};  //!< --drain: wall s to wait for late deltas, and to answer repairs, at the end
   int queueCapacity{kDefaultQueueCapacity};  //!< --queue: per subscription

@@ -78,6 +78,10 @@ class ReplicaNode {
   /// A tick this node has already queued or passed came again (cov-sim sent it again for want
   /// of an answer): the node sends again what it answered it with, if it did.
   virtual void onRepeatedTick(const tick_t& m);
+  /// Every poll(), after the node's own timers, until the mission ends (`now` [s, steady]).
+  virtual void onPoll(double now);
+  /// Wall seconds since the last tick_t arrived (since the node was made, before the first).
+  double tickAge(double now) const { return now - tickHeard_; }
   /// A delta from the bus (not one's own), before the replica takes it.
   virtual void onDeltaHeard(const coverage_delta_t& m);
   /// A repair request for a tick or a delta (docs/ARCHITECTURE.md "Repair"), not our own:
@@ -168,6 +172,7 @@ class ReplicaNode {
   int keyframesAtTick_{0};            // our keyframes at that tick
   std::int64_t keyframes_{0};         // our keyframes
   PeerWatch simSeen_;
+  double tickHeard_;  // when the last tick_t arrived [s, steady]
   PeerWatch coordinatorSeen_;
   bool simSilentSaid_{false};
 };

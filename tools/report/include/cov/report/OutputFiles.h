@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,13 +52,15 @@ void writeSettingsCsv(const std::string& path, const std::vector<SettingSummary>
 
 /// The agents of a coverage snapshot.
 struct SnapshotAgent {
-  Vec2 position;
+  Vec2 position;  //!< the footprint's centre (the controlled point z)
   double radius{0.0};
   double power{0.0};
+  std::optional<Pose> body;  //!< a unicycle's body point p and heading θ (docs/MODEL.md §8)
 };
 
 /// The data of one Fig. 1 picture, as <stem>-map.dat, -agents.csv, -objectives.csv and
-/// -domain.csv in `dir`.
+/// -domain.csv in `dir`. -agents.csv has the columns body_x, body_y, theta when an agent has
+/// a body (NaN for the others).
 void writeSnapshot(const std::string& dir, const std::string& stem, const CoverageMap& map,
                    const std::vector<SnapshotAgent>& agents,
                    const std::vector<Objective>& objectives,
