@@ -39,7 +39,7 @@ set_tests_properties(lcm.multiprocess.lockstep_equals_inprocess
 foreach(t realtime_completes late_agent other_mission sigint_stops_children child_dies
           absent_agent_recovers hosts_lockstep hosts_realtime hosts_lockstep_loss hosts_partition
           lossy_truth_report agent_restart coordinator_restart sim_restart launch_restarts
-          lossy_lockstep lossy_realtime hosts_lossy_realtime keyed_bus)
+          lossy_lockstep lossy_realtime hosts_lossy_realtime keyed_bus pose_timeout)
   add_test(NAME lcm.multiprocess.${t}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${COV_LCM_BIN} ${COV_SIM1}
                    ${COV_LCM_WORK}/${t})
@@ -56,5 +56,5 @@ set_tests_properties(lcm.multiprocess.absent_agent_recovers lcm.multiprocess.rea
                      lcm.multiprocess.agent_restart lcm.multiprocess.coordinator_restart
                      lcm.multiprocess.sim_restart lcm.multiprocess.launch_restarts
                      lcm.multiprocess.lossy_lockstep lcm.multiprocess.lossy_realtime
-                     lcm.multiprocess.hosts_lossy_realtime
+                     lcm.multiprocess.hosts_lossy_realtime lcm.multiprocess.pose_timeout
                      PROPERTIES RUN_SERIAL TRUE)
