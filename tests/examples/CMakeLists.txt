@@ -23,3 +23,11 @@ add_test(NAME examples.base_adapter_team
                  ${CMAKE_CURRENT_BINARY_DIR}/team)
 set_tests_properties(examples.base_adapter_team PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77
                                                           LABELS "lcm;multiprocess")
+
+# The agent's safe stop reaching the wheels: cov-sim frozen, the adapter's own timeout longer.
+add_test(NAME examples.base_adapter_safe_stop
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/base_adapter_safe_stop.sh
+                 $<TARGET_FILE_DIR:cov-launch> ${PROJECT_SOURCE_DIR}/scenarios/paper-sim1.ini
+                 ${CMAKE_CURRENT_BINARY_DIR}/safe_stop)
+set_tests_properties(examples.base_adapter_safe_stop PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77
+                                                               LABELS "lcm;multiprocess")
