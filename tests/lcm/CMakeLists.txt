@@ -33,8 +33,13 @@ add_test(NAME lcm.multiprocess.lockstep_equals_inprocess_unicycle
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lockstep_equals_inprocess.sh ${COV_LCM_BIN}
                  ${COV_SIM1} ${COV_LCM_WORK}/lockstep_unicycle --set robot.kinematics=unicycle
                  --set robot.offset=0.5 --set robot.omega_max=2)
+# The same among walls (docs/MODEL.md §10): the agents' geodesic guides and wall guard.
+add_test(NAME lcm.multiprocess.lockstep_equals_inprocess_office
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lockstep_equals_inprocess.sh ${COV_LCM_BIN}
+                 ${PROJECT_SOURCE_DIR}/scenarios/office.ini ${COV_LCM_WORK}/lockstep_office)
 set_tests_properties(lcm.multiprocess.lockstep_equals_inprocess
-                     lcm.multiprocess.lockstep_equals_inprocess_unicycle PROPERTIES TIMEOUT 120
+                     lcm.multiprocess.lockstep_equals_inprocess_unicycle
+                     lcm.multiprocess.lockstep_equals_inprocess_office PROPERTIES TIMEOUT 120
                      SKIP_RETURN_CODE 77 LABELS "lcm;multiprocess")
 foreach(t realtime_completes late_agent other_mission sigint_stops_children child_dies
           absent_agent_recovers hosts_lockstep hosts_realtime hosts_lockstep_loss hosts_partition
