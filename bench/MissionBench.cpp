@@ -7,6 +7,7 @@
 #include <cov/util/VectorPath.h>
 
 #include <memory>
+#include <string>
 
 namespace {
 
@@ -37,6 +38,19 @@ void BM_MissionStep(benchmark::State& state) {
                  std::to_string(int(side)));
 }
 BENCHMARK(BM_MissionStep)->Args({100, 6})->Args({1000, 50})->Unit(benchmark::kMicrosecond);
+
+// One step of the office preset (walls: geodesic guides and the wall guard, docs/MODEL.md
+// §10), with the action stopping at walls (line_of_sight, arg 1) or not (0).
+void BM_OfficeStep(benchmark::State& state) {
+  cov::Scenario s = cov::Scenario::load(std::string(COV_SCENARIO_DIR) + "/office.ini");
+  for (cov::AgentClass& c : s.classes) c.lineOfSight = state.range(0) != 0;
+  s.duration = 1e5;
+  cov::Mission m(s);
+  for (int k = 0; k < 2000; ++k) m.step();
+  for (auto _ : state) m.step();
+  state.SetLabel(state.range(0) ? "6 agents, line of sight" : "6 agents");
+}
+BENCHMARK(BM_OfficeStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // One update of Algorithm 1 and the assignment on a map in steady state.
 void BM_ObjectiveUpdate(benchmark::State& state) {

@@ -568,6 +568,12 @@ TEST(Scenario, ObstaclesAreLoadedAndTheirBadInputsNamed) {
                         "o.ini", base);
       },
       {"o.ini", "[robot]", "starts", "\"2.5 2.5; 5 5\"", "(5, 5)", "occupied", "block.png"});
+  const Scenario sighted = Scenario::parse(kMinimal + "line_of_sight = true\n", "o.ini", base);
+  EXPECT_TRUE(sighted.classes[0].lineOfSight);
+  EXPECT_TRUE(Scenario::parse(sighted.dump(), "o.ini").classes[0].lineOfSight);
+  EXPECT_FALSE(s.classes[0].lineOfSight);
+  expectError([&] { Scenario::parse(kMinimal + "line_of_sight = maybe\n", "o.ini", base); },
+              {"o.ini", "[robot]", "line_of_sight", "\"maybe\"", "true or false"});
   EXPECT_NO_THROW(Scenario::parse(
       "[team]\nclasses = robot\n[robot]\nstarts = 2.5 2.5\n" + grid + "obstacles = block.png\n",
       "o.ini", base));

@@ -11,19 +11,22 @@ namespace cov {
 
 AgentController::AgentController(std::unique_ptr<ActionShape> shape,
                                  std::unique_ptr<PowerLaw> power, const MotionParams& motion,
-                                 double bodyRadius, const KinematicsParams& kinematics)
+                                 double bodyRadius, const KinematicsParams& kinematics,
+                                 bool lineOfSight)
     : shape_(std::move(shape)),
       power_(std::move(power)),
       motion_(motion),
       bodyRadius_(bodyRadius),
-      kinematics_(kinematics, motion.maxSpeed) {
+      kinematics_(kinematics, motion.maxSpeed),
+      lineOfSight_(lineOfSight) {
   if (!shape_ || !power_) throw std::invalid_argument("AgentController: null shape or power law");
 }
 
 const AgentDecision& AgentController::decide(const CoverageMap& map, const Vec2& position,
                                              const std::optional<Vec2>& objective, double dt) {
   AgentDecision& d = decision_;
-  d.footprint = Footprint::evaluate(map, *shape_, radius(), position, deposit_);
+  d.footprint = Footprint::evaluate(map, *shape_, radius(), position, deposit_,
+                                    lineOfSight_ ? &sight_ : nullptr);
   // No footprint on D_x (the agent is off the domain): no error to act on, no power spent.
   d.power = d.footprint.cells > 0 ? power_->power(d.footprint.weightedError) : 0.0;
   const Domain& domain = map.domain();

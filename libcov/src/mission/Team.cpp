@@ -80,7 +80,7 @@ std::vector<int> teamClasses(const Scenario& scenario) {
 
 AgentController makeAgentController(const AgentClass& c, const std::optional<PowerParams>& power) {
   return AgentController(makeActionShape(c.shape), makePowerLaw(power.value_or(c.power)), c.motion,
-                         c.bodyRadius, c.kinematics);
+                         c.bodyRadius, c.kinematics, c.lineOfSight);
 }
 
 AgentController makeAgentController(const Scenario& scenario, int id,

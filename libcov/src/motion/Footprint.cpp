@@ -1,3 +1,4 @@
+#include <cov/action/LineOfSight.h>
 #include <cov/motion/Footprint.h>
 
 #include <algorithm>
@@ -49,7 +50,8 @@ struct Pass {
   Vec2 p;
   double radius;
   Box box;
-  double* out;  // σ over the box, row-major
+  double* out;           // σ over the box, row-major
+  const double* weight;  // the cells' weights over the box (line of sight), or the mask
 };
 
 // 1 where ρ² ≤ 1, 0 beyond the rim, by arithmetic. Beyond the rim ρ² − 1 ≥ 2⁻⁵² (the spacing
@@ -188,6 +190,9 @@ COV_LANES_INLINE void accumulateRows(const Pass& q, const Shape& shape, Sums& ou
       for (int k = k1; k < n; ++k) row[k] = 0.0;
     }
     const std::size_t first = d.linearIndex(q.box.x0, cy);
+    // The row's weights: the mask, or the line of sight's over the box (docs/MODEL.md §10).
+    const double* inRow =
+        q.weight ? q.weight + static_cast<std::size_t>(cy - q.box.y0) * n : inside + first;
     // The group of `count` cells (width<V>, fewer only in a row narrower than a group) at
     // column k, weighted by `in`: the mask, times the lane weights of a row's last group.
     // Padding lanes have in = 0, and Λ* = 1 keeps 1/Λ* finite there.
@@ -204,8 +209,7 @@ COV_LANES_INLINE void accumulateRows(const Pass& q, const Shape& shape, Sums& ou
       }
     };
     const auto mask = [&](int k) COV_LANES_INLINE_LAMBDA {
-      return FullMask ? lanes::splat<V>(1.0)
-                      : lanes::load<V>(inside + first + static_cast<std::size_t>(k));
+      return FullMask ? lanes::splat<V>(1.0) : lanes::load<V>(inRow + k);
     };
     int k = k0;
     // x − p of the group's cells, advanced by a group's width (a few roundings over a row).
@@ -220,7 +224,7 @@ COV_LANES_INLINE void accumulateRows(const Pass& q, const Shape& shape, Sums& ou
       lanes::store(row + t, lanes::select(keep, sv, lanes::load<V>(row + t)));
     } else if (k < k1) {
       const int rest = k1 - k;
-      const V in = lanes::loadFirst<V>(inside + first + static_cast<std::size_t>(k), rest);
+      const V in = lanes::loadFirst<V>(inRow + k, rest);
       lanes::storeFirst(row + k, at(k, dx, in, rest), rest);
     }
   }
@@ -266,7 +270,7 @@ void accumulate(const Pass& q, const Shape& shape, Sums& out) {
 // leaves the mask out too (the box is on the grid).
 template <class Shape>
 void accumulate(const Pass& q, const Shape& shape, Sums& out) {
-  const bool full = q.d.insideCount() == q.d.cellCount();
+  const bool full = !q.weight && q.d.insideCount() == q.d.cellCount();
   if (q.d.uniformFields()) {
     if (full) return accumulate<true, true>(q, shape, out);
     return accumulate<true, false>(q, shape, out);
@@ -277,7 +281,8 @@ void accumulate(const Pass& q, const Shape& shape, Sums& out) {
 }  // namespace
 
 FootprintIntegrals Footprint::evaluate(const CoverageMap& map, const ActionShape& shape,
-                                       double radius, const Vec2& p, CoveragePatch& sigma) {
+                                       double radius, const Vec2& p, CoveragePatch& sigma,
+                                       std::vector<double>* sight) {
   if (!(radius > 0.0)) throw std::invalid_argument("Footprint::evaluate(): radius must be > 0");
   const Domain& d = map.domain();
   const auto& g = d.geometry();
@@ -297,8 +302,16 @@ FootprintIntegrals Footprint::evaluate(const CoverageMap& map, const ActionShape
   }
   sigma.resize(box.x0, box.y0, box.x1 - box.x0 + 1, box.y1 - box.y0 + 1);  // every cell written
 
+  // The line of sight (docs/MODEL.md §10), on a domain with walls: weights over the box.
+  const double* weight = nullptr;
+  const int bw = box.x1 - box.x0 + 1;
+  if (sight && d.hasObstacles()) {
+    sight->resize(sigma.increments.size());  // grows once to the footprint's box
+    sightWeights(d, p, radius, box.x0, box.y0, bw, box.y1 - box.y0 + 1, sight->data());
+    weight = sight->data();
+  }
   Sums acc;
-  const Pass pass{d, map.storage(), map.scale(), p, radius, box, sigma.increments.data()};
+  const Pass pass{d, map.storage(), map.scale(), p, radius, box, sigma.increments.data(), weight};
   if (const auto* q = dynamic_cast<const QuadraticShape*>(&shape))
     accumulate(pass, *q, acc);
   else if (const auto* disk = dynamic_cast<const DiskShape*>(&shape))
@@ -332,6 +345,7 @@ FootprintIntegrals Footprint::evaluate(const CoverageMap& map, const ActionShape
       if (!c) continue;
       const std::size_t i = d.linearIndex(c->cx, c->cy);
       if (!mask[i]) continue;
+      if (weight && !inSight(d, p, c->cx, c->cy)) continue;
       const double f = phi[i] * (target[i] - map.value(i));
       rx += f * nx;
       ry += f * ny;

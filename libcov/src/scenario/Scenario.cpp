@@ -30,8 +30,8 @@ const std::vector<std::string> kObjectivesKeys{"rule", "assignment", "period", "
                                                "merge_distance"};
 const std::vector<std::string> kTeamKeys{"classes"};
 const std::vector<std::string> kClassKeys{
-    "count", "starts", "radius", "max_speed", "beta",       "shape",  "power",    "C",
-    "q",     "K_min",  "K_max",  "K",         "kinematics", "offset", "omega_max"};
+    "count", "starts", "radius", "max_speed", "beta",       "shape",  "power",     "C",
+    "q",     "K_min",  "K_max",  "K",         "kinematics", "offset", "omega_max", "line_of_sight"};
 const std::vector<std::string> kCompareKeys{"power"};
 const std::array<const char*, 6> kFixedSections{"domain",     "coverage", "mission",
                                                 "objectives", "team",     "compare"};
@@ -242,6 +242,11 @@ AgentClass readClass(const ScenarioIni& ini, const std::string& sec, const Domai
   m.beta = ini.getDouble(sec, "beta", m.beta);
   if (!(m.beta > 0.0)) ini.fail(sec, "beta", "must be > 0");
   c.shape = oneOf(ini, sec, "shape", c.shape, actionShapes());
+  if (ini.has(sec, "line_of_sight")) {
+    const std::string v = ScenarioIni::lower(ini.getString(sec, "line_of_sight", ""));
+    if (v != "true" && v != "false") ini.fail(sec, "line_of_sight", "must be true or false");
+    c.lineOfSight = v == "true";
+  }
 
   KinematicsParams& k = c.kinematics;
   k.model = ini.getString(sec, "kinematics", k.model);
@@ -588,6 +593,7 @@ std::string Scenario::dump() const {
       << "max_speed = " << shortestText(c.motion.maxSpeed) << "\n"
       << "beta = " << shortestText(c.motion.beta) << "\n"
       << "shape = " << c.shape << "\n"
+      << "line_of_sight = " << (c.lineOfSight ? "true" : "false") << "\n"
       << "power = " << c.power.law << "\n"
       << "C = " << shortestText(c.power.C) << "\n"
       << "q = " << c.power.q << "\n"

@@ -31,7 +31,7 @@ class AgentController {
  public:
   AgentController(std::unique_ptr<ActionShape> shape, std::unique_ptr<PowerLaw> power,
                   const MotionParams& motion, double bodyRadius = 0.0,
-                  const KinematicsParams& kinematics = {});
+                  const KinematicsParams& kinematics = {}, bool lineOfSight = false);
 
   /// Decides the step [t, t + dt] from the map at t with the footprint centred at `position`
   /// (the controlled point z). The deposit α·gain over the footprint is left in deposit(),
@@ -56,6 +56,7 @@ class AgentController {
   const CoveragePatch& deposit() const { return deposit_; }
   double radius() const { return motion_.params().radius; }
   double bodyRadius() const { return bodyRadius_; }
+  bool lineOfSight() const { return lineOfSight_; }
   const ActionShape& shape() const { return *shape_; }
   const PowerLaw& powerLaw() const { return *power_; }
   const MotionLaw& motionLaw() const { return motion_; }
@@ -68,6 +69,8 @@ class AgentController {
   double bodyRadius_;
   std::unique_ptr<GeodesicField> field_;  // on a domain with obstacles, from the first call
   Kinematics kinematics_;
+  bool lineOfSight_;           // the action stops at walls (docs/MODEL.md §10)
+  std::vector<double> sight_;  // its weights over the footprint's box
   AgentDecision decision_;
   CoveragePatch deposit_;
 };

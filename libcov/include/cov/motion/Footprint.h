@@ -5,6 +5,8 @@
 #include <cov/core/CoveragePatch.h>
 #include <cov/core/Types.h>
 
+#include <vector>
+
 namespace cov {
 
 /// The integrals over an agent's footprint Ω_i ∩ D_x that the power and motion laws need,
@@ -24,8 +26,12 @@ class Footprint {
   /// Integrals at p. Also writes σ (before renormalising: σ̃ = σ/normaliser) into `sigma`, a
   /// patch over the footprint's bounding box, so that the deposit K·σ̃·gain is one scaling of
   /// it; `sigma` keeps its capacity between calls, so the hot path does not allocate.
+  /// With `sight` (the line-of-sight option, docs/MODEL.md §10) on a domain with obstacles,
+  /// a cell out of p's sight weighs 0, as a cell outside D_x: no action, no error; `sight` is
+  /// the caller's buffer for the weights, grown once. Adds O(πR²/h² · R/h) cell reads.
   static FootprintIntegrals evaluate(const CoverageMap& map, const ActionShape& shape,
-                                     double radius, const Vec2& p, CoveragePatch& sigma);
+                                     double radius, const Vec2& p, CoveragePatch& sigma,
+                                     std::vector<double>* sight = nullptr);
 };
 
 }  // namespace cov

@@ -40,6 +40,7 @@ struct AgentClass {
   int count{0};                              //!< agents in the class
   std::vector<Vec2> starts;  //!< explicit starts (count of them), else random starts
   double bodyRadius{0.0};    //!< the robot's body [units]: kept out of occupied cells
+  bool lineOfSight{false};   //!< [<class>] line_of_sight: the action stops at walls
 
   /// Agents in the class: one per explicit start, else `count`.
   int size() const { return starts.empty() ? count : static_cast<int>(starts.size()); }
