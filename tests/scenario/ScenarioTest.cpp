@@ -568,6 +568,23 @@ TEST(Scenario, ObstaclesAreLoadedAndTheirBadInputsNamed) {
                         "o.ini", base);
       },
       {"o.ini", "[robot]", "starts", "\"2.5 2.5; 5 5\"", "(5, 5)", "occupied", "block.png"});
+  // A body of radius 1.5 at (2.5, 2.5) reaches x = 4 > 3, the block: refused; 0.5 fits.
+  expectError(
+      [&] {
+        Scenario::parse("[team]\nclasses = robot\n[robot]\nstarts = 2.5 2.5\nbody_radius = 1.5\n" +
+                            grid + "obstacles = block.png\n",
+                        "o.ini", base);
+      },
+      {"o.ini", "[robot]", "starts", "(2.5, 2.5)", "radius 1.5", "occupied"});
+  const Scenario bodied =
+      Scenario::parse("[team]\nclasses = robot\n[robot]\nstarts = 2.5 2.5\nbody_radius = 0.5\n" +
+                          grid + "obstacles = block.png\n",
+                      "o.ini", base);
+  EXPECT_EQ(bodied.classes[0].bodyRadius, 0.5);
+  EXPECT_EQ(bodied.objectives.bodyRadius, 0.5);  // the team's largest
+  EXPECT_EQ(Scenario::parse(bodied.dump(), "o.ini").classes[0].bodyRadius, 0.5);
+  expectError([&] { Scenario::parse(kMinimal + "body_radius = -1\n", "o.ini", base); },
+              {"o.ini", "[robot]", "body_radius", "\"-1\"", ">= 0"});
   const Scenario sighted = Scenario::parse(kMinimal + "line_of_sight = true\n", "o.ini", base);
   EXPECT_TRUE(sighted.classes[0].lineOfSight);
   EXPECT_TRUE(Scenario::parse(sighted.dump(), "o.ini").classes[0].lineOfSight);

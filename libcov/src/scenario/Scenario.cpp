@@ -30,8 +30,9 @@ const std::vector<std::string> kObjectivesKeys{"rule", "assignment", "period", "
                                                "merge_distance"};
 const std::vector<std::string> kTeamKeys{"classes"};
 const std::vector<std::string> kClassKeys{
-    "count", "starts", "radius", "max_speed", "beta",       "shape",  "power",     "C",
-    "q",     "K_min",  "K_max",  "K",         "kinematics", "offset", "omega_max", "line_of_sight"};
+    "count",      "starts", "radius",    "max_speed",     "beta",       "shape",
+    "power",      "C",      "q",         "K_min",         "K_max",      "K",
+    "kinematics", "offset", "omega_max", "line_of_sight", "body_radius"};
 const std::vector<std::string> kCompareKeys{"power"};
 const std::array<const char*, 6> kFixedSections{"domain",     "coverage", "mission",
                                                 "objectives", "team",     "compare"};
@@ -241,6 +242,9 @@ AgentClass readClass(const ScenarioIni& ini, const std::string& sec, const Domai
   if (!(m.maxSpeed >= 0.0)) ini.fail(sec, "max_speed", "must be >= 0");
   m.beta = ini.getDouble(sec, "beta", m.beta);
   if (!(m.beta > 0.0)) ini.fail(sec, "beta", "must be > 0");
+  c.bodyRadius = ini.getDouble(sec, "body_radius", c.bodyRadius);
+  if (!(c.bodyRadius >= 0.0) || !std::isfinite(c.bodyRadius))
+    ini.fail(sec, "body_radius", "must be a finite number >= 0");
   c.shape = oneOf(ini, sec, "shape", c.shape, actionShapes());
   if (ini.has(sec, "line_of_sight")) {
     const std::string v = ScenarioIni::lower(ini.getString(sec, "line_of_sight", ""));
@@ -592,6 +596,7 @@ std::string Scenario::dump() const {
     o << "radius = " << shortestText(c.motion.radius) << "\n"
       << "max_speed = " << shortestText(c.motion.maxSpeed) << "\n"
       << "beta = " << shortestText(c.motion.beta) << "\n"
+      << "body_radius = " << shortestText(c.bodyRadius) << "\n"
       << "shape = " << c.shape << "\n"
       << "line_of_sight = " << (c.lineOfSight ? "true" : "false") << "\n"
       << "power = " << c.power.law << "\n"
