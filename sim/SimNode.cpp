@@ -177,6 +177,9 @@ void SimNode::onObjectives(const objectives_t& m) {
   objectivesTick_ = m.tick;
   objectiveCount_ = m.n_blobs;
   if (options_.mode == net::Mode::kLockstep && phase_ == Phase::kRunning && lockstepReady()) step();
+  if (options_.mode == net::Mode::kRealtime && phase_ == Phase::kRunning && tick_ == 0 &&
+      resend_.active() && startAnswered(net::nowSeconds()))
+    resend_.stop();
 }
 
 void SimNode::onCommand(const command_t& m) {
@@ -195,10 +198,14 @@ void SimNode::onCommand(const command_t& m) {
   if (phase_ != Phase::kRunning) return;
   if (options_.mode == net::Mode::kLockstep) {
     if (lockstepReady()) step();
-  } else if (resend_.active() && everyCommandIn()) {
+  } else if (resend_.active() && (tick_ > 0 ? everyCommandIn() : startAnswered(now))) {
     noteAnswered(now);
     resend_.stop();
   }
+}
+
+bool SimNode::startAnswered(double now) const {
+  return everyCommandIn() && !waitsForObjectives(now);
 }
 
 bool SimNode::everyCommandIn() const {
@@ -347,9 +354,9 @@ void SimNode::poll() {
     return;
   }
   // Realtime: every dt/rtf, with what each agent last commanded. The clock starts once every
-  // ready agent has answered tick 0 (or the deadline passed): a tick 0 lost by every replica
-  // would leave none with a map for the others to sync from (docs/ARCHITECTURE.md "Realtime").
-  if (tick_ == 0 && resumedAt_ < 0 && !everyCommandIn() && now - runStart_ < options_.deadline) {
+  // replica has tick 0 (or the deadline passed): a tick 0 lost by every replica would leave
+  // none with a map for the others to sync from (docs/ARCHITECTURE.md "Realtime").
+  if (tick_ == 0 && resumedAt_ < 0 && !startAnswered(now) && now - runStart_ < options_.deadline) {
     nextStepAt_ = now + dt_ / options_.rtf;
     return;
   }

@@ -69,6 +69,8 @@ class SimNode {
   void onTile(const map_tile_t& m);
   void resume();
   bool waitsForObjectives(double now) const;
+  /// Realtime start: every ready agent answered tick 0 and the coordinator sent its objectives.
+  bool startAnswered(double now) const;
   void start();
   bool lockstepReady() const;
   /// How long cov-sim stays after its last step to answer repairs [s].

@@ -132,9 +132,9 @@ TEST(SimNode, StepsOnlyWithEveryLiveAgentsCommandAndTheObjectivesOfAnObjectiveTi
   EXPECT_EQ(metrics.got.back().mean_power, 0.0);
 }
 
-// Realtime: the clock starts once every ready agent has answered tick 0; until then tick 0
-// goes again (a tick 0 lost by every replica leaves none with a map to start from). Past the
-// deadline it starts without the answers.
+// Realtime: the clock starts once every ready agent has answered tick 0 and the coordinator
+// sent its objectives; until then tick 0 goes again (a tick 0 lost by every replica leaves none
+// with a map to start from). Past the deadline it starts without the answers.
 TEST(SimNode, RealtimeStartsItsClockOnceEveryReadyAgentHasAnsweredTickZero) {
   for (const bool answer : {true, false}) {
     SCOPED_TRACE(answer ? "answered" : "never answered");
@@ -164,6 +164,10 @@ TEST(SimNode, RealtimeStartsItsClockOnceEveryReadyAgentHasAnsweredTickZero) {
       command_t c0 = commandOf(0, 0, Vec2(1, 0), 100.0), c1 = commandOf(1, 0, Vec2(0, 1), 100.0);
       stage.agent0.publish(net::kCommandChannel, c0);
       stage.agent1.publish(net::kCommandChannel, c1);
+      runFor(0.05);
+      EXPECT_EQ(sim.tick(), 0);  // the coordinator has not shown it has tick 0
+      objectives_t zero = objectivesOf(0, std::vector<ObjectiveAssignment>(2));
+      stage.coordinator.publish(net::kObjectivesChannel, zero);
       runFor(0.05);
       EXPECT_GT(sim.tick(), 0);
     } else {
