@@ -23,6 +23,7 @@ AgentNode::AgentNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOpt
       sent_(1, net::repairWindowSteps(scenario.dt)) {
   endpoint_.subscribe<objectives_t>(net::kObjectivesChannel, &AgentNode::onObjectives, this,
                                     inWindow<objectives_t>());
+  if (scenario.safety.enabled()) safety_.emplace(scenario);
 }
 
 void AgentNode::onFirstTick(const tick_t& m) {
@@ -118,7 +119,15 @@ void AgentNode::decide(const tick_t& m) {
   // The stages of docs/ARCHITECTURE.md "One agent's step", as Mission::step runs them.
   const Pose pose = net::poseOf(m.poses[static_cast<std::size_t>(id_)]);
   controller_.decide(replica_.map(), pose, assignment_.point, dt_);
-  // Stage 2 (safety filter) changes motion.u here.
+  if (safety_) {
+    // Stage 2, the library call of Mission::step on the tick's poses: a pose's age is the
+    // time from its tick to this one (docs/MODEL.md §9).
+    net::controlledPoints(m, kinematics_, positions_);
+    for (std::size_t i = 0; i < positions_.size(); ++i)
+      safety_->see(i, positions_[i], static_cast<double>(m.tick - m.poses[i].tick) * dt_);
+    avoidanceActive_ +=
+        safety_->apply(static_cast<std::size_t>(id_), controller_, pose.theta, dt_).active;
+  }
   controller_.guardWalls(replica_.map().domain(), pose, dt_);
   const AgentDecision& d = controller_.last();
   controller_.drive(pose);
@@ -193,14 +202,15 @@ void AgentNode::printSummary(bool interrupted) const {
       stderr,
       "cov-agent-%d: %s at tick %lld, %lld decisions, deposited %.6g, late start %s, "
       "map rms error %.6g, late deltas discarded %lld applied %lld missing %lld, resyncs %lld, "
-      "own objective points same as the coordinator's %lld of %lld, used %lld\n",
+      "avoidance active %lld, own objective points same as the coordinator's %lld of %lld, "
+      "used %lld\n",
       id_, interrupted ? "stopped" : "done", static_cast<long long>(replica_.tick()),
       static_cast<long long>(decisions_), deposited_, lateStart_ ? "yes" : "no",
       replica_.map().rmsError(), static_cast<long long>(replica_.lateDiscarded()),
       static_cast<long long>(replica_.lateApplied()),
       static_cast<long long>(replica_.missingDeltas()), static_cast<long long>(resyncs_),
-      static_cast<long long>(localAgreed_), static_cast<long long>(localCompared_),
-      static_cast<long long>(localUsed_));
+      static_cast<long long>(avoidanceActive_), static_cast<long long>(localAgreed_),
+      static_cast<long long>(localCompared_), static_cast<long long>(localUsed_));
   std::fprintf(stderr, "cov-agent-%d: zero commands of a stale pose (--pose-timeout) %lld\n", id_,
                static_cast<long long>(stopCommands_));
 }

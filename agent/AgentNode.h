@@ -1,12 +1,14 @@
 #pragma once
 
 #include <cov/mission/AgentController.h>
+#include <cov/mission/TeamSafety.h>
 #include <cov/net/ReplicaNode.h>
 #include <cov/objectives/Objective.h>
 #include <cov/objectives/ObjectiveSelector.h>
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace cov {
@@ -64,6 +66,7 @@ class AgentNode final : public net::ReplicaNode {
   std::int64_t resyncs_{0};
   net::DeadlineWatch objectivesWait_;  // for the objectives of a tick
   std::int64_t decisions_{0};
+  std::int64_t avoidanceActive_{0};  // decisions the safety filter changed
   double deposited_{0.0};
   coverage_delta_t deltaMsg_;
   command_t commandMsg_;
@@ -76,6 +79,7 @@ class AgentNode final : public net::ReplicaNode {
   std::vector<ObjectiveAssignment> localAssignments_;
   std::vector<Kinematics> kinematics_;  // each agent's, for its controlled point
   std::vector<Vec2> positions_;
+  std::optional<TeamSafety> safety_;  // stage 2 of the step, with [safety] only
   std::int64_t localTick_{-1};
   std::int64_t comparedTick_{-1};
   std::int64_t localCompared_{0};

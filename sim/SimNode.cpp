@@ -58,6 +58,7 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
   }
   kinematics_ = teamKinematics(scenario_);
   poses_ = teamPoses(scenario_, map_.domain(), seed_);
+  minSeparation_ = closestPair(poses_);
   const auto n = static_cast<std::size_t>(agents_);
   velocity_.assign(n, Vec2(0, 0));
   base_.assign(n, BaseCommand{});
@@ -130,6 +131,7 @@ void SimNode::resume() {
     present_[k] = p.present;
     if (keyframe_.applied()[k] == tick_ - 1) contributors_.push_back(i);
   }
+  minSeparation_ = closestPair(poses_);  // from here: the steps before are not ours
   metrics_.start(map_, 0, MetricsTracker::History::kLast);  // ē integrates from here
   resumedAt_ = tick_;
   std::fprintf(stderr,
@@ -395,6 +397,7 @@ void SimNode::step() {
     // The base within its limits, whatever was sent (Kinematics::bounded).
     velocity_[k] = kinematics_[k].bounded(h.decision.motion.u);
     base_[k] = kinematics_[k].bounded(h.decision.base);
+    avoidanceActive_ += h.decision.motion.avoiding ? 1 : 0;
     contributors_.push_back(i);
   }
   // Step times t_k = k·dt, exact (CoverageMap::advanceTo), as Mission counts them.
@@ -408,6 +411,7 @@ void SimNode::step() {
     if (kin.unicycle())
       velocity_[k] = base_[k].v * Vec2(std::cos(poses_[k].theta), std::sin(poses_[k].theta));
   }
+  minSeparation_ = std::min(minSeparation_, closestPair(poses_));
   if (lockstep) noteAnswered(net::nowSeconds());
   ++tick_;
   metrics_.record(map_, powerSum / static_cast<double>(agents_), objectiveCount_);
@@ -481,6 +485,8 @@ void SimNode::publishMetrics() {
                  m);
   m.power = powerName_;
   m.seed = static_cast<std::int64_t>(seed_);
+  m.min_separation = std::isfinite(minSeparation_) ? minSeparation_ : -1.0;  // -1: one robot
+  m.avoidance_active = avoidanceActive_;
   m.path_length = pathLengths_;
   m.present.assign(present_.begin(), present_.end());
   endpoint_.publish(net::kMetricsChannel, m);
@@ -504,11 +510,12 @@ void SimNode::finish(bool interrupted) {
   if (!options_.dumpMap.empty()) net::writeMapFile(options_.dumpMap, map_);
   const double med = latencies_.quantile(0.5), p99 = latencies_.quantile(0.99);
   std::fprintf(stderr,
-               "cov-sim: %s at tick %lld/%lld, %.1f ticks/s, rms error %.17g, absent events %lld, "
-               "stale commands %lld, metrics repaired %lld, pose->command latency median %.1f us "
-               "p99 %.1f us (%llu)\n",
+               "cov-sim: %s at tick %lld/%lld, %.1f ticks/s, rms error %.17g, min separation "
+               "%.17g, avoidance active %lld, absent events %lld, stale commands %lld, metrics "
+               "repaired %lld, pose->command latency median %.1f us p99 %.1f us (%llu)\n",
                interrupted ? "stopped" : "done", static_cast<long long>(tick_),
                static_cast<long long>(total_), ticksPerSecond(), metrics_.last().rmsError,
+               minSeparation_, static_cast<long long>(avoidanceActive_),
                static_cast<long long>(absentEvents_), static_cast<long long>(staleCommands_),
                static_cast<long long>(metricsRepaired_), med * 1e6, p99 * 1e6,
                static_cast<unsigned long long>(latencies_.seen()));

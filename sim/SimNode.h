@@ -146,6 +146,10 @@ class SimNode {
   SampleReservoir latencies_{kLatencySamples};
   std::int64_t absentEvents_{0};
   std::int64_t staleCommands_{0};  // steps held with a command of an older tick
+  // The true smallest distance between two robots since the start (or the resume), O(N²) a
+  // step, and the agent-steps moved by a command the safety filter changed (docs/MODEL.md §9).
+  double minSeparation_{0.0};
+  std::int64_t avoidanceActive_{0};
   tick_t tickMsg_;
   metrics_t metricsMsg_;
   net::MessageRing<metrics_t> metricsRing_{1, kMetricsRing};  // the last metrics sent

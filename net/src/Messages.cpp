@@ -48,6 +48,7 @@ void toMessage(const AgentDecision& decision, const ObjectiveAssignment& objecti
   out.has_objective = objective.point.has_value();
   out.objective_x = objective.point ? objective.point->x() : 0.0;
   out.objective_y = objective.point ? objective.point->y() : 0.0;
+  out.avoiding = decision.motion.avoiding;
 }
 
 void fromMessage(const command_t& msg, AgentDecision& out) {
@@ -58,6 +59,7 @@ void fromMessage(const command_t& msg, AgentDecision& out) {
   out.motion.varsigma = msg.varsigma;
   out.motion.wLoc = msg.w_loc;
   out.motion.wGlo = msg.w_glo;
+  out.motion.avoiding = msg.avoiding;
 }
 
 Pose poseOf(const pose_t& msg) { return Pose{Vec2(msg.x, msg.y), msg.theta}; }
@@ -261,7 +263,8 @@ bool arraysFit(const command_t*, const void* data, int size) {
   Reader r(data, size);
   r.skip(8);
   r.header();
-  r.skip(4 + 8 + 8 + 64 + 4 + 1 + 16 + 8);  // agent, tick, t, u, v, ω..w_glo, objective, tick_utime
+  // agent, tick, t, u, v, ω..w_glo, objective, tick_utime, avoiding
+  r.skip(4 + 8 + 8 + 64 + 4 + 1 + 16 + 8 + 1);
   return r.ok();
 }
 
@@ -312,8 +315,8 @@ bool arraysFit(const metrics_t*, const void* data, int size) {
   r.skip(8);
   r.header();
   r.skip(8 + 8 + 8 + 32 + 4 + 1 + 48);
-  r.str();    // power
-  r.skip(8);  // seed
+  r.str();            // power
+  r.skip(8 + 8 + 8);  // seed, min_separation, avoidance_active
   r.array(r.i32(), 8 + 1);
   return r.ok();
 }
@@ -493,7 +496,9 @@ bool isValid(const metrics_t& m, const MessageLimits& l) {
     if (!(d >= 0.0 && d < kInfinity)) return false;
   return m.sender == kSimName && m.total_ticks == l.totalTicks && tickTimeOk(m.tick, m.t, l) &&
          m.n_agents == l.agents && finite(m.error) && finite(m.rms_error) && finite(m.mean_error) &&
-         finite(m.mean_power) && m.objectives >= 0 && distributionOk;
+         finite(m.mean_power) && m.objectives >= 0 && distributionOk &&
+         (m.min_separation >= 0.0 || m.min_separation == -1.0) && m.min_separation < kInfinity &&
+         m.avoidance_active >= 0;
 }
 
 bool isValid(const status_t& m, const MessageLimits& l) {

@@ -74,6 +74,7 @@ void visitFields(command_t& m, V& v) {
   v(m.objective_x);
   v(m.objective_y);
   v(m.tick_utime);
+  v(m.avoiding);
 }
 
 template <class V>
@@ -149,6 +150,8 @@ void visitFields(metrics_t& m, V& v) {
   v(m.lambda_mean);
   v(m.power);
   v(m.seed);
+  v(m.min_separation);
+  v(m.avoidance_active);
   v.count(m.n_agents);
   each(v, m.path_length);
   each(v, m.present);

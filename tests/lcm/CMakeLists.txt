@@ -41,6 +41,14 @@ set_tests_properties(lcm.multiprocess.lockstep_equals_inprocess
                      lcm.multiprocess.lockstep_equals_inprocess_unicycle
                      lcm.multiprocess.lockstep_equals_inprocess_office PROPERTIES TIMEOUT 120
                      SKIP_RETURN_CODE 77 LABELS "lcm;multiprocess")
+# The same with the safety filter on: 20 robots on 50 × 50 that meet, 30 time units.
+add_test(NAME lcm.multiprocess.lockstep_equals_inprocess_safety
+         COMMAND ${CMAKE_COMMAND} -E env COV_AGENTS=20
+                 ${CMAKE_CURRENT_SOURCE_DIR}/lockstep_equals_inprocess.sh ${COV_LCM_BIN}
+                 ${PROJECT_SOURCE_DIR}/scenarios/crowd-20.ini ${COV_LCM_WORK}/lockstep_safety
+                 --set mission.duration=30)
+set_tests_properties(lcm.multiprocess.lockstep_equals_inprocess_safety PROPERTIES TIMEOUT 120
+                     SKIP_RETURN_CODE 77 LABELS "lcm;multiprocess")
 foreach(t realtime_completes late_agent other_mission sigint_stops_children child_dies
           absent_agent_recovers hosts_lockstep hosts_realtime hosts_lockstep_loss hosts_partition
           lossy_truth_report agent_restart coordinator_restart sim_restart launch_restarts

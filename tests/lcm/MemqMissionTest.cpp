@@ -14,6 +14,7 @@ struct Reference {
   std::vector<MetricsSample> samples;
   std::vector<BoxStats> distribution;
   std::vector<double> paths;
+  std::int64_t avoidanceActive{0};
 };
 
 Reference runLibrary(const Scenario& sc, std::uint64_t seed,
@@ -29,6 +30,7 @@ Reference runLibrary(const Scenario& sc, std::uint64_t seed,
   }
   r.samples = m.metrics().samples();
   r.paths = m.pathLengths();
+  r.avoidanceActive = m.avoidanceActiveSteps();
   return r;
 }
 
@@ -87,6 +89,26 @@ TEST(MemqMission, AUnicycleTeamEqualsTheLibraryRun) {
   // The kinematics took effect: the single integrator travels otherwise.
   const Reference si = runLibrary(test::paperScenario(50.0, 30.0), 4, std::nullopt, 5.0);
   EXPECT_NE(si.paths, ref.paths);
+}
+
+TEST(MemqMission, EqualsTheLibraryRunWithTheSafetyFilter) {
+  // 20 robots on 50 × 50 that meet: each cov-agent filters its command from the tick's poses
+  // with the library's call, as Mission::step does from its own.
+  Scenario sc = test::paperScenario(50.0, 20.0);
+  sc.geometry.xMax = sc.geometry.yMax = 50.0;
+  sc.classes[0].count = 20;
+  sc.classes[0].bodyRadius = 1.0;
+  sc.safety.minSeparation = 2.5;
+  for (const bool unicycle : {false, true}) {
+    SCOPED_TRACE(unicycle ? "unicycle" : "single integrator");
+    if (unicycle) sc.classes[0].kinematics.model = KinematicsParams::kUnicycle;
+    const Reference ref = runLibrary(sc, 3, std::nullopt, 5.0);
+    EXPECT_GT(ref.avoidanceActive, 100);  // the filter changed commands
+    const report::RunResult run = team::runMemqMission(sc, 3, std::nullopt, 5.0);
+    expectSame(ref, run);
+    EXPECT_EQ(run.avoidanceActiveSteps, ref.avoidanceActive);
+    EXPECT_GE(run.minSeparation, 2.5);
+  }
 }
 
 }  // namespace

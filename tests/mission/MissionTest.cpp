@@ -5,6 +5,7 @@
 #include <helpers/Scenarios.h>
 
 #include <cmath>
+#include <limits>
 
 namespace cov {
 namespace {
@@ -175,6 +176,42 @@ TEST(Mission, TheSameSeedGivesAUnicycleTeamTheSameHeadingsAndAnotherSeedOthers) 
   }
   // A single integrator has no heading.
   for (double h : teamHeadings(test::paperScenario(), 3)) EXPECT_EQ(h, 0.0);
+}
+
+/// 20 robots of the paper's class on 50 × 50 for 100 time units: they meet often.
+Scenario crowd(double minSeparation) {
+  Scenario sc = test::paperScenario(50.0, 100.0);
+  sc.geometry.xMax = sc.geometry.yMax = 50.0;
+  sc.classes[0].count = 20;
+  sc.classes[0].bodyRadius = 1.0;
+  sc.safety.minSeparation = minSeparation;
+  return sc;
+}
+
+TEST(Mission, WithSafetyNoTwoRobotsComeCloserThanMinSeparation) {
+  Mission off(crowd(0.0), {5, std::nullopt});
+  off.run();
+  EXPECT_LT(off.minSeparation(), 2.5);  // without the filter they do meet
+  EXPECT_EQ(off.avoidanceActiveSteps(), 0);
+  Mission on(crowd(2.5), {5, std::nullopt});
+  EXPECT_GE(on.minSeparation(), 2.5);  // the starts, redrawn apart
+  on.run();
+  EXPECT_GE(on.minSeparation(), 2.5);
+  EXPECT_GT(on.avoidanceActiveSteps(), 0);
+  EXPECT_LT(on.avoidanceActiveSteps(), 20 * 1000);
+  // The filter keeps |u| ≤ k (the disk is part of its set) and moves as it commands.
+  for (double pl : on.pathLengths()) EXPECT_LE(pl, 3.0 * 100.0 + 1e-9);
+}
+
+TEST(Mission, MinSeparationIsMeasuredFromTheStarts) {
+  Scenario sc = test::paperScenario(50.0, 0.1);
+  sc.classes[0].count = 3;
+  sc.classes[0].starts = {Vec2(10, 10), Vec2(13, 14), Vec2(50, 50)};
+  Mission m(sc);
+  EXPECT_DOUBLE_EQ(m.minSeparation(), 5.0);
+  sc.classes[0].count = 1;
+  sc.classes[0].starts = {Vec2(10, 10)};
+  EXPECT_EQ(Mission(sc).minSeparation(), std::numeric_limits<double>::infinity());
 }
 
 }  // namespace

@@ -113,11 +113,13 @@ void expectSameScenario(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(x.kinematics.offset, y.kinematics.offset);
     EXPECT_EQ(x.kinematics.omegaMax, y.kinematics.omegaMax);
     EXPECT_EQ(x.count, y.count);
+    EXPECT_EQ(x.bodyRadius, y.bodyRadius);
     ASSERT_EQ(x.starts.size(), y.starts.size());
     for (std::size_t j = 0; j < x.starts.size(); ++j) EXPECT_EQ(x.starts[j], y.starts[j]);
   }
   ASSERT_EQ(a.compare.size(), b.compare.size());
   for (std::size_t i = 0; i < a.compare.size(); ++i) expectSamePower(a.compare[i], b.compare[i]);
+  EXPECT_EQ(a.safety.minSeparation, b.safety.minSeparation);
 }
 
 /// The values every preset shares (docs/MODEL.md §7).
@@ -694,6 +696,52 @@ TEST(Scenario, BadKinematicsKeysAreErrors) {
                   {"[robot]", "offset", "only with kinematics = unicycle"});
   expectTextError(kMinimal + "omega_max = 2\n",
                   {"[robot]", "omega_max", "only with kinematics = unicycle"});
+}
+
+TEST(Scenario, SafetyKeysAreReadAndChecked) {
+  const Scenario none = Scenario::parse(kMinimal, "ok.ini");
+  EXPECT_FALSE(none.safety.enabled());  // no [safety]: no filter, the paper's points
+  EXPECT_EQ(none.classes[0].bodyRadius, 0.0);
+  const Scenario s = Scenario::parse(
+      kMinimal + "[robot]\nbody_radius = 1\n[safety]\nmin_separation = 2.5\n", "ok.ini");
+  EXPECT_EQ(s.classes[0].bodyRadius, 1.0);
+  EXPECT_EQ(s.safety.minSeparation, 2.5);
+  EXPECT_TRUE(s.safety.enabled());
+  expectSameScenario(s, Scenario::parse(s.dump(), s.file));
+  EXPECT_NE(s.dump().find("[safety]\nmin_separation = 2.5\n"), std::string::npos);
+  EXPECT_NE(s.dump().find("body_radius = 1\n"), std::string::npos);
+  // Exactly the two bodies side by side is allowed: they touch, they do not overlap.
+  EXPECT_NO_THROW(Scenario::parse(
+      kMinimal + "[robot]\nbody_radius = 1.25\n[safety]\nmin_separation = 2.5\n", "ok.ini"));
+
+  expectTextError(kMinimal + "[robot]\nbody_radius = -1\n",
+                  {"bad.ini", "[robot]", "body_radius", "\"-1\"", ">= 0"});
+  expectTextError(kMinimal + "[safety]\nmin_separation = 0\n",
+                  {"bad.ini", "[safety]", "min_separation", "\"0\"", "> 0"});
+  expectTextError(kMinimal + "[safety]\nmin_separation = -2\n",
+                  {"bad.ini", "[safety]", "min_separation", "\"-2\"", "> 0"});
+  expectTextError(kMinimal + "[safety]\nmax_gap = 1\n",
+                  {"bad.ini", "[safety]", "max_gap", "unknown key", "min_separation"});
+  // The two largest bodies: 1 of [robot] (6 of them) and 1 of [robot] again.
+  expectTextError(kMinimal + "[robot]\nbody_radius = 1\n[safety]\nmin_separation = 1.5\n",
+                  {"bad.ini", "[safety]", "min_separation", "\"1.5\"", "must be >= 2", "overlap"});
+  // A team of one big robot and small ones: the big one and one small one.
+  const std::string mixed =
+      "[team]\nclasses = big small\n[big]\ncount = 1\nbody_radius = 3\n"
+      "[small]\ncount = 4\nbody_radius = 0.5\n";
+  EXPECT_NO_THROW(Scenario::parse(mixed + "[safety]\nmin_separation = 3.5\n", "ok.ini"));
+  expectTextError(mixed + "[safety]\nmin_separation = 3.4\n",
+                  {"[safety]", "min_separation", "must be >= 3.5", "[big]", "[small]"});
+  // Explicit starts closer than d_min could never be kept apart.
+  expectTextError(
+      "[team]\nclasses = robot\n[robot]\nstarts = \"10 10; 11 11\"\n[safety]\n"
+      "min_separation = 2\n",
+      {"bad.ini", "[robot]", "starts", "(11, 11)", "(10, 10)", "min_separation = 2"});
+  // Unicycles: d_min + 2·(ℓ + ℓ) = 2 + 2 = 4 (their controlled points may face each other).
+  const std::string unicycles =
+      "[team]\nclasses = robot\n[robot]\nkinematics = unicycle\noffset = 0.5\n"
+      "starts = \"10 10; 13.9 10\"\n[safety]\nmin_separation = 2\n";
+  expectTextError(unicycles, {"[robot]", "starts", "(13.9, 10)", "must be >= 4", "offsets"});
 }
 
 TEST(Scenario, DumpOfAClassBuiltWithStartsAndNoCountParsesBack) {

@@ -123,6 +123,9 @@ report::RunResult runMission(const Scenario& scenario, std::shared_ptr<const Dom
   r.samples = m.metrics().samples();
   r.pathLengths = m.pathLengths();
   r.obstacleIncursions = m.obstacleIncursions();
+  r.minSeparation = m.minSeparation();
+  r.avoidanceActiveSteps = m.avoidanceActiveSteps();
+  r.agentSteps = static_cast<std::int64_t>(m.totalSteps() * m.agents().size());
   r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

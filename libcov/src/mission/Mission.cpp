@@ -2,6 +2,7 @@
 #include <cov/mission/Team.h>
 #include <cov/motion/WallGuard.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace cov {
@@ -32,6 +33,8 @@ Mission::Mission(const Scenario& scenario, std::shared_ptr<const Domain> domain,
   assignments_.assign(agents_.size(), ObjectiveAssignment{});
   startTime_ = map_.time();
   metrics_.start(map_, totalSteps_ + 1);
+  if (scenario_.safety.enabled()) safety_.emplace(scenario_);
+  minSeparation_ = closestPair(poses_);
 }
 
 std::string Mission::powerName() const { return agents_.front().powerLaw().name(); }
@@ -44,9 +47,12 @@ void Mission::step() {
   // of eq. (1): decay everything, then add each deposit (docs/MODEL.md §4).
   const Domain& domain = map_.domain();
   double powerSum = 0.0;
+  if (safety_)
+    for (std::size_t i = 0; i < agents_.size(); ++i) safety_->see(i, positions_[i]);
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     powerSum += agents_[i].decide(map_, positions_[i], assignments_[i].point, dt_).power;
-    // Stage 2 (safety filter) changes motion.u here.
+    // Stage 2: the command made safe from the poses at t (docs/MODEL.md §9).
+    if (safety_) avoidanceActive_ += safety_->apply(i, agents_[i], poses_[i].theta, dt_).active;
     agents_[i].guardWalls(domain, poses_[i], dt_);
     agents_[i].drive(poses_[i]);
   }
@@ -62,6 +68,7 @@ void Mission::step() {
     // O((2r/h + 3)²) cells per agent, with obstacles only.
     if (overlapsObstacle(domain, poses_[i].p, agents_[i].bodyRadius())) ++obstacleIncursions_;
   }
+  minSeparation_ = std::min(minSeparation_, closestPair(poses_));
   ++stepIndex_;
   metrics_.record(map_, powerSum / static_cast<double>(agents_.size()),
                   static_cast<int>(selector_->objectives().size()));

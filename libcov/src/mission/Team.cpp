@@ -1,4 +1,5 @@
 #include <cov/mission/Team.h>
+#include <cov/mission/TeamSafety.h>
 #include <cov/motion/WallGuard.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@ namespace {
 // A uniform double in [0, 1) from 53 random bits: the same numbers on every platform
 // (std::uniform_real_distribution is not specified bit for bit).
 double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+constexpr long kMaxStartAttempts = 1000000;
 }  // namespace
 
 std::vector<Vec2> teamStarts(const Scenario& scenario, const Domain& domain, std::uint64_t seed) {
@@ -19,21 +21,42 @@ std::vector<Vec2> teamStarts(const Scenario& scenario, const Domain& domain, std
   std::mt19937_64 rng(seed);
   const auto& g = domain.geometry();
   std::vector<Vec2> starts;
+  // With the safety filter a start is redrawn closer than safeStartDistance to one before it:
+  // the filter keeps pairs beyond d_min from a team that starts so (docs/MODEL.md §9). O(N)
+  // a draw.
+  std::vector<double> offsets;  // safetyOffset of each start's class
+  double offset = 0.0;          // the current class's
+  const auto apart = [&](const Vec2& p) {
+    if (!scenario.safety.enabled()) return true;
+    for (std::size_t j = 0; j < starts.size(); ++j)
+      if ((p - starts[j]).norm() <
+          safeStartDistance(scenario.safety.minSeparation, offset, offsets[j]))
+        return false;
+    return true;
+  };
   for (const AgentClass& c : scenario.classes) {
+    offset = safetyOffset(c);
     if (!c.starts.empty()) {
       starts.insert(starts.end(), c.starts.begin(), c.starts.end());
+      offsets.insert(offsets.end(), c.starts.size(), offset);
       continue;
     }
     for (int k = 0; k < c.count; ++k) {
-      for (;;) {  // rejection sampling over the mask; ends because D_x has a cell
+      for (long attempt = 0;; ++attempt) {  // rejection sampling over the mask
+        if (attempt == kMaxStartAttempts)
+          throw std::invalid_argument(
+              "teamStarts(): no start in D_x at least [safety] "
+              "min_separation from the others after 10^6 draws");
         const Vec2 p(g.xMin + unit(rng) * (g.xMax - g.xMin),
                      g.yMin + unit(rng) * (g.yMax - g.yMin));
         const auto cell = domain.cellAt(p);
-        // In D_x, the body clear of every occupied cell (docs/MODEL.md §10); without
-        // obstacles the second test always holds and the draws are the paper's.
+        // In D_x, the body clear of every occupied cell (docs/MODEL.md §10) and, with the
+        // safety filter, d_min from the others; without obstacles and [safety] both tests
+        // always hold and the draws are the paper's.
         if (cell && domain.inside(cell->cx, cell->cy) &&
-            !overlapsObstacle(domain, p, c.bodyRadius)) {
+            !overlapsObstacle(domain, p, c.bodyRadius) && apart(p)) {
           starts.push_back(p);
+          offsets.push_back(offset);
           break;
         }
       }

@@ -1,3 +1,4 @@
+#include <cov/mission/TeamSafety.h>
 #include <cov/motion/WallGuard.h>
 #include <cov/objectives/Assignment.h>
 #include <cov/scenario/Scenario.h>
@@ -34,8 +35,9 @@ const std::vector<std::string> kClassKeys{
     "power",      "C",      "q",         "K_min",         "K_max",      "K",
     "kinematics", "offset", "omega_max", "line_of_sight", "body_radius"};
 const std::vector<std::string> kCompareKeys{"power"};
-const std::array<const char*, 6> kFixedSections{"domain",     "coverage", "mission",
-                                                "objectives", "team",     "compare"};
+const std::vector<std::string> kSafetyKeys{"min_separation"};
+const std::array<const char*, 7> kFixedSections{"domain", "coverage", "mission", "objectives",
+                                                "team",   "compare",  "safety"};
 
 constexpr long long kMaxCount = 100000;
 constexpr long long kMaxQ = 1000;
@@ -310,6 +312,7 @@ void checkNames(const ScenarioIni& ini, const std::vector<std::string>& classes)
                                            : l == "objectives" ? kObjectivesKeys
                                            : l == "team"       ? kTeamKeys
                                            : l == "compare"    ? kCompareKeys
+                                           : l == "safety"     ? kSafetyKeys
                                                                : kClassKeys;
     for (const std::string& key : ini.keys(sec)) {
       if (!contains(keys, key)) {
@@ -366,6 +369,50 @@ void checkFreeSpace(const ScenarioIni& ini, const Scenario& s) {
                  "start (" + shortestText(p.x()) + ", " + shortestText(p.y()) +
                      ") puts the body (radius " + shortestText(c.bodyRadius) +
                      ") into an occupied cell of [domain] obstacles = " + s.obstaclesPng);
+}
+
+// [safety] min_separation (docs/MODEL.md §9): > 0, and no less than the two largest bodies
+// of the team side by side (at d_min two bodies may touch, never overlap); explicit starts at
+// least safeStartDistance apart (d_min for single integrators), since the filter keeps a pair
+// beyond d_min only from such a start.
+void readSafety(const ScenarioIni& ini, Scenario& s) {
+  if (!ini.has("safety", "min_separation")) return;
+  const double d = ini.getDouble("safety", "min_separation", 0.0);
+  if (!(d > 0.0 && std::isfinite(d))) ini.fail("safety", "min_separation", "must be > 0");
+  // The two largest body radii of the team (a class of two or more agents gives both).
+  const AgentClass* first = nullptr;
+  const AgentClass* second = nullptr;
+  for (const AgentClass& c : s.classes)
+    for (int k = 0; k < std::min(c.size(), 2); ++k) {
+      if (!first || c.bodyRadius > first->bodyRadius) {
+        second = first;
+        first = &c;
+      } else if (!second || c.bodyRadius > second->bodyRadius) {
+        second = &c;
+      }
+    }
+  if (second && !(d >= first->bodyRadius + second->bodyRadius))
+    ini.fail("safety", "min_separation",
+             "must be >= " + shortestText(first->bodyRadius + second->bodyRadius) +
+                 ", body_radius " + shortestText(first->bodyRadius) + " of [" + first->name +
+                 "] + body_radius " + shortestText(second->bodyRadius) + " of [" + second->name +
+                 "]: the bodies would overlap");
+  std::vector<std::pair<const AgentClass*, Vec2>> starts;
+  for (const AgentClass& c : s.classes)
+    for (const Vec2& p : c.starts) {
+      for (const auto& [other, q] : starts) {
+        const double least = safeStartDistance(d, safetyOffset(c), safetyOffset(*other));
+        if ((p - q).norm() < least)
+          ini.fail(c.name, "starts",
+                   "start (" + shortestText(p.x()) + ", " + shortestText(p.y()) + ") is " +
+                       shortestText((p - q).norm()) + " from (" + shortestText(q.x()) + ", " +
+                       shortestText(q.y()) + ") of [" + other->name + "]: must be >= " +
+                       shortestText(least) + " ([safety] min_separation = " + shortestText(d) +
+                       (least > d ? " + 2 × the unicycles' offsets)" : ")"));
+      }
+      starts.emplace_back(&c, p);
+    }
+  s.safety.minSeparation = d;
 }
 
 }  // namespace
@@ -536,6 +583,7 @@ Scenario Scenario::parse(const std::string& text, const std::string& origin,
       s.compare.push_back(*p);
     }
   }
+  readSafety(ini, s);
   checkSizes(ini, s);
   if (!s.obstaclesPng.empty()) checkFreeSpace(ini, s);
   return s;
@@ -610,6 +658,8 @@ std::string Scenario::dump() const {
       o << "offset = " << shortestText(c.kinematics.offset) << "\n"
         << "omega_max = " << shortestText(c.kinematics.omegaMax) << "\n";
   }
+  if (safety.enabled())
+    o << "\n[safety]\nmin_separation = " << shortestText(safety.minSeparation) << "\n";
 
   if (!compare.empty()) {
     o << "\n[compare]\npower =";

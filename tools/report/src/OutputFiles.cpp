@@ -78,6 +78,8 @@ void writeSummaryJson(const std::string& path, const std::string& scenario,
     o["path_length"] = s.pathLength;
     o["wall_seconds"] = s.wallSeconds;
     o["mean_objectives"] = s.meanObjectives;
+    o["min_separation"] = s.minSeparation;  // null when not measured (NaN) or for one agent
+    o["avoidance_active_fraction"] = s.avoidanceActiveFraction;
     o["metrics_missing"] = s.metricsMissing;
     o["obstacle_incursions"] = s.obstacleIncursions;
     j["settings"].push_back(o);

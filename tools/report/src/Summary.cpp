@@ -66,6 +66,9 @@ void SettingAccumulator::add(const RunResult& run) {
   wall_ += run.wallSeconds;
   metricsMissing_ += run.metricsMissing;
   obstacleIncursions_ += run.obstacleIncursions;
+  minSeparation_ = std::fmin(minSeparation_, run.minSeparation);  // the measured ones
+  avoidanceActive_ += run.avoidanceActiveSteps;
+  agentSteps_ += run.agentSteps;
   ++runs_;
 }
 
@@ -113,6 +116,10 @@ SettingSummary SettingAccumulator::finish() const {
   r.meanObjectives = objMean_ / n;
   r.metricsMissing = metricsMissing_;
   r.obstacleIncursions = obstacleIncursions_;
+  r.minSeparation = minSeparation_;
+  r.avoidanceActiveFraction =
+      agentSteps_ > 0 ? static_cast<double>(avoidanceActive_) / static_cast<double>(agentSteps_)
+                      : 0.0;
   return r;
 }
 

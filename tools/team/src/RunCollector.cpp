@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace cov::team {
@@ -44,7 +45,13 @@ void RunCollector::onMetrics(const metrics_t& m) {
     seed_ = m.seed;
     power_ = m.power;
     pathLengths_ = m.path_length;
+    avoidanceActive_ = m.avoidance_active;  // counts since the start: the newest has them all
+    agentSteps_ = m.total_ticks * m.n_agents;
   }
+  // The smallest of every sample's (each is cov-sim's minimum so far); -1: a team of one.
+  minSeparation_ =
+      std::fmin(minSeparation_, m.min_separation < 0.0 ? std::numeric_limits<double>::infinity()
+                                                       : m.min_separation);
   if (window_.empty() && m.tick == committed_ + 1) {  // in order, nothing missing: kept as is
     MetricsSample s;
     net::fromMessage(m, s);
@@ -132,6 +139,9 @@ report::RunResult RunCollector::result(double wallSeconds) const {
   r.power = power_;
   r.pathLengths = pathLengths_;
   r.metricsMissing = interpolated_;
+  r.minSeparation = minSeparation_;
+  r.avoidanceActiveSteps = avoidanceActive_;
+  r.agentSteps = agentSteps_;
   std::FILE* f = spool_.get();
   if (std::fflush(f) != 0 || std::fseek(f, 0, SEEK_SET) != 0)
     throw std::runtime_error("RunCollector: cannot read the metrics spool file");

@@ -8,6 +8,7 @@
 #include <cov/motion/GeodesicField.h>
 #include <cov/motion/Kinematics.h>
 #include <cov/motion/MotionLaw.h>
+#include <cov/motion/SafetyFilter.h>
 
 #include <memory>
 #include <optional>
@@ -53,6 +54,12 @@ class AgentController {
   const AgentDecision& guardWalls(const Domain& domain, const Pose& pose, double dt);
 
   const AgentDecision& last() const { return decision_; }
+  /// Replaces the decided velocity u_i by the one the safety filter made of it (stage 2 of
+  /// the step, docs/MODEL.md §9), so that the command and the logs carry what moves.
+  void setSafeVelocity(const SafetyResult& r) {
+    decision_.motion.u = r.u;
+    decision_.motion.avoiding = r.active;
+  }
   const CoveragePatch& deposit() const { return deposit_; }
   double radius() const { return motion_.params().radius; }
   double bodyRadius() const { return bodyRadius_; }

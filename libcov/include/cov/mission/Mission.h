@@ -4,6 +4,7 @@
 #include <cov/metrics/Metrics.h>
 #include <cov/mission/AgentController.h>
 #include <cov/mission/Team.h>
+#include <cov/mission/TeamSafety.h>
 #include <cov/objectives/ObjectiveSelector.h>
 #include <cov/scenario/Scenario.h>
 
@@ -63,6 +64,11 @@ class Mission {
   const std::vector<int>& agentClass() const { return classOf_; }
   /// The power law's name of the mission ("variable", or a constant such as "500").
   std::string powerName() const;
+  /// The smallest distance between the centres of any two agents so far, the starts included
+  /// (+infinity for one agent) [units]. Measured on every mission, O(N²) a step.
+  double minSeparation() const { return minSeparation_; }
+  /// Agent-steps in which the safety filter changed a command (0 without [safety]).
+  std::int64_t avoidanceActiveSteps() const { return avoidanceActive_; }
 
  private:
   Scenario scenario_;
@@ -82,6 +88,9 @@ class Mission {
   long long obstacleIncursions_{0};
   std::size_t stepIndex_{0};
   double startTime_{0.0};
+  std::optional<TeamSafety> safety_;  // stage 2 of the step, with [safety] only
+  double minSeparation_;
+  std::int64_t avoidanceActive_{0};
 };
 
 }  // namespace cov

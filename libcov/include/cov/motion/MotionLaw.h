@@ -28,6 +28,7 @@ struct MotionCommand {
   double wLoc{0.0};      //!< W_loc, eq. (13)
   double wGlo{1.0};      //!< W_glo, eq. (14)
   double varsigma{0.0};  //!< ς, eq. (12)
+  bool avoiding{false};  //!< the safety filter changed u (docs/MODEL.md §9)
 };
 
 /// eqs. (8)–(16) with the signs of docs/MODEL.md §3.

@@ -6,6 +6,7 @@
 #include <cov/core/Types.h>
 #include <cov/motion/Kinematics.h>
 #include <cov/motion/MotionLaw.h>
+#include <cov/motion/SafetyFilter.h>
 #include <cov/objectives/ObjectiveSelector.h>
 
 #include <cstdint>
@@ -54,7 +55,9 @@ struct AgentClass {
 ///   [objectives] rule assignment period tolerance [merge_distance]
 ///   [team]       classes = name1 name2 ...      (each a section of its own)
 ///   [<class>]    count | starts, radius, max_speed, beta, shape, power, C, q, K_min, K_max, K,
-///                kinematics [offset omega_max]
+///                kinematics [offset omega_max],
+///                body_radius
+///   [safety]     min_separation                 (optional: the safety filter, docs/MODEL.md §9)
 ///   [compare]    power = variable 100 300 ...  (optional: settings a study runs side by side)
 struct Scenario {
   std::string file;  //!< path it was read from ("<memory>" for text)
@@ -75,6 +78,7 @@ struct Scenario {
 
   ObjectiveParams objectives;
   std::vector<AgentClass> classes;
+  SafetyParams safety;  //!< [safety]; disabled when the section is absent
 
   /// Power settings to compare ([compare] power); empty: the classes' own laws only.
   std::vector<PowerParams> compare;

@@ -3,6 +3,7 @@
 #include <cov/metrics/Metrics.h>
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,11 @@ struct RunResult {
   std::int64_t metricsMissing{0};
   /// Agent-steps with a body overlapping an occupied cell (docs/MODEL.md §10): 0.
   std::int64_t obstacleIncursions{0};
+  /// The smallest distance between any two agents over the run (Mission::minSeparation);
+  /// NaN when the run did not measure it, +infinity for one agent [units].
+  double minSeparation{std::numeric_limits<double>::quiet_NaN()};
+  std::int64_t avoidanceActiveSteps{0};  //!< agent-steps the safety filter changed
+  std::int64_t agentSteps{0};            //!< agents × steps of the run
 };
 
 }  // namespace cov::report

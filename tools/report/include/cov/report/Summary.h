@@ -2,6 +2,7 @@
 
 #include <cov/report/RunResult.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct SettingSummary {
   double meanObjectives{0.0};   //!< live objectives, time and run mean (docs/MODEL.md §6)
   std::int64_t metricsMissing{0};      //!< samples interpolated, summed over runs (RunResult)
   std::int64_t obstacleIncursions{0};  //!< summed over runs (RunResult)
+  /// The smallest distance between two agents over every run (NaN: no run measured it)
+  double minSeparation{std::numeric_limits<double>::quiet_NaN()};
+  double avoidanceActiveFraction{0.0};  //!< agent-steps the safety filter changed / all
 
   // Seed-mean curves, one entry per step (index = step, time[0] = start).
   std::vector<double> time, rmsError, meanError, meanPowerCurve, objectives;
@@ -52,6 +56,8 @@ class SettingAccumulator {
       objMean_{0.0};
   std::int64_t metricsMissing_{0};
   std::int64_t obstacleIncursions_{0};
+  double minSeparation_{std::numeric_limits<double>::quiet_NaN()};
+  std::int64_t avoidanceActive_{0}, agentSteps_{0};
 };
 
 /// The summary of a single run (a one-run accumulator).
