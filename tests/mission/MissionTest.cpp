@@ -176,6 +176,23 @@ TEST(Mission, TheSameSeedGivesAUnicycleTeamTheSameHeadingsAndAnotherSeedOthers) 
   }
   // A single integrator has no heading.
   for (double h : teamHeadings(test::paperScenario(), 3)) EXPECT_EQ(h, 0.0);
+  // Explicit headings, wrapped to [−π, π]; the random ones of another class stay as they
+  // were (one draw per agent whether used or not).
+  Scenario two = sc;
+  two.classes[0].count = 2;
+  two.classes[0].headings = {0.5, 3.0 * kPi / 2};
+  AgentClass other = sc.classes[0];
+  other.name = "other";
+  other.count = 3;
+  two.classes.push_back(other);
+  const std::vector<double> h = teamHeadings(two, 3);
+  ASSERT_EQ(h.size(), 5u);
+  EXPECT_EQ(h[0], 0.5);
+  EXPECT_NEAR(h[1], -kPi / 2, 1e-15);
+  for (std::size_t i = 2; i < 5; ++i) EXPECT_EQ(h[i], a[i]);
+  Mission m(two, {3, std::nullopt});
+  EXPECT_EQ(m.poses()[0].theta, 0.5);
+  EXPECT_EQ(m.poses()[4].theta, a[4]);
 }
 
 /// 20 robots of the paper's class on 50 × 50 for 100 time units: they meet often.

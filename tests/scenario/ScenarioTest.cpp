@@ -112,6 +112,7 @@ void expectSameScenario(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(x.kinematics.model, y.kinematics.model);
     EXPECT_EQ(x.kinematics.offset, y.kinematics.offset);
     EXPECT_EQ(x.kinematics.omegaMax, y.kinematics.omegaMax);
+    EXPECT_EQ(x.headings, y.headings);
     EXPECT_EQ(x.count, y.count);
     EXPECT_EQ(x.bodyRadius, y.bodyRadius);
     ASSERT_EQ(x.starts.size(), y.starts.size());
@@ -654,7 +655,7 @@ TEST(Scenario, DumpRoundTrips) {
       "[a]\nstarts = \"0.1 0.2; 3.3 4.4\"\nradius = 2.2\nmax_speed = 0\nbeta = 0.7\n"
       "shape = disk\nC = 1.5e5\nq = 3\nK_min = 10\nK_max = 20\n"
       "[b]\ncount = 9\npower = constant\nK = 321.5\nkinematics = unicycle\noffset = 0.25\n"
-      "omega_max = 1.5\n"
+      "omega_max = 1.5\nheadings = \"0 1 -1 2 -2 3 -3 0.125 4\"\n"
       "[compare]\npower = 0 variable 1.25\n";
   const Scenario s = Scenario::parse(text, "rich.ini", dir.string());
   EXPECT_EQ(s.seed, 18446744073709551615ULL);
@@ -677,6 +678,12 @@ TEST(Scenario, KinematicsKeysParseWithTheirDefaults) {
                       {"robot.kinematics=unicycle", "robot.offset=0.75", "robot.omega_max=3.5"});
   EXPECT_EQ(v.classes[0].kinematics.offset, 0.75);
   EXPECT_EQ(v.classes[0].kinematics.omegaMax, 3.5);
+  EXPECT_TRUE(v.classes[0].headings.empty());  // random
+  const Scenario h = Scenario::parse(
+      "[team]\nclasses = robot\n[robot]\nstarts = \"1 2; 3 4\"\nkinematics = unicycle\n"
+      "headings = \"1.5, -0.25\"\n",
+      "<memory>");
+  EXPECT_EQ(h.classes[0].headings, (std::vector<double>{1.5, -0.25}));
 }
 
 TEST(Scenario, BadKinematicsKeysAreErrors) {
@@ -696,6 +703,12 @@ TEST(Scenario, BadKinematicsKeysAreErrors) {
                   {"[robot]", "offset", "only with kinematics = unicycle"});
   expectTextError(kMinimal + "omega_max = 2\n",
                   {"[robot]", "omega_max", "only with kinematics = unicycle"});
+  expectTextError(kMinimal + "headings = \"0 0 0 0 0 0\"\n",
+                  {"[robot]", "headings", "only with kinematics = unicycle"});
+  expectTextError(kMinimal + "kinematics = unicycle\nheadings = \"0 1\"\n",
+                  {"bad.ini", "[robot]", "headings", "\"0 1\"", "must be 6 numbers"});
+  expectTextError(kMinimal + "kinematics = unicycle\nheadings = \"0 1 2 3 4 north\"\n",
+                  {"[robot]", "headings", "north", "is not a number"});
 }
 
 TEST(Scenario, SafetyKeysAreReadAndChecked) {

@@ -68,10 +68,15 @@ std::vector<Vec2> teamStarts(const Scenario& scenario, const Domain& domain, std
 std::vector<double> teamHeadings(const Scenario& scenario, std::uint64_t seed) {
   std::mt19937_64 rng(seed ^ kHeadingStream);
   std::vector<double> out;
-  for (const int ci : teamClasses(scenario)) {
-    const double theta = -kPi + 2.0 * kPi * unit(rng);
-    out.push_back(scenario.classes[static_cast<std::size_t>(ci)].kinematics.unicycle() ? theta
-                                                                                       : 0.0);
+  std::size_t inClass = 0;  // the agent's index inside its class
+  const std::vector<int> classes = teamClasses(scenario);
+  for (std::size_t i = 0; i < classes.size(); ++i) {
+    inClass = i > 0 && classes[i] == classes[i - 1] ? inClass + 1 : 0;
+    const AgentClass& c = scenario.classes[static_cast<std::size_t>(classes[i])];
+    const double theta = -kPi + 2.0 * kPi * unit(rng);  // drawn for every agent, used or not
+    out.push_back(!c.kinematics.unicycle() ? 0.0
+                  : c.headings.empty()     ? theta
+                                           : wrapAngle(c.headings[inClass]));
   }
   return out;
 }

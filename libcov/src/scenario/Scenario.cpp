@@ -31,9 +31,9 @@ const std::vector<std::string> kObjectivesKeys{"rule", "assignment", "period", "
                                                "merge_distance"};
 const std::vector<std::string> kTeamKeys{"classes"};
 const std::vector<std::string> kClassKeys{
-    "count",      "starts", "radius",    "max_speed",     "beta",       "shape",
-    "power",      "C",      "q",         "K_min",         "K_max",      "K",
-    "kinematics", "offset", "omega_max", "line_of_sight", "body_radius"};
+    "count",      "starts", "radius",    "max_speed",     "beta",        "shape",
+    "power",      "C",      "q",         "K_min",         "K_max",       "K",
+    "kinematics", "offset", "omega_max", "line_of_sight", "body_radius", "headings"};
 const std::vector<std::string> kCompareKeys{"power"};
 const std::vector<std::string> kSafetyKeys{"min_separation"};
 const std::array<const char*, 7> kFixedSections{"domain", "coverage", "mission", "objectives",
@@ -267,6 +267,12 @@ AgentClass readClass(const ScenarioIni& ini, const std::string& sec, const Domai
   if (!(k.offset > 0.0)) ini.fail(sec, "offset", "must be > 0");
   k.omegaMax = ini.getDouble(sec, "omega_max", k.omegaMax);
   if (!(k.omegaMax > 0.0)) ini.fail(sec, "omega_max", "must be > 0");
+  if (ini.has(sec, "headings")) {
+    if (!k.unicycle())
+      ini.fail(sec, "headings",
+               std::string("only with kinematics = ") + KinematicsParams::kUnicycle);
+    c.headings = ini.getNumbers(sec, "headings", static_cast<std::size_t>(c.size()));
+  }
 
   PowerParams& p = c.power;
   p.law = oneOf(ini, sec, "power", p.law, powerLaws());
@@ -657,6 +663,12 @@ std::string Scenario::dump() const {
     if (c.kinematics.unicycle())
       o << "offset = " << shortestText(c.kinematics.offset) << "\n"
         << "omega_max = " << shortestText(c.kinematics.omegaMax) << "\n";
+    if (!c.headings.empty()) {
+      o << "headings = \"";
+      for (std::size_t i = 0; i < c.headings.size(); ++i)
+        o << (i ? " " : "") << shortestText(c.headings[i]);
+      o << "\"\n";
+    }
   }
   if (safety.enabled())
     o << "\n[safety]\nmin_separation = " << shortestText(safety.minSeparation) << "\n";

@@ -33,9 +33,10 @@ std::string teamPowerName(const Scenario& scenario, const std::optional<PowerPar
 /// Starts for a team: explicit ones where a class gives them, else uniform over D_x (cells
 /// inside the mask) from a 64-bit Mersenne Twister seeded with `seed`. Same seed, same starts.
 std::vector<Vec2> teamStarts(const Scenario& scenario, const Domain& domain, std::uint64_t seed);
-/// Start headings: 0 for a single integrator (it has none); a unicycle's uniform in [−π, π)
-/// from a stream of its own (a 64-bit Mersenne Twister seeded with seed ^ kHeadingStream),
-/// one draw per agent in team order, so that teamStarts' numbers do not change.
+/// Start headings: 0 for a single integrator (it has none); a unicycle's from its class's
+/// `headings` (wrapped to [−π, π]), else uniform in [−π, π) from a stream of its own (a 64-bit
+/// Mersenne Twister seeded with seed ^ kHeadingStream), one draw per agent in team order
+/// whether used or not, so that teamStarts' numbers and the other agents' do not change.
 std::vector<double> teamHeadings(const Scenario& scenario, std::uint64_t seed);
 /// The start poses: teamStarts with teamHeadings.
 std::vector<Pose> teamPoses(const Scenario& scenario, const Domain& domain, std::uint64_t seed);

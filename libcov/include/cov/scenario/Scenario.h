@@ -39,9 +39,10 @@ struct AgentClass {
   KinematicsParams kinematics;               //!< single integrator or unicycle (docs/MODEL.md §8)
   PowerParams power;                         //!< eq. (6) or constant
   int count{0};                              //!< agents in the class
-  std::vector<Vec2> starts;  //!< explicit starts (count of them), else random starts
-  double bodyRadius{0.0};    //!< the robot's body [units]: kept out of occupied cells
-  bool lineOfSight{false};   //!< [<class>] line_of_sight: the action stops at walls
+  std::vector<Vec2> starts;      //!< explicit starts (count of them), else random starts
+  std::vector<double> headings;  //!< a unicycle's explicit start headings [rad], else random
+  double bodyRadius{0.0};        //!< the robot's body [units]: kept out of occupied cells
+  bool lineOfSight{false};       //!< [<class>] line_of_sight: the action stops at walls
 
   /// Agents in the class: one per explicit start, else `count`.
   int size() const { return starts.empty() ? count : static_cast<int>(starts.size()); }
@@ -55,7 +56,7 @@ struct AgentClass {
 ///   [objectives] rule assignment period tolerance [merge_distance]
 ///   [team]       classes = name1 name2 ...      (each a section of its own)
 ///   [<class>]    count | starts, radius, max_speed, beta, shape, power, C, q, K_min, K_max, K,
-///                kinematics [offset omega_max],
+///                kinematics [offset omega_max headings],
 ///                body_radius
 ///   [safety]     min_separation                 (optional: the safety filter, docs/MODEL.md §9)
 ///   [compare]    power = variable 100 300 ...  (optional: settings a study runs side by side)
