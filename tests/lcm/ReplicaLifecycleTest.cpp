@@ -67,12 +67,18 @@ TEST(ReplicaLifecycle, LockstepEndsAtTheLastTickOrForcesAPassAfterTheDeadline) {
   EXPECT_EQ(p.due, 1);
 }
 
-TEST(ReplicaLifecycle, RealtimeDrainsLateDeltasThenAppliesWhatIsDue) {
+// Realtime options with a deadline of 2 s and a drain of 0.3 s.
+NodeOptions realtime() {
   NodeOptions o;
   o.mode = Mode::kRealtime;
   o.deadline = 2.0;
   o.drain = 0.3;
-  ReplicaLifecycle life(o);
+  return o;
+}
+
+TEST(ReplicaLifecycle, RealtimeDrainsLateDeltasThenAppliesWhatIsDue) {
+  const NodeOptions o = realtime();
+  ReplicaLifecycle life(o);  // keeps a reference to o
   life.end(50.0);
   Passes p;
   EXPECT_FALSE(finishAt(life, 50.2, true, p));  // realtime always drains
@@ -83,11 +89,8 @@ TEST(ReplicaLifecycle, RealtimeDrainsLateDeltasThenAppliesWhatIsDue) {
 }
 
 TEST(ReplicaLifecycle, RealtimeWaitsUpToTheDeadlineForDeltasItHasAskedFor) {
-  NodeOptions o;
-  o.mode = Mode::kRealtime;
-  o.deadline = 2.0;
-  o.drain = 0.3;
-  ReplicaLifecycle life(o);
+  const NodeOptions o = realtime();
+  ReplicaLifecycle life(o);  // keeps a reference to o
   life.end(50.0);
   Passes p;
   EXPECT_FALSE(finishAt(life, 50.31, true, p, true));  // past the drain, a repair on its way

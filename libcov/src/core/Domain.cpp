@@ -108,14 +108,18 @@ void Domain::loadMaskPng(const std::string& path) {
   refreshSums();
 }
 
-void Domain::setInside(int cx, int cy, bool in) {
+std::size_t Domain::checkedIndex(const char* caller, int cx, int cy) const {
   if (!onGrid(cx, cy)) {
     std::ostringstream os;
-    os << "Domain::setInside(): cell (" << cx << ", " << cy << ") is off the " << sizeX_ << "x"
-       << sizeY_ << " grid";
+    os << "Domain::" << caller << "(): cell (" << cx << ", " << cy << ") is off the " << sizeX_
+       << "x" << sizeY_ << " grid";
     throw std::out_of_range(os.str());
   }
-  const std::size_t i = linearIndex(cx, cy);
+  return linearIndex(cx, cy);
+}
+
+void Domain::setInside(int cx, int cy, bool in) {
+  const std::size_t i = checkedIndex("setInside", cx, cy);
   mask_.begin()[static_cast<std::ptrdiff_t>(i)] = in && !occupied(i) ? 1 : 0;
   refreshSums();
 }
@@ -139,13 +143,7 @@ void Domain::loadObstaclesPng(const std::string& path) {
 }
 
 void Domain::setOccupied(int cx, int cy, bool occupied) {
-  if (!onGrid(cx, cy)) {
-    std::ostringstream os;
-    os << "Domain::setOccupied(): cell (" << cx << ", " << cy << ") is off the " << sizeX_ << "x"
-       << sizeY_ << " grid";
-    throw std::out_of_range(os.str());
-  }
-  const std::size_t i = linearIndex(cx, cy);
+  const std::size_t i = checkedIndex("setOccupied", cx, cy);
   occupied_[i] = occupied ? 1 : 0;
   if (occupied) mask_.begin()[static_cast<std::ptrdiff_t>(i)] = 0;
   refreshSums();

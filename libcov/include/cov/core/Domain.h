@@ -112,6 +112,8 @@ class Domain {
  private:
   void loadGreyPng(const std::string& path, double lo, double hi, ScalarGrid& out) const;
   void refreshSums();
+  /// linearIndex(cx, cy). @throw std::out_of_range naming `caller` when the cell is off the grid.
+  std::size_t checkedIndex(const char* caller, int cx, int cy) const;
 
   Geometry geometry_;
   int sizeX_{0};
