@@ -2,6 +2,7 @@
 
 #include <cov/mission/Mission.h>
 #include <cov/mission/Team.h>
+#include <cov/motion/WallGuard.h>
 #include <cov/net/Channels.h>
 #include <cov/net/Clock.h>
 #include <cov/net/MapReplica.h>
@@ -411,6 +412,12 @@ void SimNode::step() {
     if (kin.unicycle())
       velocity_[k] = base_[k].v * Vec2(std::cos(poses_[k].theta), std::sin(poses_[k].theta));
   }
+  // Every robot's body after the step, as Mission counts it: O((2r/h + 3)²) cells per agent,
+  // with obstacles only.
+  for (int i = 0; i < agents_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (overlapsObstacle(map_.domain(), poses_[k].p, truth_[k].bodyRadius())) ++obstacleIncursions_;
+  }
   minSeparation_ = std::min(minSeparation_, closestPair(poses_));
   if (lockstep) noteAnswered(net::nowSeconds());
   ++tick_;
@@ -487,6 +494,7 @@ void SimNode::publishMetrics() {
   m.seed = static_cast<std::int64_t>(seed_);
   m.min_separation = std::isfinite(minSeparation_) ? minSeparation_ : -1.0;  // -1: one robot
   m.avoidance_active = avoidanceActive_;
+  m.obstacle_incursions = obstacleIncursions_;
   m.path_length = pathLengths_;
   m.present.assign(present_.begin(), present_.end());
   endpoint_.publish(net::kMetricsChannel, m);

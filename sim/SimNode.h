@@ -150,6 +150,7 @@ class SimNode {
   // step, and the agent-steps moved by a command the safety filter changed (docs/MODEL.md §9).
   double minSeparation_{0.0};
   std::int64_t avoidanceActive_{0};
+  std::int64_t obstacleIncursions_{0};  // as Mission::obstacleIncursions, from the true poses
   tick_t tickMsg_;
   metrics_t metricsMsg_;
   net::MessageRing<metrics_t> metricsRing_{1, kMetricsRing};  // the last metrics sent

@@ -315,8 +315,8 @@ bool arraysFit(const metrics_t*, const void* data, int size) {
   r.skip(8);
   r.header();
   r.skip(8 + 8 + 8 + 32 + 4 + 1 + 48);
-  r.str();            // power
-  r.skip(8 + 8 + 8);  // seed, min_separation, avoidance_active
+  r.str();                // power
+  r.skip(8 + 8 + 8 + 8);  // seed, min_separation, avoidance_active, obstacle_incursions
   r.array(r.i32(), 8 + 1);
   return r.ok();
 }
@@ -498,7 +498,7 @@ bool isValid(const metrics_t& m, const MessageLimits& l) {
          m.n_agents == l.agents && finite(m.error) && finite(m.rms_error) && finite(m.mean_error) &&
          finite(m.mean_power) && m.objectives >= 0 && distributionOk &&
          (m.min_separation >= 0.0 || m.min_separation == -1.0) && m.min_separation < kInfinity &&
-         m.avoidance_active >= 0;
+         m.avoidance_active >= 0 && m.obstacle_incursions >= 0;
 }
 
 bool isValid(const status_t& m, const MessageLimits& l) {

@@ -152,6 +152,7 @@ void visitFields(metrics_t& m, V& v) {
   v(m.seed);
   v(m.min_separation);
   v(m.avoidance_active);
+  v(m.obstacle_incursions);
   v.count(m.n_agents);
   each(v, m.path_length);
   each(v, m.present);

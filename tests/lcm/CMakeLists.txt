@@ -7,7 +7,9 @@ file(GLOB COV_LCM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Te
 add_executable(cov_lcm_tests ${COV_LCM_TEST_SOURCES})
 cov_target_settings(cov_lcm_tests)
 target_include_directories(cov_lcm_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(cov_lcm_tests PRIVATE cov::team GTest::gtest_main)
+target_link_libraries(cov_lcm_tests PRIVATE cov::team GTest::gtest_main opencv_core opencv_imgcodecs)
+target_compile_definitions(cov_lcm_tests PRIVATE COV_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 gtest_discover_tests(cov_lcm_tests TEST_PREFIX "lcm." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS lcm)
 
 # The in-process reference series of the multi-process tests.

@@ -5,6 +5,9 @@
 #include <helpers/Scenarios.h>
 
 #include <cmath>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 namespace cov {
 namespace {
@@ -15,6 +18,7 @@ struct Reference {
   std::vector<BoxStats> distribution;
   std::vector<double> paths;
   std::int64_t avoidanceActive{0};
+  std::int64_t obstacleIncursions{0};
 };
 
 Reference runLibrary(const Scenario& sc, std::uint64_t seed,
@@ -31,6 +35,7 @@ Reference runLibrary(const Scenario& sc, std::uint64_t seed,
   r.samples = m.metrics().samples();
   r.paths = m.pathLengths();
   r.avoidanceActive = m.avoidanceActiveSteps();
+  r.obstacleIncursions = m.obstacleIncursions();
   return r;
 }
 
@@ -109,6 +114,28 @@ TEST(MemqMission, EqualsTheLibraryRunWithTheSafetyFilter) {
     EXPECT_EQ(run.avoidanceActiveSteps, ref.avoidanceActive);
     EXPECT_GE(run.minSeparation, 2.5);
   }
+}
+
+TEST(MemqMission, CountsObstacleIncursionsFromTheTruePosesAsTheLibraryDoes) {
+  // A block of walls at [40, 60)² on the paper's 100 × 100 (symmetric, so the image's row
+  // order does not matter). Robot 0 starts with its centre free at (39.5, 50) and its body
+  // (radius 1) 0.5 into the block: a start the scenario file refuses, set here in code. The
+  // wall guard keeps a body from going further in and cannot take one out, so robot 0 never
+  // moves and every one of its 150 steps is an incursion; robots 1 and 2 never make one.
+  const std::filesystem::path png = std::filesystem::path(COV_TEST_TMP_DIR) / "incursion-block.png";
+  cv::Mat img(100, 100, CV_8UC1, cv::Scalar(255));
+  img(cv::Rect(40, 40, 20, 20)).setTo(cv::Scalar(0));
+  ASSERT_TRUE(cv::imwrite(png.string(), img));
+  Scenario sc = test::paperScenario(50.0, 15.0);
+  sc.obstaclesPng = png.string();
+  sc.classes[0].bodyRadius = 1.0;
+  sc.classes[0].starts = {Vec2(39.5, 50.0), Vec2(10.0, 10.0), Vec2(90.0, 90.0)};
+  const Reference ref = runLibrary(sc, 1, std::nullopt, 5.0);
+  EXPECT_EQ(ref.obstacleIncursions, 150);
+  EXPECT_EQ(ref.paths[0], 0.0);
+  const report::RunResult run = team::runMemqMission(sc, 1, std::nullopt, 5.0);
+  expectSame(ref, run);
+  EXPECT_EQ(run.obstacleIncursions, 150);  // cov-sim's count, through metrics_t
 }
 
 }  // namespace

@@ -46,6 +46,7 @@ void RunCollector::onMetrics(const metrics_t& m) {
     power_ = m.power;
     pathLengths_ = m.path_length;
     avoidanceActive_ = m.avoidance_active;  // counts since the start: the newest has them all
+    obstacleIncursions_ = m.obstacle_incursions;
     agentSteps_ = m.total_ticks * m.n_agents;
   }
   // The smallest of every sample's (each is cov-sim's minimum so far); -1: a team of one.
@@ -141,6 +142,7 @@ report::RunResult RunCollector::result(double wallSeconds) const {
   r.metricsMissing = interpolated_;
   r.minSeparation = minSeparation_;
   r.avoidanceActiveSteps = avoidanceActive_;
+  r.obstacleIncursions = obstacleIncursions_;
   r.agentSteps = agentSteps_;
   std::FILE* f = spool_.get();
   if (std::fflush(f) != 0 || std::fseek(f, 0, SEEK_SET) != 0)

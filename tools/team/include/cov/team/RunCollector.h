@@ -97,7 +97,7 @@ class RunCollector {
   std::string power_;
   std::vector<double> pathLengths_;
   double minSeparation_{std::numeric_limits<double>::quiet_NaN()};  // NaN: no sample yet
-  std::int64_t avoidanceActive_{0}, agentSteps_{0};
+  std::int64_t avoidanceActive_{0}, obstacleIncursions_{0}, agentSteps_{0};
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> spool_;
   std::map<std::string, status_t> statuses_;
   repair_t request_;
