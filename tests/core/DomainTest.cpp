@@ -37,6 +37,30 @@ TEST(Domain, RejectsBadFieldsAndGeometry) {
   EXPECT_THROW(d.loadPhiPng("/nonexistent.png", 0.1, 1.0), std::runtime_error);
 }
 
+TEST(Domain, SettingACellOffTheGridThrowsNamingTheCallAndTheCell) {
+  // 3 × 2 cells: cx in [0, 3), cy in [0, 2); one step past each edge is refused, and nothing
+  // is written (every cell stays inside and free).
+  Domain d(Domain::Geometry{0, 3, 0, 2, 1.0});
+  for (const CellIndex c : {CellIndex{-1, 0}, CellIndex{3, 0}, CellIndex{0, -1}, CellIndex{0, 2}}) {
+    EXPECT_THROW(d.setInside(c.cx, c.cy, false), std::out_of_range) << c.cx << ", " << c.cy;
+    EXPECT_THROW(d.setOccupied(c.cx, c.cy, true), std::out_of_range) << c.cx << ", " << c.cy;
+  }
+  EXPECT_EQ(d.insideCount(), 6u);
+  EXPECT_FALSE(d.hasObstacles());
+  try {
+    d.setOccupied(3, 1, true);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::out_of_range& e) {
+    EXPECT_STREQ(e.what(), "Domain::setOccupied(): cell (3, 1) is off the 3x2 grid");
+  }
+  try {
+    d.setInside(0, 2, true);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::out_of_range& e) {
+    EXPECT_STREQ(e.what(), "Domain::setInside(): cell (0, 2) is off the 3x2 grid");
+  }
+}
+
 TEST(Domain, MaskAndFieldsFromPngsWithTheTopRowAtHighY) {
   // 4×2 image: top row black-white-black-white, bottom row all white.
   cv::Mat img(2, 4, CV_8U, cv::Scalar(255));

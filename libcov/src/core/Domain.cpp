@@ -63,19 +63,34 @@ void Domain::setTarget(double value) {
   refreshSums();
 }
 
-void Domain::loadGreyPng(const std::string& path, double lo, double hi, ScalarGrid& out) const {
-  const cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
+namespace {
+
+// The one reader of every PNG a domain loads: the grey levels, or the error naming the file.
+cv::Mat readGreyPng(const std::string& path) {
+  cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
   if (img.empty()) throw std::runtime_error("Domain: cannot read image '" + path + "'");
-  // Nearest pixel to each cell centre; image row 0 is the top of the domain (high y).
-  for (int cy = 0; cy < sizeY_; ++cy) {
-    const int row =
-        std::min(img.rows - 1, static_cast<int>((sizeY_ - 1 - cy + 0.5) * img.rows / sizeY_));
+  return img;
+}
+
+// The pixel nearest cell (cx, cy)'s centre, the image stretched over the sizeX × sizeY grid;
+// image row 0 is the top of the domain (high y). On an image of the grid's size, pixel
+// (sizeY − 1 − cy, cx).
+std::uint8_t pixelAt(const cv::Mat& img, int sizeX, int sizeY, int cx, int cy) {
+  const int row =
+      std::min(img.rows - 1, static_cast<int>((sizeY - 1 - cy + 0.5) * img.rows / sizeY));
+  const int col = std::min(img.cols - 1, static_cast<int>((cx + 0.5) * img.cols / sizeX));
+  return img.at<std::uint8_t>(row, col);
+}
+
+}  // namespace
+
+void Domain::loadGreyPng(const std::string& path, double lo, double hi, ScalarGrid& out) const {
+  const cv::Mat img = readGreyPng(path);
+  for (int cy = 0; cy < sizeY_; ++cy)
     for (int cx = 0; cx < sizeX_; ++cx) {
-      const int col = std::min(img.cols - 1, static_cast<int>((cx + 0.5) * img.cols / sizeX_));
-      const double grey = img.at<std::uint8_t>(row, col) / 255.0;
+      const double grey = pixelAt(img, sizeX_, sizeY_, cx, cy) / 255.0;
       out.begin()[static_cast<std::ptrdiff_t>(linearIndex(cx, cy))] = lo + grey * (hi - lo);
     }
-  }
 }
 
 void Domain::loadPhiPng(const std::string& path, double lo, double hi) {
@@ -125,8 +140,7 @@ void Domain::setInside(int cx, int cy, bool in) {
 }
 
 void Domain::loadObstaclesPng(const std::string& path) {
-  const cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (img.empty()) throw std::runtime_error("Domain: cannot read image '" + path + "'");
+  const cv::Mat img = readGreyPng(path);
   if (img.cols != sizeX_ || img.rows != sizeY_) {
     std::ostringstream os;
     os << "the image is " << img.cols << "x" << img.rows << " pixels, the grid " << sizeX_ << "x"
@@ -136,7 +150,7 @@ void Domain::loadObstaclesPng(const std::string& path) {
   for (int cy = 0; cy < sizeY_; ++cy)
     for (int cx = 0; cx < sizeX_; ++cx) {
       const std::size_t i = linearIndex(cx, cy);
-      occupied_[i] = img.at<std::uint8_t>(sizeY_ - 1 - cy, cx) < 128 ? 1 : 0;
+      occupied_[i] = pixelAt(img, sizeX_, sizeY_, cx, cy) < 128 ? 1 : 0;
       if (occupied_[i]) mask_.begin()[static_cast<std::ptrdiff_t>(i)] = 0;
     }
   refreshSums();
