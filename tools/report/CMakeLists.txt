@@ -1,7 +1,7 @@
 # cov::report: the reports every tool writes (summary.json, CSVs, gnuplot pictures), one
 # implementation shared by cov-run, cov-launch and cov-analyze.
 find_package(nlohmann_json 3 REQUIRED)
-add_library(cov_report STATIC src/Summary.cpp src/OutputFiles.cpp src/Gnuplot.cpp src/PlotInputs.cpp
+add_library(cov_report STATIC src/Summary.cpp src/OutputFiles.cpp src/Gnuplot.cpp src/PlotInputs.cpp src/TextFile.cpp
                               src/CoverageMapPlot.cpp src/Fig2Plot.cpp src/Fig3Plot.cpp
                               src/Fig5Plot.cpp)
 add_library(cov::report ALIAS cov_report)

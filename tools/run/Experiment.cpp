@@ -2,6 +2,7 @@
 
 #include <cov/report/OutputFiles.h>
 #include <cov/report/Plots.h>
+#include <cov/report/TextFile.h>
 #include <cov/team/MemqMission.h>
 #include <unistd.h>
 
@@ -38,19 +39,19 @@ SingleRunRecorder::SingleRunRecorder(std::string dir, std::string suffix,
     : dir_(std::move(dir)), suffix_(suffix), times_(std::move(snapshotTimes)) {
   std::sort(times_.begin(), times_.end());
   std::filesystem::create_directories(dir_ + "/maps");
-  trajectory_ = std::fopen((dir_ + "/trajectory" + suffix_ + ".csv").c_str(), "w");
-  motion_ = std::fopen((dir_ + "/" + motionFileName(suffix_)).c_str(), "w");
-  if (!trajectory_ || !motion_) throw std::runtime_error("cannot write into '" + dir_ + "'");
-  std::fputs(
+  trajectory_ = std::make_unique<report::TextFile>(dir_ + "/trajectory" + suffix_ + ".csv");
+  motion_ = std::make_unique<report::TextFile>(dir_ + "/" + motionFileName(suffix_));
+  trajectory_->text(
       "t,agent,x,y,power,varsigma,w_loc,w_glo,u_x,u_y,u_loc_x,u_loc_y,u_glo_x,u_glo_y,"
-      "objective,objective_x,objective_y\n",
-      trajectory_);
-  std::fputs("t,agent,total,global,local\n", motion_);
+      "objective,objective_x,objective_y\n");
+  motion_->text("t,agent,total,global,local\n");
 }
 
-SingleRunRecorder::~SingleRunRecorder() {
-  if (trajectory_) std::fclose(trajectory_);
-  if (motion_) std::fclose(motion_);
+SingleRunRecorder::~SingleRunRecorder() = default;
+
+void SingleRunRecorder::finish() {
+  trajectory_->close();
+  motion_->close();
 }
 
 void SingleRunRecorder::start(const Mission& m) { snapshot(m); }
@@ -63,17 +64,24 @@ void SingleRunRecorder::afterStep(const Mission& m, const std::vector<Vec2>& sta
     const ObjectiveAssignment& a = m.assignments()[i];
     const Vec2& p = startPositions[i];
     const double nan = std::nan("");
-    std::fprintf(
-        trajectory_,
-        "%.6g,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.6g,%.6g\n", t, i,
-        p.x(), p.y(), d.power, c.varsigma, c.wLoc, c.wGlo, c.u.x(), c.u.y(), c.uLocHat.x(),
-        c.uLocHat.y(), c.uGlo.x(), c.uGlo.y(), a.objectiveId, a.point ? a.point->x() : nan,
-        a.point ? a.point->y() : nan);
+    // Every number as "%.6g" (TextFile::number), about 0.3 µs each: 17 per row.
+    report::TextFile& f = *trajectory_;
+    auto col = [&f](double v) { f.put(',').number(v, 6); };
+    f.number(t, 6).put(',').integer(static_cast<std::int64_t>(i));
+    for (double v : {p.x(), p.y(), d.power, c.varsigma, c.wLoc, c.wGlo, c.u.x(), c.u.y(),
+                     c.uLocHat.x(), c.uLocHat.y(), c.uGlo.x(), c.uGlo.y()})
+      col(v);
+    f.put(',').integer(a.objectiveId);
+    col(a.point ? a.point->x() : nan);
+    col(a.point ? a.point->y() : nan);
+    f.put('\n');
     // The parts of eq. (16): k(1 − ς⁺)·W_glo·|u_glo| and k(1 − ς⁺)·W_loc·|û_loc| (Fig. 3).
     const double gain =
         m.agents()[i].motionLaw().params().maxSpeed * (1.0 - std::clamp(c.varsigma, 0.0, 1.0));
-    std::fprintf(motion_, "%.6g,%zu,%.6g,%.6g,%.6g\n", t, i, c.u.norm(),
-                 gain * c.wGlo * c.uGlo.norm(), gain * c.wLoc * c.uLocHat.norm());
+    motion_->number(t, 6).put(',').integer(static_cast<std::int64_t>(i));
+    for (double v : {c.u.norm(), gain * c.wGlo * c.uGlo.norm(), gain * c.wLoc * c.uLocHat.norm()})
+      motion_->put(',').number(v, 6);
+    motion_->put('\n');
   }
   snapshot(m);
 }
@@ -120,6 +128,7 @@ report::RunResult runMission(const Scenario& scenario, std::shared_ptr<const Dom
     if (m.stepIndex() % every == 0 || m.done())
       r.distribution.push_back({m.time(), coverageDistribution(m.map(), values)});
   }
+  if (recorder) recorder->finish();
   r.samples = m.metrics().samples();
   r.pathLengths = m.pathLengths();
   r.obstacleIncursions = m.obstacleIncursions();

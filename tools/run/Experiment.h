@@ -3,9 +3,11 @@
 #include <cov/mission/Mission.h>
 #include <cov/report/RunResult.h>
 #include <cov/report/Summary.h>
+#include <cov/report/TextFile.h>
 #include <cov/scenario/Scenario.h>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +38,8 @@ class SingleRunRecorder {
   void start(const Mission& m);
   /// Called after each step with the positions the step started from.
   void afterStep(const Mission& m, const std::vector<Vec2>& startPositions);
+  /// Writes the rest of the files. @throw std::runtime_error when a write failed.
+  void finish();
   /// The snapshot stems written so far (relative to dir).
   const std::vector<std::string>& snapshots() const { return stems_; }
 
@@ -47,8 +51,7 @@ class SingleRunRecorder {
   std::vector<double> times_;
   std::size_t nextSnapshot_{0};
   std::vector<std::string> stems_;
-  std::FILE* trajectory_{nullptr};
-  std::FILE* motion_{nullptr};
+  std::unique_ptr<report::TextFile> trajectory_, motion_;
 
  public:
   ~SingleRunRecorder();

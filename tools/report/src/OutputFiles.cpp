@@ -1,4 +1,5 @@
 #include <cov/report/OutputFiles.h>
+#include <cov/report/TextFile.h>
 
 #include <algorithm>
 #include <cmath>
@@ -132,19 +133,19 @@ void writeSnapshot(const std::string& dir, const std::string& stem, const Covera
                    const std::vector<int>& assignedObjectiveIds) {
   const Domain& d = map.domain();
   {
-    auto f = openOut(dir + "/" + stem + "-map.dat");
-    f << std::setprecision(6);
+    TextFile f(dir + "/" + stem + "-map.dat");  // three numbers a cell, "%.6g" each
     for (int cy = 0; cy < d.sizeY(); ++cy) {
       for (int cx = 0; cx < d.sizeX(); ++cx) {
         const Vec2 c = d.cellCentre(cx, cy);
-        f << c.x() << ' ' << c.y() << ' ';
+        f.number(c.x(), 6).put(' ').number(c.y(), 6).put(' ');
         if (d.inside(cx, cy))
-          f << map.value(cx, cy) << '\n';
+          f.number(map.value(cx, cy), 6).put('\n');
         else
-          f << "NaN\n";
+          f.text("NaN\n");
       }
-      f << '\n';
+      f.put('\n');
     }
+    f.close();
   }
   {
     auto f = openOut(dir + "/" + stem + "-agents.csv");
