@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <stdexcept>
+
+#include "util/ImageFile.h"
 
 namespace cov {
 
@@ -67,7 +68,7 @@ namespace {
 
 // The one reader of every PNG a domain loads: the grey levels, or the error naming the file.
 cv::Mat readGreyPng(const std::string& path) {
-  cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  cv::Mat img = readGreyImage(path);
   if (img.empty()) throw std::runtime_error("Domain: cannot read image '" + path + "'");
   return img;
 }

@@ -11,11 +11,11 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <sstream>
 
 #include "scenario/ScenarioIni.h"
+#include "util/ImageFile.h"
 
 namespace cov {
 namespace {
@@ -157,7 +157,7 @@ std::string resolvePng(const ScenarioIni& ini, const std::string& sec, const std
   const fs::path abs = fs::absolute(p, ec);
   const std::string path = (ec ? p : abs).lexically_normal().string();
   if (!fs::is_regular_file(path, ec)) ini.fail(sec, key, "no such file " + path);
-  if (cv::imread(path, cv::IMREAD_GRAYSCALE).empty()) {
+  if (readGreyImage(path).empty()) {
     ini.fail(sec, key, "cannot load " + path + " as an image");
   }
   return path;
