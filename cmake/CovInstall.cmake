@@ -14,7 +14,7 @@
 # Included at the end of the top-level CMakeLists: it installs targets defined elsewhere.
 include(CMakePackageConfigHelpers)
 
-install(TARGETS cov-run cov-launch cov-analyze cov-view cov-sim cov-agent cov-coordinator
+install(TARGETS cov-run cov-merge cov-launch cov-analyze cov-view cov-sim cov-agent cov-coordinator
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/cov/scenarios COMPONENT runtime)

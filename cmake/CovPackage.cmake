@@ -64,7 +64,7 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_STRICT_PERMISSION TRUE)
 # The first line is the synopsis (CPackDeb wraps the rest).
 set(CPACK_DEBIAN_RUNTIME_DESCRIPTION
-    "persistent multi-robot coverage with a variable coverage action\nThe programs (cov-agent, cov-coordinator, cov-sim, cov-run, cov-launch,\ncov-analyze, cov-view), the scenarios and the messages, and the systemd\nunits of a robot computer (cov-agent@<id>, cov-coordinator, cov-sim)\nreading /etc/cov/cov.env.")
+    "persistent multi-robot coverage with a variable coverage action\nThe programs (cov-agent, cov-coordinator, cov-sim, cov-run, cov-merge,\ncov-launch, cov-analyze, cov-view), the scenarios and the messages, and the systemd\nunits of a robot computer (cov-agent@<id>, cov-coordinator, cov-sim)\nreading /etc/cov/cov.env.")
 
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME cov-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)

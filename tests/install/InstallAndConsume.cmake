@@ -17,7 +17,7 @@ run_step("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WO
 file(RENAME ${WORK}/staged ${WORK}/prefix)
 set(prefix ${WORK}/prefix)
 
-foreach(installed bin/cov-run bin/cov-launch bin/cov-analyze bin/cov-view bin/cov-sim
+foreach(installed bin/cov-run bin/cov-merge bin/cov-launch bin/cov-analyze bin/cov-view bin/cov-sim
                   bin/cov-agent bin/cov-coordinator share/cov/scenarios/paper-sim1.ini
                   share/cov/lcmtypes/cov/tick_t.lcm include/cov/tick_t.hpp
                   include/cov/core/CoverageMap.h)

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -20,8 +22,8 @@ struct Outcome {
   std::string out;  // stdout and stderr together
 };
 
-Outcome run(const std::string& args) {
-  const std::string cmd = std::string(COV_RUN_EXE) + " " + args + " 2>&1";
+Outcome runProgram(const std::string& exe, const std::string& args) {
+  const std::string cmd = exe + " " + args + " 2>&1";
   Outcome o;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return o;
@@ -32,6 +34,9 @@ Outcome run(const std::string& args) {
   o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return o;
 }
+
+Outcome run(const std::string& args) { return runProgram(COV_RUN_EXE, args); }
+Outcome merge(const std::string& args) { return runProgram(COV_MERGE_EXE, args); }
 
 std::string scenario(const std::string& name) { return std::string(COV_SCENARIO_DIR) + "/" + name; }
 
@@ -65,11 +70,18 @@ bool isPng(const std::string& path) {
   return f && fs::file_size(path) > 1000 && std::string(sig + 1, 3) == "PNG";
 }
 
-// The error line a user sees: exactly one line starting with "cov-run: error:".
-std::string errorLine(const std::string& out) {
+std::string readText(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// The error line a user sees: exactly one line starting with "<program>: error:".
+std::string errorLine(const std::string& out, const std::string& program = "cov-run") {
   std::stringstream ss(out);
   for (std::string line; std::getline(ss, line);)
-    if (line.rfind("cov-run: error:", 0) == 0) return line;
+    if (line.rfind(program + ": error:", 0) == 0) return line;
   return "";
 }
 
@@ -83,6 +95,11 @@ TEST(CovRun, BadOptionsGiveOneClearLineAndANonZeroExit) {
       {sim1 + " --jobs two", "--jobs \"two\""},
       {sim1 + " --seed 1 --seeds 2", "exclude each other"},
       {sim1 + " " + sim1, "one scenario only"},
+      {sim1 + " --shard 1/2", "--shard needs --seeds N"},
+      {sim1 + " --seeds 4 --shard 0/2", "--shard \"0/2\": expected I/N with 1 <= I <= N"},
+      {sim1 + " --seeds 4 --shard 3/2", "--shard \"3/2\""},
+      {sim1 + " --seeds 4 --shard 1/", "--shard \"1/\""},
+      {sim1 + " --seeds 2 --shard 1/3", "--shard 1/3: more parts than the study's 2 seeds"},
   };
   for (const auto& [args, says] : cases) {
     const Outcome o = run(args);
@@ -225,6 +242,154 @@ TEST(CovRun, ComparisonRunsEverySettingOnTheSameSeeds) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
   EXPECT_TRUE(isPng(dir + "/fig5.png"));
   EXPECT_TRUE(isPng(dir + "/fig2-K500.png"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// A study in parts (docs/cluster.md). Sim 3 with two settings, 30 time units: 3.5 ms a run.
+const std::string kStudy = " --set mission.duration=30 --set 'compare.power=variable 500'";
+
+// Part I/N of a study of `seeds` seeds into a fresh folder; `extra` more options.
+std::string makePart(const std::string& name, int seeds, const std::string& shard,
+                     const std::string& extra = "") {
+  const std::string dir = freshDir(name);
+  const Outcome o =
+      run(scenario("paper-sim3.ini") + kStudy + " --seeds " + std::to_string(seeds) + " --shard " +
+          shard + " --jobs 2 --no-plots --quiet --out " + dir + " " + extra);
+  EXPECT_EQ(o.code, 0) << o.out;
+  return dir;
+}
+
+// summary.json without its wall-time lines: the only numbers a merge may change.
+std::string withoutWallTimes(const std::string& json) {
+  std::stringstream in(json);
+  std::string out;
+  for (std::string line; std::getline(in, line);)
+    if (line.find("\"wall_seconds\"") == std::string::npos) out += line + "\n";
+  return out;
+}
+
+TEST(CovMerge, ThreeShardsMergedEqualOneRunByteForByte) {
+  const std::string whole = freshDir("study-whole");
+  Outcome o = run(scenario("paper-sim3.ini") + kStudy +
+                  " --seeds 7 --jobs 2 --no-plots --quiet --out " + whole);
+  ASSERT_EQ(o.code, 0) << o.out;
+  // 7 seeds in 3 parts: [(I − 1)·7/3 + 1, I·7/3] = 1..2, 3..4, 5..7.
+  const std::string p1 = makePart("study-1", 7, "1/3"), p2 = makePart("study-2", 7, "2/3"),
+                    p3 = makePart("study-3", 7, "3/3");
+  EXPECT_EQ(readJson(p1 + "/part.json")["seeds"], nlohmann::json::array({1, 2}));
+  EXPECT_EQ(readJson(p2 + "/part.json")["seeds"], nlohmann::json::array({3, 4}));
+  EXPECT_EQ(readJson(p3 + "/part.json")["seeds"], nlohmann::json::array({5, 7}));
+  EXPECT_EQ(readJson(p3 + "/summary.json")["seeds"], nlohmann::json::array({5, 6, 7}));
+  const std::string merged = freshDir("study-merged");
+  o = merge(p3 + " " + p1 + " " + p2 + " --no-plots --out " + merged);  // in any order
+  ASSERT_EQ(o.code, 0) << o.out;
+  EXPECT_NE(o.out.find("3 parts of paper-sim3, 7 seeds x 2 setting(s)"), std::string::npos)
+      << o.out;
+
+  const std::string a = readText(whole + "/summary.json"), b = readText(merged + "/summary.json");
+  ASSERT_NE(a.find("\"runs\": 7"), std::string::npos) << a;
+  EXPECT_EQ(withoutWallTimes(a), withoutWallTimes(b));
+  // Every CSV of the whole study, byte for byte, and no other.
+  std::vector<std::string> csvs, mergedCsvs;
+  for (const auto& e : fs::directory_iterator(whole))
+    if (e.path().extension() == ".csv") csvs.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(merged))
+    if (e.path().extension() == ".csv") mergedCsvs.push_back(e.path().filename().string());
+  std::sort(csvs.begin(), csvs.end());
+  std::sort(mergedCsvs.begin(), mergedCsvs.end());
+  EXPECT_EQ(csvs,
+            (std::vector<std::string>{"boxplot-K500.csv", "boxplot-variable.csv", "settings.csv",
+                                      "timeseries-K500.csv", "timeseries-variable.csv"}));
+  EXPECT_EQ(mergedCsvs, csvs);
+  for (const std::string& f : csvs)
+    EXPECT_EQ(readText(whole + "/" + f), readText(merged + "/" + f)) << f;
+  EXPECT_EQ(readText(whole + "/scenario.ini"), readText(merged + "/scenario.ini"));
+}
+
+TEST(CovMerge, PartsOfUnlikeStudiesAreRefusedNamingWhatDiffers) {
+  const std::string p1 = makePart("unlike-1", 4, "1/2"), p2 = makePart("unlike-2", 4, "2/2");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {makePart("unlike-scenario", 4, "2/2", "--set coverage.target=60"),
+       "the parts differ in the scenario: " + p1 + " has paper-sim3 (scenario hash "},
+      {makePart("unlike-settings", 4, "2/2", "--set 'compare.power=variable 300'"),
+       "the parts differ in the power settings: " + p1 + " has \"variable 500\", "},
+      {makePart("unlike-sample", 4, "2/2", "--sample-every 2"),
+       "the parts differ in --sample-every: " + p1 + " has 5, "},
+      {makePart("unlike-transport", 4, "2/2", "--transport memq"),
+       "the parts differ in --transport: " + p1 + " has library, "},
+      {makePart("unlike-study", 5, "2/2"),
+       "the parts differ in the study: " + p1 + " has --seeds 4, "},
+  };
+  for (const auto& [other, says] : cases) {
+    const Outcome o = merge(p1 + " " + other + " --out " + freshDir("unlike-out"));
+    EXPECT_EQ(o.code, 1) << other;
+    EXPECT_NE(errorLine(o.out, "cov-merge").find(says), std::string::npos) << says << "\n" << o.out;
+  }
+  // The other vector path (the two-lane code, docs: README "Determinism"): its sums differ in
+  // the last digits, so its part is not of this study.
+  ASSERT_EQ(setenv("COV_VECTOR_PATH", "baseline", 1), 0);
+  const std::string baseline = makePart("unlike-lanes", 4, "2/2");
+  ASSERT_EQ(unsetenv("COV_VECTOR_PATH"), 0);
+  const std::string lanes = readJson(p1 + "/part.json")["vector_path"];
+  Outcome o = merge(p1 + " " + baseline + " --out " + freshDir("unlike-out"));
+  if (lanes != "baseline") {  // on a CPU without AVX2 both parts ran the baseline path
+    EXPECT_EQ(o.code, 1);
+    EXPECT_NE(errorLine(o.out, "cov-merge")
+                  .find("the parts differ in the vector path (COV_VECTOR_PATH=baseline on every "
+                        "host makes them one): " +
+                        p1 + " has " + lanes + ", " + baseline + " has baseline"),
+              std::string::npos)
+        << o.out;
+  }
+  // Another version of cov-run: the part's own record of it, changed.
+  const std::string old = makePart("unlike-version", 4, "2/2");
+  auto j = readJson(old + "/part.json");
+  j["version"] = "0.0.9 (v0.0.9-3-gabcdef0)";
+  std::ofstream(old + "/part.json") << j.dump(2);
+  o = merge(p1 + " " + old + " --out " + freshDir("unlike-out"));
+  EXPECT_EQ(o.code, 1);
+  EXPECT_NE(errorLine(o.out, "cov-merge")
+                .find("the parts differ in the program version: " + p1 + " has \"0.1.0 ("),
+            std::string::npos)
+      << o.out;
+  EXPECT_NE(o.out.find(old + " has \"0.0.9 (v0.0.9-3-gabcdef0)\""), std::string::npos) << o.out;
+  // The like parts merge.
+  EXPECT_EQ(merge(p1 + " " + p2 + " --no-plots --out " + freshDir("unlike-out")).code, 0);
+}
+
+TEST(CovMerge, AMissingOrOverlappingPartIsRefused) {
+  // 9 seeds: thirds 1..3, 4..6, 7..9; halves 1..4, 5..9.
+  const std::string t1 = makePart("tile-t1", 9, "1/3"), t2 = makePart("tile-t2", 9, "2/3"),
+                    t3 = makePart("tile-t3", 9, "3/3"), h1 = makePart("tile-h1", 9, "1/2"),
+                    h2 = makePart("tile-h2", 9, "2/2");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {t1 + " " + t3, "seeds 4..6 of the study's 9 are in no part (a part is missing before " + t3},
+      {t2 + " " + t3, "seeds 1..3 of the study's 9 are in no part"},
+      {t1 + " " + t2, "seeds 7..9 of the study's 9 are in no part (a part is missing after " + t2},
+      {t1 + " " + t2 + " " + t2 + " " + t3, "seeds 4..6 are in two parts: " + t2},
+      {t1 + " " + h1 + " " + h2,
+       "seeds 1..3 are in two parts: " + t1 + " (seeds 1..3) and " + h1 + " (seeds 1..4)"},
+      {h1 + " " + t2 + " " + t3, "seed 4 is in two parts: " + h1},
+      {t1 + " " + freshDir("tile-empty"), "part.json: no such file"},
+  };
+  for (const auto& [parts, says] : cases) {
+    const Outcome o = merge(parts + " --out " + freshDir("tile-out"));
+    EXPECT_EQ(o.code, 1) << parts;
+    EXPECT_NE(errorLine(o.out, "cov-merge").find(says), std::string::npos) << says << "\n" << o.out;
+  }
+  // Halves and thirds do not mix, but each set merges, to the same numbers.
+  const std::string a = freshDir("tile-thirds"), b = freshDir("tile-halves");
+  ASSERT_EQ(merge(t2 + " " + t1 + " " + t3 + " --no-plots --out " + a).code, 0);
+  ASSERT_EQ(merge(h1 + " " + h2 + " --no-plots --out " + b).code, 0);
+  EXPECT_EQ(withoutWallTimes(readText(a + "/summary.json")),
+            withoutWallTimes(readText(b + "/summary.json")));
+  // A runs file cut short is named, not read past.
+  fs::resize_file(t3 + "/runs-K500.bin", fs::file_size(t3 + "/runs-K500.bin") - 100);
+  const Outcome o = merge(t1 + " " + t2 + " " + t3 + " --out " + freshDir("tile-out"));
+  EXPECT_EQ(o.code, 1);
+  EXPECT_NE(errorLine(o.out, "cov-merge").find(t3 + "/runs-K500.bin: ends inside a run"),
+            std::string::npos)
+      << o.out;
 }
 
 }  // namespace

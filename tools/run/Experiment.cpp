@@ -4,6 +4,7 @@
 #include <cov/report/Plots.h>
 #include <cov/report/TextFile.h>
 #include <cov/team/MemqMission.h>
+#include <cov/util/VectorPath.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -163,7 +164,8 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
     throw std::invalid_argument("unknown transport \"" + options.transport +
                                 "\" (known: library, memq)");
   // The trajectory and the maps are recorded from a Mission; over memq the nodes run instead.
-  const bool single = nSeeds == 1 && !memq;
+  // A part of a study is never a single run, whatever its number of seeds.
+  const bool single = nSeeds == 1 && !memq && !options.shard;
   const std::vector<double> snapshotTimes =
       options.snapshotTimes.empty()
           ? report::timesAtFractions(scenario.duration, {0.01, 0.05, 0.1, 0.2, 0.5, 1.0})
@@ -172,12 +174,17 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
   // Each setting folds its runs in seed order; a run that finishes early waits in `pending`,
   // so the numbers do not depend on the number of threads or their timing.
   std::vector<report::SettingAccumulator> acc;
-  std::vector<std::string> suffix;
-  for (const auto& s : settings) {
-    const std::string name = teamPowerName(scenario, s);
-    acc.emplace_back(name);
-    suffix.push_back(settings.size() > 1 ? "-" + report::settingLabel(name) : "");
+  std::vector<std::string> names, suffix;
+  for (const auto& s : settings) names.push_back(teamPowerName(scenario, s));
+  for (std::size_t s = 0; s < settings.size(); ++s) {
+    acc.emplace_back(names[s]);
+    suffix.push_back(settingSuffix(names, s));
   }
+  // A part keeps every run, as the accumulator takes it, for cov-merge (Shard.h).
+  std::vector<std::unique_ptr<RunsWriter>> runsOut;
+  if (options.shard)
+    for (const std::string& sfx : suffix)
+      runsOut.push_back(std::make_unique<RunsWriter>(options.outDir + "/" + runsFileName(sfx)));
   std::vector<std::size_t> nextSeed(settings.size(), 0);
   std::map<std::size_t, report::RunResult> pending;
   std::vector<std::vector<std::string>> snapshotStems(settings.size());
@@ -204,6 +211,7 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
         for (auto it = pending.find(s * nSeeds + nextSeed[s]); it != pending.end();
              it = pending.find(s * nSeeds + nextSeed[s])) {
           acc[s].add(it->second);
+          if (!runsOut.empty()) runsOut[s]->write(it->second);
           pending.erase(it);
           ++nextSeed[s];
         }
@@ -226,43 +234,80 @@ std::vector<report::SettingSummary> runExperiment(const Scenario& scenario,
   std::vector<report::SettingSummary> out;
   for (const auto& a : acc) out.push_back(a.finish());
 
-  // Files and pictures.
-  const std::string& dir = options.outDir;
-  report::writeSummaryJson(dir + "/summary.json", scenario.name, options.seeds, out);
-  const std::vector<double> boxTimes = report::boxPlotTimes(scenario.duration);
+  StudyFiles files{scenario.name,
+                   scenario.duration,
+                   report::pictureTarget(scenario),
+                   scenario.agentCount(),
+                   single,
+                   options.plots,
+                   snapshotStems};
+  if (options.shard) {
+    for (auto& w : runsOut) w->close();
+    PartInfo part;
+    part.version = programVersion();
+    part.vectorPath = vectorPathName(vectorPath());
+    part.scenario = scenario.name;
+    part.scenarioHash = scenarioHash(scenario);
+    part.settings = names;
+    part.sampleEvery = options.sampleEvery;
+    part.transport = options.transport;
+    part.studySeeds = options.studySeeds;
+    part.shard = *options.shard;
+    part.firstSeed = options.seeds.front();
+    part.lastSeed = options.seeds.back();
+    part.duration = files.duration;
+    part.pictureTarget = files.pictureTarget;
+    part.agents = files.agents;
+    writePartInfo(options.outDir, part);
+  }
+  writeStudyFiles(options.outDir, files, options.seeds, out);
+  return out;
+}
+
+std::string settingSuffix(const std::vector<std::string>& names, std::size_t s) {
+  return names.size() > 1 ? "-" + report::settingLabel(names[s]) : "";
+}
+
+void writeStudyFiles(const std::string& dir, const StudyFiles& f,
+                     const std::vector<std::uint64_t>& seeds,
+                     const std::vector<report::SettingSummary>& out) {
+  const std::size_t nSeeds = seeds.size();
+  std::vector<std::string> names;
+  for (const auto& o : out) names.push_back(o.power);
+  report::writeSummaryJson(dir + "/summary.json", f.scenario, seeds, out);
+  const std::vector<double> boxTimes = report::boxPlotTimes(f.duration);
   std::vector<std::string> labels, series;
   for (std::size_t s = 0; s < out.size(); ++s) {
-    const std::string ts = "timeseries" + suffix[s] + ".csv";
-    const std::string box = "boxplot" + suffix[s] + ".csv";
+    const std::string sfx = settingSuffix(names, s);
+    const std::string ts = "timeseries" + sfx + ".csv";
+    const std::string box = "boxplot" + sfx + ".csv";
     report::writeTimeseriesCsv(dir + "/" + ts, out[s]);
     report::writeBoxCsv(dir + "/" + box, out[s], boxTimes);
     labels.push_back(report::settingTitle(out[s].power));
     series.push_back(ts);
-    if (!options.plots) continue;
-    const double target = report::pictureTarget(scenario);
-    reportPlot(report::plotFig2(dir, ts, box, target,
-                                scenario.name + ": " + labels.back() + " power, " +
+    if (!f.plots) continue;
+    reportPlot(report::plotFig2(dir, ts, box, f.pictureTarget,
+                                f.scenario + ": " + labels.back() + " power, " +
                                     std::to_string(nSeeds) + (nSeeds == 1 ? " run" : " runs"),
-                                "fig2" + suffix[s]));
-    if (single) {
-      for (const std::string& stem : snapshotStems[s])
+                                "fig2" + sfx));
+    if (f.single) {
+      for (const std::string& stem : f.snapshotStems[s])
         reportPlot(report::plotCoverageMap(
-            dir, stem, target,
-            scenario.name + " (" + labels.back() + "): coverage at t = " +
+            dir, stem, f.pictureTarget,
+            f.scenario + " (" + labels.back() + "): coverage at t = " +
                 std::to_string(std::stoi(stem.substr(stem.rfind('t') + 1)))));
-      reportPlot(report::plotFig3(dir, motionFileName(suffix[s]), scenario.agentCount(),
-                                  scenario.name + " (" + labels.back() + "): motion action",
-                                  "fig3" + suffix[s]));
+      reportPlot(report::plotFig3(dir, motionFileName(sfx), f.agents,
+                                  f.scenario + " (" + labels.back() + "): motion action",
+                                  "fig3" + sfx));
     }
   }
   if (out.size() > 1) {
     report::writeSettingsCsv(dir + "/settings.csv", out);
-    if (options.plots)
+    if (f.plots)
       reportPlot(
           report::plotFig5(dir, labels, series, "settings.csv",
-                           scenario.name + ": " + std::to_string(nSeeds) + " runs per setting"));
+                           f.scenario + ": " + std::to_string(nSeeds) + " runs per setting"));
   }
-  return out;
 }
 
 }  // namespace cov::run

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "Shard.h"
+
 namespace cov::run {
 
 /// What to run and where the outputs go.
@@ -26,6 +28,10 @@ struct ExperimentOptions {
   /// "library": the Mission class; "memq": the LCM node classes (cov-sim, cov-coordinator,
   /// cov-agent) in this process over memq://, which must give the same numbers.
   std::string transport{"library"};
+  /// A part of a study of seeds 1..studySeeds (docs/cluster.md): `seeds` are the part's; its
+  /// folder also gets part.json and, per setting, every run (runs*.bin) for cov-merge.
+  std::optional<Shard> shard;
+  std::uint64_t studySeeds{0};
 };
 
 /// The power settings of a scenario: its [compare] list, or the classes' own law.
@@ -58,6 +64,27 @@ class SingleRunRecorder {
   SingleRunRecorder(const SingleRunRecorder&) = delete;
   SingleRunRecorder& operator=(const SingleRunRecorder&) = delete;
 };
+
+/// What a study's files and pictures are made from besides its summaries.
+struct StudyFiles {
+  std::string scenario;  //!< its name, in the titles
+  double duration{0.0};
+  double pictureTarget{0.0};  //!< report::pictureTarget()
+  int agents{0};              //!< Fig. 3's curves (a single run)
+  bool single{false};         //!< one run: its maps and motion were recorded
+  bool plots{true};
+  std::vector<std::vector<std::string>> snapshotStems;  //!< per setting (a single run)
+};
+
+/// The file-name suffix of setting `s` of `names`: "" for one setting, else "-<label>".
+std::string settingSuffix(const std::vector<std::string>& names, std::size_t s);
+
+/// summary.json, the time series, box plots, settings.csv and the pictures of a study whose
+/// settings' summaries are `out` (in setting order), run on `seeds`. cov-run and cov-merge
+/// both write with it, so a merged study has the files of one run of the whole study.
+void writeStudyFiles(const std::string& dir, const StudyFiles& f,
+                     const std::vector<std::uint64_t>& seeds,
+                     const std::vector<report::SettingSummary>& out);
 
 /// One mission from start to end, with the Λ distribution every `sampleEvery`.
 report::RunResult runMission(const Scenario& scenario, std::shared_ptr<const Domain> domain,

@@ -22,13 +22,16 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: cov-run SCENARIO.ini [--seed N | --seeds N] [--set section.key=value ...]\n"
+    "usage: cov-run SCENARIO.ini [--seed N | --seeds N [--shard I/N]] [--set section.key=value "
+    "...]\n"
     "               [--jobs N] [--out DIR] [--sample-every T] [--snapshots t1,t2,...]\n"
     "               [--transport library|memq] [--no-plots] [--quiet]\n"
     "\n"
     "  --seed N          one run with seed N (default: the scenario's [mission] seed);\n"
     "                    writes trajectory.csv, motion.csv and coverage maps\n"
     "  --seeds N         Monte Carlo: seeds 1..N for every power setting of the scenario\n"
+    "  --shard I/N       part I of N of that study (its seeds, a consecutive range), for\n"
+    "                    cov-merge to fold into the study's outputs (docs/cluster.md)\n"
     "  --set s.k=v       overrides key k of section [s] (repeatable)\n"
     "  --jobs N          parallel runs (default: all cores)\n"
     "  --out DIR         output folder (default: runs/<scenario>-<date>-<time>/)\n"
@@ -48,6 +51,7 @@ int run(int argc, char** argv) {
   std::string scenarioPath, outDir;
   std::vector<std::string> overrides;
   std::optional<long> seed, seeds;
+  std::optional<cov::run::Shard> shard;
   cov::run::ExperimentOptions opt;
   opt.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   for (int i = 1; i < argc; ++i) {
@@ -59,6 +63,8 @@ int run(int argc, char** argv) {
       seed = parseInteger(a, value(), 0);
     } else if (a == "--seeds") {
       seeds = parseInteger(a, value(), 1);
+    } else if (a == "--shard") {
+      shard = cov::run::parseShard(value());
     } else if (a == "--set") {
       overrides.push_back(value());
     } else if (a == "--jobs") {
@@ -90,12 +96,23 @@ int run(int argc, char** argv) {
   }
   if (scenarioPath.empty()) throw UsageError("no scenario file given");
   if (seed && seeds) throw UsageError("--seed and --seeds exclude each other");
+  if (shard && !seeds) throw UsageError("--shard needs --seeds N (the whole study's seeds)");
+  if (shard && static_cast<long>(shard->count) > *seeds)
+    throw UsageError("--shard " + std::to_string(shard->index) + "/" +
+                     std::to_string(shard->count) + ": more parts than the study's " +
+                     std::to_string(*seeds) + " seeds");
 
   const cov::Scenario scenario = cov::Scenario::load(scenarioPath, overrides);
-  if (seeds)
+  if (shard) {
+    opt.shard = shard;
+    opt.studySeeds = static_cast<std::uint64_t>(*seeds);
+    const auto [first, last] = cov::run::shardSeeds(opt.studySeeds, *shard);
+    for (std::uint64_t s = first; s <= last; ++s) opt.seeds.push_back(s);
+  } else if (seeds) {
     for (long s = 1; s <= *seeds; ++s) opt.seeds.push_back(static_cast<std::uint64_t>(s));
-  else
+  } else {
     opt.seeds.push_back(seed ? static_cast<std::uint64_t>(*seed) : scenario.seed);
+  }
   opt.outDir = outDir.empty() ? cov::report::defaultOutputDir(scenario.name) : outDir;
   std::filesystem::create_directories(opt.outDir);
   {
@@ -118,7 +135,7 @@ int run(int argc, char** argv) {
   for (const auto& e : std::filesystem::directory_iterator(opt.outDir))
     if (e.is_regular_file()) {
       const auto ext = e.path().extension().string();
-      if (ext == ".png" || ext == ".json" || ext == ".csv" || ext == ".ini")
+      if (ext == ".png" || ext == ".json" || ext == ".csv" || ext == ".ini" || ext == ".bin")
         files.push_back(e.path().filename().string());
     }
   std::sort(files.begin(), files.end());
