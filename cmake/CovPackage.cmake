@@ -70,7 +70,7 @@ set(CPACK_DEBIAN_DEV_PACKAGE_NAME cov-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 # What covConfig.cmake finds (cmake/CovLibcovDependencies.cmake; LCM through pkg-config).
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
-    "libeigen3-dev (>= 3.3), libmrpt-containers-dev, libmrpt-config-dev, libopencv-dev, liblcm-dev, pkg-config")
+    "libeigen3-dev (>= 3.3), libmrpt-containers-dev, libmrpt-config-dev, libopencv-dev, libpng-dev, liblcm-dev, pkg-config")
 set(CPACK_DEBIAN_DEV_DESCRIPTION
     "persistent multi-robot coverage: libcov and the messages (development files)\nlibcov (the model and controllers, a static library), its headers and the\nmessages' C++ headers, with the CMake config: find_package(cov), cov::cov,\ncov::lcmtypes.")
 

@@ -12,11 +12,8 @@ target_include_directories(cov
 # (src/util/Lanes.h); -Wno-psabi: the four-lane helpers are always inlined into the AVX2
 # functions, so GCC's note on their calling convention does not apply.
 target_compile_options(cov PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>)
-# OpenCV's imgcodecs is opened when a scenario's image is read (src/util/ImageFile.h), not
-# linked: it and the hundred libraries it needs made every program's start 60-170 ms longer.
-# The programs' package still depends on it (cov-view links it for its PNG frames).
+# The scenario's PNGs are read with libpng (src/util/ImageFile.h), not OpenCV's imgcodecs: it
+# and the hundred libraries it needs made every program's start 60-170 ms longer.
 target_link_libraries(cov
   PUBLIC Eigen3::Eigen mrpt::containers mrpt::config
-  PRIVATE opencv_core opencv_imgproc ${CMAKE_DL_LIBS})
-target_compile_definitions(cov PRIVATE
-  COV_OPENCV_IMGCODECS_SONAME="$<TARGET_SONAME_FILE_NAME:opencv_imgcodecs>")
+  PRIVATE opencv_core opencv_imgproc PNG::PNG)

@@ -7,7 +7,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  libeigen3-dev libopencv-dev libgtest-dev libbenchmark-dev
+  libeigen3-dev libopencv-dev libpng-dev libgtest-dev libbenchmark-dev
   libmrpt-containers-dev libmrpt-config-dev
   liblcm-dev liblcm-bin libglib2.0-dev libsodium-dev
   gnuplot-nox nlohmann-json3-dev

@@ -1,7 +1,10 @@
 #include <cov/core/Domain.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <vector>
 
 namespace cov {
 namespace {
@@ -80,6 +83,72 @@ TEST(Domain, MaskAndFieldsFromPngsWithTheTopRowAtHighY) {
   EXPECT_DOUBLE_EQ(d.target(d.linearIndex(1, 1)), 100.0);
   // ∫Φ Λ*² over the 6 inside cells, all at Λ* = 100.
   EXPECT_DOUBLE_EQ(d.uncoveredError(), 6 * 1e4);
+}
+
+TEST(Domain, ReadsEveryKindOfPngAsOpenCvReadsItInGrey) {
+  // Random pixels of every kind OpenCV writes: libcov's reader gives each cell the grey level
+  // cv::imread(IMREAD_GRAYSCALE) gives its pixel (Λ* = 1 + grey over [1, 256]).
+  cv::RNG rng(7);
+  const auto random = [&](int type, double hi) {
+    cv::Mat m(30, 40, type);
+    rng.fill(m, cv::RNG::UNIFORM, 0.0, hi);
+    return m;
+  };
+  const cv::Mat grey = random(CV_8UC1, 256.0);
+  struct Kind {
+    const char* name;
+    cv::Mat image;
+    std::vector<int> params;
+  };
+  const std::vector<Kind> kinds{
+      {"grey 8", grey, {}},
+      {"grey 16", random(CV_16UC1, 65536.0), {}},
+      {"grey 1 (bilevel)", grey > 127, {cv::IMWRITE_PNG_BILEVEL, 1}},
+      {"colour 8", random(CV_8UC3, 256.0), {}},
+      {"colour 8 with alpha", random(CV_8UC4, 256.0), {}},
+      {"colour 16", random(CV_16UC3, 65536.0), {}},
+  };
+  for (const Kind& k : kinds) {
+    SCOPED_TRACE(k.name);
+    const std::string path = std::string(COV_TEST_TMP_DIR) + "/domain_kind.png";
+    ASSERT_TRUE(cv::imwrite(path, k.image, k.params));
+    const cv::Mat expected = cv::imread(path, cv::IMREAD_GRAYSCALE);
+    ASSERT_EQ(expected.type(), CV_8UC1);
+    Domain d(Domain::Geometry{0, 40, 0, 30, 1.0});
+    d.loadTargetPng(path, 1.0, 256.0);
+    int differ = 0;
+    for (int cy = 0; cy < 30; ++cy)
+      for (int cx = 0; cx < 40; ++cx) {
+        const double level = d.target(d.linearIndex(cx, cy)) - 1.0;
+        ASSERT_NEAR(level, std::round(level), 1e-9);
+        differ += std::lround(level) != expected.at<std::uint8_t>(29 - cy, cx);
+      }
+    EXPECT_EQ(differ, 0) << "of 1200 pixels";
+  }
+}
+
+TEST(Domain, AFileThatIsNotAWholePngIsRefusedNamingIt) {
+  const std::string dir = std::string(COV_TEST_TMP_DIR);
+  std::ofstream(dir + "/domain_text.png") << "not a PNG\n";
+  std::vector<std::uint8_t> bytes;
+  ASSERT_TRUE(cv::imencode(".png", cv::Mat(30, 40, CV_8UC1, cv::Scalar(90)), bytes));
+  const auto write = [&](const std::string& name, std::size_t n) {
+    std::ofstream(dir + name, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(n));
+  };
+  write("/domain_whole.png", bytes.size());
+  write("/domain_cut.png", bytes.size() / 2);
+  Domain d(Domain::Geometry{0, 40, 0, 30, 1.0});
+  d.loadTargetPng(dir + "/domain_whole.png", 1.0, 256.0);  // the whole file reads
+  EXPECT_DOUBLE_EQ(d.target(0), 91.0);
+  for (const char* name : {"/domain_text.png", "/domain_cut.png", "/domain_none.png"}) {
+    try {
+      d.loadTargetPng(dir + name, 1.0, 256.0);
+      ADD_FAILURE() << name << " was read";
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), "Domain: cannot read image '" + dir + name + "'");
+    }
+  }
 }
 
 TEST(Domain, ObstaclesLeaveDxAndAreKeptApartFromTheMask) {
