@@ -3,12 +3,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace cov::report {
 namespace {
@@ -46,6 +50,38 @@ TEST(TextFile, WritesTheBytesOfPrintfPercentG) {
   EXPECT_EQ(readAll(path),
             "0,-0,0.1,0.333333,123456,1.23457e+06,1e+06,0.0001,1.234e-05,-2.5e-300,nan,-nan,inf,"
             "-inf,\n0.3333333333 1.23456789e+10\n0,-1,9223372036854775807\nend\n");
+}
+
+// formatGeneral's integer path against printf itself: values of every magnitude the path
+// takes (10^-4 .. 10^p) and beyond, on and next to the powers of ten, halves that are exact
+// ties, quarter steps, two-decimal values and raw bit patterns (NaN, subnormal, huge).
+TEST(TextFile, FormatGeneralEqualsPrintfOnEveryKindOfValue) {
+  std::mt19937_64 rng(11);
+  std::vector<double> values = {0.5, 2.5, 123456.5, 999999.5, 999999.4, 0.1234565, 1e-4, 1e6};
+  for (int k = -6; k <= 16; ++k) {
+    const double t = std::pow(10.0, k);
+    values.insert(values.end(), {t, std::nextafter(t, 0.0), std::nextafter(t, 1e300)});
+  }
+  for (int i = 0; i < 20000; ++i) {
+    const double w =
+        std::ldexp(static_cast<double>(rng() % 100000000) / 1e8, static_cast<int>(rng() % 70) - 35);
+    std::uint64_t bits = rng();
+    double raw;
+    std::memcpy(&raw, &bits, sizeof raw);
+    values.insert(values.end(), {w, std::round(w * 1e4) / 1e4, std::round(w * 100.0) / 100.0,
+                                 static_cast<double>(rng() % 2000000) / 8.0, raw});
+  }
+  std::size_t checked = 0;
+  for (int p : {1, 6, 10, 15})
+    for (double v : values)
+      for (double x : {v, -v}) {
+        char want[64], got[64];
+        std::snprintf(want, sizeof want, "%.*g", p, x);
+        *formatGeneral(got, got + sizeof got, x, p) = '\0';
+        ASSERT_STREQ(got, want) << "%." << p << "g of " << x;
+        ++checked;
+      }
+  EXPECT_EQ(checked, 4u * 2u * (8u + 3u * 23u + 5u * 20000u));
 }
 
 // More than one buffer's worth (64 KiB) comes out whole and in order.

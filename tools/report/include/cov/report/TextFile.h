@@ -9,11 +9,16 @@
 
 namespace cov::report {
 
-/// A text file written through one fixed buffer: numbers are formatted by std::to_chars
-/// straight into it (no locale, no format string to parse, no allocation per line) and the
-/// buffer goes to the file whenever it is nearly full. `number(v, p)` writes exactly the
-/// bytes of printf's "%.<p>g" (the C++ standard defines to_chars with a precision so),
-/// which is also what an ostream with setprecision(p) writes.
+/// printf's "%.<precision>g" of `v` into [first, last) (at least 32 characters), returning
+/// the end: std::to_chars with that precision (the C++ standard defines it as printf), but
+/// for 10^-4 <= |v| < 10^precision (precision <= 15) written from the integer of its
+/// rounded digits whenever that rounding is certain, which takes half the time.
+char* formatGeneral(char* first, char* last, double v, int precision);
+
+/// A text file written through one fixed buffer: numbers are formatted straight into it (no
+/// locale, no format string to parse, no allocation per line) and the buffer goes to the
+/// file whenever it is nearly full. `number(v, p)` writes exactly the bytes of printf's
+/// "%.<p>g" (formatGeneral), which is also what an ostream with setprecision(p) writes.
 class TextFile {
  public:
   /// @throw std::runtime_error when the file cannot be opened for writing.
@@ -24,7 +29,7 @@ class TextFile {
 
   TextFile& number(double v, int precision) {
     reserve(kLongestNumber);
-    pos_ = std::to_chars(pos_, end_, v, std::chars_format::general, precision).ptr;
+    pos_ = formatGeneral(pos_, end_, v, precision);
     return *this;
   }
   TextFile& integer(std::int64_t v) {
