@@ -2,6 +2,7 @@
 # (GNUInstallDirs), so that an installed tree still works when it is moved, and in which
 # component (the Debian package it goes to: cmake/CovPackage.cmake):
 #   bin/                       the programs                                          runtime
+#   bin/cov-view               the viewer (a window)                                 view
 #   share/cov/scenarios/       the paper's scenarios                                 runtime
 #   share/cov/lcmtypes/cov/    the messages' .lcm sources (lcmtypes/)                runtime
 #   include/cov/               libcov's headers, and the messages' generated C++     dev
@@ -14,8 +15,12 @@
 # Included at the end of the top-level CMakeLists: it installs targets defined elsewhere.
 include(CMakePackageConfigHelpers)
 
-install(TARGETS cov-run cov-merge cov-launch cov-analyze cov-view cov-sim cov-agent cov-coordinator
+install(TARGETS cov-run cov-merge cov-launch cov-analyze cov-sim cov-agent cov-coordinator
+                cov-base-adapter
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+# The viewer links OpenCV's highgui (a window: GTK, X11 and a hundred more libraries) that a
+# robot computer does not need: its own package.
+install(TARGETS cov-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT view)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/cov/scenarios COMPONENT runtime)
 

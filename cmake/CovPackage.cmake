@@ -1,5 +1,5 @@
 # Debian packages for robot computers: `cpack -G DEB` in the build folder (README.md "Deploy on
-# robots") makes two, from the components of cmake/CovInstall.cmake, under /usr:
+# robots") makes three, from the components of cmake/CovInstall.cmake, under /usr:
 #   cov       runtime: the programs, the scenarios, the messages' .lcm files, and what runs
 #             them as services: cov-agent@.service (the instance is the agent id),
 #             cov-coordinator.service, cov-sim.service, all reading the conffile
@@ -7,6 +7,8 @@
 #             dependencies are the libraries the programs link (dpkg-shlibdeps)
 #   cov-dev   libcov.a, its headers and the messages' C++, the CMake config (find_package(cov))
 #             and the Debian -dev packages that config finds
+#   cov-view  cov-view, the map viewer, for a desktop: its window's libraries (OpenCV's highgui,
+#             GTK) stay off the robots
 # The version is the project's. tests/install/deb_package.sh builds, checks and installs them.
 # Included after cmake/CovInstall.cmake.
 set(COV_PACKAGE_MAINTAINER "persistent_coverage maintainers <cov@localhost>"
@@ -45,7 +47,7 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_SET_DESTDIR ON)
 set(CPACK_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES TRUE)
-set(CPACK_COMPONENTS_ALL runtime dev)
+set(CPACK_COMPONENTS_ALL runtime dev view)
 
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
@@ -64,7 +66,7 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_STRICT_PERMISSION TRUE)
 # The first line is the synopsis (CPackDeb wraps the rest).
 set(CPACK_DEBIAN_RUNTIME_DESCRIPTION
-    "persistent multi-robot coverage with a variable coverage action\nThe programs (cov-agent, cov-coordinator, cov-sim, cov-run, cov-merge,\ncov-launch, cov-analyze, cov-view), the scenarios and the messages, and the systemd\nunits of a robot computer (cov-agent@<id>, cov-coordinator, cov-sim)\nreading /etc/cov/cov.env.")
+    "persistent multi-robot coverage with a variable coverage action\nThe programs (cov-agent, cov-coordinator, cov-sim, cov-run, cov-merge,\ncov-launch, cov-analyze, cov-base-adapter), the scenarios and the messages, and the systemd\nunits of a robot computer (cov-agent@<id>, cov-coordinator, cov-sim)\nreading /etc/cov/cov.env.")
 
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME cov-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
@@ -73,5 +75,12 @@ set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
     "libeigen3-dev (>= 3.3), libmrpt-containers-dev, libmrpt-config-dev, libopencv-dev, libpng-dev, liblcm-dev, pkg-config")
 set(CPACK_DEBIAN_DEV_DESCRIPTION
     "persistent multi-robot coverage: libcov and the messages (development files)\nlibcov (the model and controllers, a static library), its headers and the\nmessages' C++ headers, with the CMake config: find_package(cov), cov::cov,\ncov::lcmtypes.")
+
+set(CPACK_DEBIAN_VIEW_PACKAGE_NAME cov-view)
+set(CPACK_DEBIAN_VIEW_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_VIEW_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_VIEW_PACKAGE_DEPENDS "cov (= ${PROJECT_VERSION}-1)")
+set(CPACK_DEBIAN_VIEW_DESCRIPTION
+    "persistent multi-robot coverage: the live map viewer\ncov-view shows a running mission (or a replayed log) over LCM: the team's\ncoverage map, the agents, their footprints and objectives, in a window or\nas PNG frames (a desktop's program, not a robot's).")
 
 include(CPack)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# install.deb_package: `cpack -G DEB` from the build, the two packages checked (control fields,
+# install.deb_package: `cpack -G DEB` from the build, the three packages checked (control fields,
 # dependencies, files, conffile, maintainer scripts, systemd units, the environment file),
 # unpacked into a scratch root (dpkg-deb -x: nothing is installed on this machine), the
 # installed cov-run run there (the same summary.json as the build's, bit for bit) and the
@@ -18,27 +18,31 @@ start=$(date +%s%N)
 cpack -G DEB --config "$BUILD/CPackConfig.cmake" -B "$WORK/out" > "$WORK/cpack.log" 2>&1 ||
   { cat "$WORK/cpack.log"; fail "cpack -G DEB"; }
 shopt -s nullglob
-rt=("$WORK"/out/cov_*.deb) dev=("$WORK"/out/cov-dev_*.deb)
-[ ${#rt[@]} -eq 1 ] && [ ${#dev[@]} -eq 1 ] || fail "expected cov_*.deb and cov-dev_*.deb"
-rt=${rt[0]} dev=${dev[0]}
-ls -l "$rt" "$dev" | awk '{ print $5, $NF }'
+rt=("$WORK"/out/cov_*.deb) dev=("$WORK"/out/cov-dev_*.deb) view=("$WORK"/out/cov-view_*.deb)
+[ ${#rt[@]} -eq 1 ] && [ ${#dev[@]} -eq 1 ] && [ ${#view[@]} -eq 1 ] ||
+  fail "expected cov_*.deb, cov-dev_*.deb and cov-view_*.deb"
+rt=${rt[0]} dev=${dev[0]} view=${view[0]}
+ls -l "$rt" "$dev" "$view" | awk '{ print $5, $NF }'
 field() { dpkg-deb -f "$1" "$2"; }
 [ "$(field "$rt" Package)" = cov ] || fail "runtime package name: $(field "$rt" Package)"
 [ "$(field "$dev" Package)" = cov-dev ] || fail "dev package name: $(field "$dev" Package)"
-for deb in "$rt" "$dev"; do
+[ "$(field "$view" Package)" = cov-view ] || fail "viewer package name: $(field "$view" Package)"
+for deb in "$rt" "$dev" "$view"; do
   [ "$(field "$deb" Version)" = "$VERSION-1" ] || fail "$deb: version $(field "$deb" Version), not $VERSION-1"
 done
 
 # --- the files: the packages hold every file of a plain `cmake --install` between them, each
 # in one package (programs, scenarios and .lcm files in cov; libraries, headers and the CMake
-# config in cov-dev), and cov adds the services' files
+# config in cov-dev; the viewer alone in cov-view), and cov adds the services' files
 cmake --install "$BUILD" --prefix "$WORK/plain" > /dev/null
 (cd "$WORK/plain" && find . -type f | sed 's|^\./|/usr/|' | sort) > "$WORK/plain.txt"
 files() { dpkg-deb -c "$1" | awk '$1 !~ /^d/ { sub(/^\./, "", $6); print $6 }' | sort; }
 files "$rt" > "$WORK/rt.txt"
 files "$dev" > "$WORK/dev.txt"
-both=$(comm -12 "$WORK/rt.txt" "$WORK/dev.txt")
-[ -z "$both" ] || fail "in both packages: $both"
+files "$view" > "$WORK/view.txt"
+twice=$(sort "$WORK/rt.txt" "$WORK/dev.txt" "$WORK/view.txt" | uniq -d)
+[ -z "$twice" ] || fail "in two packages: $twice"
+[ "$(cat "$WORK/view.txt")" = /usr/bin/cov-view ] || fail "cov-view holds $(cat "$WORK/view.txt")"
 services="/etc/cov/cov.env
 /usr/lib/systemd/system/cov-agent@.service
 /usr/lib/systemd/system/cov-coordinator.service
@@ -47,7 +51,7 @@ services="/etc/cov/cov.env
 /usr/share/doc/cov/README.md
 /usr/share/doc/cov/ROBOTS.md"
 expected=$(printf '%s\n%s\n' "$(cat "$WORK/plain.txt")" "$services" | sort)
-got=$(sort "$WORK/rt.txt" "$WORK/dev.txt")
+got=$(sort "$WORK/rt.txt" "$WORK/dev.txt" "$WORK/view.txt")
 [ "$expected" = "$got" ] || { diff <(echo "$expected") <(echo "$got") || true; fail "the packages' files differ from cmake --install's + the services' (< missing, > extra)"; }
 if grep -vE '^/usr/(bin|share/cov|share/doc/cov|lib/systemd/system|lib/sysusers.d)/|^/etc/cov/' "$WORK/rt.txt"; then
   fail "files of cov outside the programs, the data and the services (above)"
@@ -56,7 +60,7 @@ if grep -vE '^/usr/(include/cov|lib/[^/]*\.a$|lib/cmake/cov/)' "$WORK/dev.txt"; 
   fail "files of cov-dev outside the headers, the library and the CMake config (above)"
 fi
 for f in /usr/bin/cov-agent /usr/bin/cov-coordinator /usr/bin/cov-sim /usr/bin/cov-run \
-  /usr/share/cov/scenarios/paper-sim1.ini /usr/share/cov/lcmtypes/cov/command_t.lcm; do
+  /usr/bin/cov-base-adapter /usr/share/cov/scenarios/paper-sim1.ini /usr/share/cov/lcmtypes/cov/command_t.lcm; do
   grep -qx "$f" "$WORK/rt.txt" || fail "not in cov: $f"
 done
 for f in /usr/lib/libcov.a /usr/include/cov/tick_t.hpp /usr/lib/cmake/cov/covConfig.cmake; do
@@ -76,11 +80,17 @@ grep -q 'systemd-sysusers cov.conf' "$WORK/control/postinst" || fail "postinst d
 root="$WORK/root"
 dpkg-deb -x "$rt" "$root"
 dpkg-deb -x "$dev" "$root"
+dpkg-deb -x "$view" "$root"
 
-# the dependencies: each library a program needs (NEEDED) belongs to a package that cov's
-# Depends names (dpkg-shlibdeps made the list)
-depends=$(field "$rt" Depends)
+# the dependencies: each library a program needs (NEEDED) belongs to a package that its
+# package's Depends names (dpkg-shlibdeps made the lists); no window library on a robot
+depends=$(field "$rt" Depends) view_depends=$(field "$view" Depends)
 echo "Depends: $depends"
+echo "cov-view Depends: $view_depends"
+if grep -oE 'libopencv-highgui[^ ,]*|libgtk[^ ,]*' <<< "$depends"; then
+  fail "cov depends on a window library (above)"
+fi
+[[ ", $view_depends," == *", cov (= $VERSION-1),"* ]] || fail "cov-view does not depend on cov (= $VERSION-1)"
 owner() { # the package holding a file (merged /usr: dpkg may know either path)
   local p; p=$(readlink -f "$1")
   { dpkg -S "$p" 2> /dev/null || dpkg -S "${p#/usr}" 2> /dev/null || dpkg -S "/usr$p"; } |
@@ -94,7 +104,9 @@ for prog in "$root"/usr/bin/*; do
     [ -n "$path" ] || fail "$prog: $lib not found"
     [ -n "${owners[$path]:-}" ] || owners[$path]=$(owner "$path")
     pkg=${owners[$path]}
-    [[ ", $depends," =~ [\ ,]"$pkg"[\ ,] ]] || fail "$(basename "$prog") needs $lib of $pkg, not in Depends"
+    needs=$depends
+    [ "$(basename "$prog")" != cov-view ] || needs=$view_depends
+    [[ ", $needs," =~ [\ ,]"$pkg"[\ ,] ]] || fail "$(basename "$prog") needs $lib of $pkg, not in its Depends"
   done
 done
 
