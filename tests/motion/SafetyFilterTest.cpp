@@ -183,6 +183,21 @@ TEST(SafetyFilter, ClosestPairIsTheSmallestDistance) {
   EXPECT_DOUBLE_EQ(closestPair({Vec2(0, 0), Vec2(10, 0), Vec2(13, 4), Vec2(-7, 0)}), 5.0);
 }
 
+// Teams of 32 and more take the sweep along x: a 40 × 25 lattice of spacing 7 with one point
+// added 0.625 (0.375, 0.5) from a lattice point, listed out of order; a column of 50 points (one x,
+// every pair within the sweep's strip) 2 apart with one gap of 1.25.
+TEST(SafetyFilter, ClosestPairOfALargeTeam) {
+  std::vector<Vec2> lattice;
+  for (int j = 24; j >= 0; --j)
+    for (int i = 0; i < 40; ++i) lattice.emplace_back(7.0 * ((i * 17) % 40), 7.0 * j);
+  EXPECT_EQ(closestPair(lattice), 7.0);
+  lattice.emplace_back(7.0 * 13 + 0.375, 7.0 * 9 + 0.5);
+  EXPECT_EQ(closestPair(lattice), 0.625);
+  std::vector<Vec2> column;
+  for (int k = 0; k < 50; ++k) column.emplace_back(3.0, 2.0 * k + (k > 30 ? -0.75 : 0.0));
+  EXPECT_EQ(closestPair(column), 1.25);
+}
+
 TEST(SafetyFilter, NeedsAPositiveSeparation) {
   EXPECT_THROW(SafetyFilter({0.0}, 2), std::invalid_argument);
 }

@@ -66,12 +66,37 @@ std::optional<Vec2> nearestFeasible(const Vec2& u0, const HalfPlane* planes, std
 }
 
 namespace {
+// Below this many points every pair is tried; above, a sweep along x.
+constexpr std::size_t kSweepFrom = 32;
+
+// The smallest squared distance, by a sweep along x over the points sorted by x: a pair whose
+// x-gap alone is at least the best so far is never nearer, so each point meets only the
+// points of a strip of the best's width ahead of it: O(N log N + N·strip) against O(N²) for
+// every pair. Exact: the same squared distances are compared as with every pair (a skipped
+// pair's dx² + dy² ≥ dx² ≥ the best, in floating point too), so the same minimum comes out.
+// The sorted copy lives in a buffer of the calling thread that only grows.
 template <class P, class PointOf>
 double closest(const std::vector<P>& items, PointOf pointOf) {
   double d2 = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < items.size(); ++i)
-    for (std::size_t j = i + 1; j < items.size(); ++j)
-      d2 = std::min(d2, (pointOf(items[i]) - pointOf(items[j])).squaredNorm());
+  const bool nan = std::any_of(items.begin(), items.end(),
+                               [&](const P& item) { return std::isnan(pointOf(item).x()); });
+  if (items.size() < kSweepFrom || nan) {  // (NaN has no place in a sort)
+    for (std::size_t i = 0; i < items.size(); ++i)
+      for (std::size_t j = i + 1; j < items.size(); ++j)
+        d2 = std::min(d2, (pointOf(items[i]) - pointOf(items[j])).squaredNorm());
+    return std::sqrt(d2);
+  }
+  thread_local std::vector<Vec2> sorted;
+  sorted.clear();
+  for (const P& item : items) sorted.push_back(pointOf(item));
+  std::sort(sorted.begin(), sorted.end(),
+            [](const Vec2& a, const Vec2& b) { return a.x() < b.x(); });
+  for (std::size_t i = 0; i < sorted.size(); ++i)
+    for (std::size_t j = i + 1; j < sorted.size(); ++j) {
+      const Vec2 gap = sorted[j] - sorted[i];
+      if (gap.x() * gap.x() >= d2) break;
+      d2 = std::min(d2, gap.squaredNorm());
+    }
   return std::sqrt(d2);
 }
 }  // namespace

@@ -46,7 +46,8 @@ std::optional<Vec2> nearestFeasible(const Vec2& u0, const HalfPlane* planes, std
                                     double radius);
 
 /// The smallest distance between any two of `points` (+infinity for fewer than two), the
-/// measure of summary.json's min_separation. O(N²): 190 pairs for 20 robots, 4950 for 100.
+/// measure of summary.json's min_separation. Every pair below 32 points; above, a sweep along
+/// x, O(N log N) for a team spread over its domain; the same value either way.
 double closestPair(const std::vector<Vec2>& points);
 /// The same between the poses' reference points p (the bodies' centres).
 double closestPair(const std::vector<Pose>& poses);
