@@ -37,7 +37,19 @@ void BM_MissionStep(benchmark::State& state) {
   state.SetLabel(std::to_string(agents) + " agents, " + std::to_string(int(side)) + "x" +
                  std::to_string(int(side)));
 }
-BENCHMARK(BM_MissionStep)->Args({100, 6})->Args({1000, 50})->Unit(benchmark::kMicrosecond);
+// The sizes of the Speed table, the large presets' (200 agents on 3000 × 3000, 1000 on
+// 10⁴ × 10⁴) and a fixed team of 50 from 100 × 100 to 10⁴ × 10⁴ (a step's cost must not
+// grow with the area).
+BENCHMARK(BM_MissionStep)
+    ->Args({100, 6})
+    ->Args({1000, 50})
+    ->Args({3000, 200})
+    ->Args({10000, 1000})
+    ->Args({100, 50})
+    ->Args({300, 50})
+    ->Args({3000, 50})
+    ->Args({10000, 50})
+    ->Unit(benchmark::kMicrosecond);
 
 // One step of the office preset (walls: geodesic guides and the wall guard, docs/MODEL.md
 // §10), with the action stopping at walls (line_of_sight, arg 1) or not (0).
@@ -68,14 +80,29 @@ void BM_ObjectiveUpdate(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
   }
 }
-BENCHMARK(BM_ObjectiveUpdate)->Args({100, 6})->Args({1000, 50})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ObjectiveUpdate)
+    ->Args({100, 6})
+    ->Args({1000, 50})
+    ->Args({3000, 200})
+    ->Args({10000, 1000})
+    ->Unit(benchmark::kMicrosecond);
 
-// The same selector updated every time unit of a running mission (objectives carried over).
+// A selector of its own updated every time unit of a running mission (objectives carried over
+// from one update to the next). Arg 2 = 0: the mission's own objectives never recomputed, after
+// 300 time units (the Speed table's 100 × 100 row); 1: recomputed every time unit too, as in a
+// run, after 100 time units of such updates (a mission without them sends every agent to the
+// first objective, and its map is no run's).
 void BM_ObjectiveUpdateIncremental(benchmark::State& state) {
-  cov::Mission m(scaledScenario(100, 6, 1e9, 1e5));
-  for (int k = 0; k < 3000; ++k) m.step();
+  const double side = static_cast<double>(state.range(0));
+  const int agents = static_cast<int>(state.range(1));
+  const bool steered = state.range(2) != 0;
+  cov::Mission m(scaledScenario(side, agents, steered ? 1.0 : 1e9, 1e5));
   auto selector = cov::makeObjectiveSelector(cov::ObjectiveParams{});
   std::vector<cov::ObjectiveAssignment> out;
+  for (int k = 0; k < (steered ? 1000 : 3000); ++k) {
+    if (steered && k % 10 == 0) selector->update(m.map(), m.positions(), out);
+    m.step();
+  }
   for (auto _ : state) {
     state.PauseTiming();
     for (int k = 0; k < 10; ++k) m.step();
@@ -83,7 +110,29 @@ void BM_ObjectiveUpdateIncremental(benchmark::State& state) {
     selector->update(m.map(), m.positions(), out);
   }
 }
-BENCHMARK(BM_ObjectiveUpdateIncremental)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ObjectiveUpdateIncremental)
+    ->Args({100, 6, 0})
+    ->Args({100, 6, 1})
+    ->Args({3000, 200, 1})
+    ->Args({10000, 1000, 1})
+    ->Unit(benchmark::kMicrosecond);
+
+// Steps of a running mission with the objectives recomputed every time unit (one update in
+// ten steps, dt = 0.1), after 100 time units: the rate a large preset runs at is 1 / this.
+void BM_MissionStepWithObjectives(benchmark::State& state) {
+  const double side = static_cast<double>(state.range(0));
+  const int agents = static_cast<int>(state.range(1));
+  cov::Mission m(scaledScenario(side, agents, 1.0, 1e5));
+  for (int k = 0; k < 1000; ++k) m.step();
+  for (auto _ : state) m.step();
+  state.SetLabel(std::to_string(agents) + " agents, " + std::to_string(int(side)) + "x" +
+                 std::to_string(int(side)));
+}
+BENCHMARK(BM_MissionStepWithObjectives)
+    ->Args({100, 6})
+    ->Args({3000, 200})
+    ->Args({10000, 1000})
+    ->Unit(benchmark::kMicrosecond);
 
 // The paper's Sim 1: 1000 time units at dt = 0.1, objectives every time unit.
 void BM_PaperSim1Run(benchmark::State& state) {
