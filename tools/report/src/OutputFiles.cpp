@@ -127,19 +127,38 @@ void writeSettingsCsv(const std::string& path, const std::vector<SettingSummary>
       << s.steadyError << ',' << s.meanPowerSteady << '\n';
 }
 
+int snapshotBlock(const Domain& d) {
+  const int side = std::max(d.sizeX(), d.sizeY());
+  return std::max(1, (side + kSnapshotMaxSide - 1) / kSnapshotMaxSide);
+}
+
 void writeSnapshot(const std::string& dir, const std::string& stem, const CoverageMap& map,
                    const std::vector<SnapshotAgent>& agents,
                    const std::vector<Objective>& objectives,
                    const std::vector<int>& assignedObjectiveIds) {
   const Domain& d = map.domain();
   {
-    TextFile f(dir + "/" + stem + "-map.dat");  // three numbers a cell, "%.6g" each
-    for (int cy = 0; cy < d.sizeY(); ++cy) {
-      for (int cx = 0; cx < d.sizeX(); ++cx) {
-        const Vec2 c = d.cellCentre(cx, cy);
-        f.number(c.x(), 6).put(' ').number(c.y(), 6).put(' ');
-        if (d.inside(cx, cy))
-          f.number(map.value(cx, cy), 6).put('\n');
+    TextFile f(dir + "/" + stem + "-map.dat");  // three numbers a line, "%.6g" each
+    // Blocks of b × b cells, the mean of Λ over their cells inside D_x (NaN: none), at the
+    // blocks' centres on a regular grid (a partial last block is drawn whole). b = 1 up to
+    // kSnapshotMaxSide cells a side: each cell as it is.
+    const int b = snapshotBlock(d);
+    const double h = d.resolution();
+    const auto& g = d.geometry();
+    for (int by = 0; by * b < d.sizeY(); ++by) {
+      for (int bx = 0; bx * b < d.sizeX(); ++bx) {
+        double sum = 0.0;
+        int inside = 0;
+        for (int cy = by * b; cy < std::min(d.sizeY(), (by + 1) * b); ++cy)
+          for (int cx = bx * b; cx < std::min(d.sizeX(), (bx + 1) * b); ++cx)
+            if (d.inside(cx, cy)) {
+              sum += map.value(cx, cy);
+              ++inside;
+            }
+        f.number(g.xMin + (bx + 0.5) * b * h, 6).put(' ');
+        f.number(g.yMin + (by + 0.5) * b * h, 6).put(' ');
+        if (inside > 0)
+          f.number(b == 1 ? sum : sum / inside, 6).put('\n');
         else
           f.text("NaN\n");
       }

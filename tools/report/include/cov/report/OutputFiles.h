@@ -58,7 +58,14 @@ struct SnapshotAgent {
   std::optional<Pose> body;  //!< a unicycle's body point p and heading θ (docs/MODEL.md §8)
 };
 
-/// The data of one Fig. 1 picture, as <stem>-map.dat, -agents.csv, -objectives.csv and
+/// The most blocks a side of a snapshot's -map.dat holds: a larger grid is drawn by blocks of
+/// snapshotBlock() cells a side (10⁴ × 10⁴ cells: 500 × 500 blocks of 20 × 20).
+inline constexpr int kSnapshotMaxSide = 500;
+/// The side of a snapshot's block, in cells: 1 up to kSnapshotMaxSide cells a side.
+int snapshotBlock(const Domain& d);
+
+/// The data of one Fig. 1 picture, as <stem>-map.dat (one line a cell, or a block of cells on
+/// a grid larger than kSnapshotMaxSide a side), -agents.csv, -objectives.csv and
 /// -domain.csv in `dir`. -agents.csv has the columns body_x, body_y, theta when an agent has
 /// a body (NaN for the others).
 void writeSnapshot(const std::string& dir, const std::string& stem, const CoverageMap& map,
