@@ -69,28 +69,58 @@ TEST(WallGuard, IntoACornerItMovesAsFarAsIsClearAndNoFurther) {
   EXPECT_GT(p.y(), 9.0);
 }
 
-TEST(WallGuard, AUnicyclePushedIntoAWallNeverEntersItAlongItsArcs) {
-  // The wall of the test above; a unicycle (offset 0.5, ω_max 2, k = 3) with a body of radius
-  // 0.5 at (8, 5) heading 0.3 rad, its controlled point pushed at (3, 1) for 400 steps: its
-  // exact arcs (Kinematics::step) never put the body into the wall, and it still gets along
-  // the wall (y grows by more than 10) instead of stopping against it.
+TEST(WallGuard, AUnicyclePushedIntoAWallKeepsItsControlledPointsDiscOffItAndSlides) {
+  // The wall of the test above; a unicycle (offset ℓ = 0.5, ω_max 2, k = 3) with a body of
+  // radius 0.5 at (8, 5) heading 0.3 rad, its controlled point z pushed at (3, 1) for 400
+  // steps. The guard keeps z's disc of radius r + ℓ = 1 off the wall along z's exact arcs, and
+  // z's disc of r + ℓ + b where each step ends, b = √(3² + 1²)·2·0.1²/2 (stepDeviation): the
+  // body never overlaps the wall, z reaches the wall's clearance and then slides along it at
+  // the tangential speed 1, as a single integrator of radius r + ℓ + b does (the test above:
+  // y = 5 + 40 but for the approach, which takes 0.7 time units at most: y > 44).
   auto d = test::squareDomain(20.0, 60.0);
   test::addWall(*d, 10, 0, 10, 59);
   const Kinematics k(KinematicsParams{KinematicsParams::kUnicycle, 0.5, 2.0}, 3.0);
   const double r = 0.5;
   const double dt = 0.1;
+  const double b = std::sqrt(10.0) * 2.0 * dt * dt / 2.0;
+  EXPECT_DOUBLE_EQ(k.stepDeviation(dt), b);
+  EXPECT_DOUBLE_EQ(controlledPointRadius(r, k, dt), r + 0.5 + b);
+  EXPECT_DOUBLE_EQ(startRadius(r, k, dt), r + 1.0 + b);
   Pose pose{Vec2(8.0, 5.0), 0.3};
-  double nearest = 1e9;
+  double nearest = 1e9;  // z's least distance from the wall face x = 10, after each step
   for (int n = 0; n < 400; ++n) {
     const Vec2 u = guardWalls(*d, r, pose, Vec2(3.0, 1.0), dt, k);
     const BaseCommand c = k.command(u, pose.theta);
     pose = k.step(pose, u, c, dt);
     ASSERT_FALSE(overlapsObstacle(*d, pose.p, r)) << "step " << n << " at " << pose.p.transpose();
-    nearest = std::min(nearest, 10.0 - r - pose.p.x());
+    const Vec2 z = k.controlledPoint(pose);
+    ASSERT_GE(10.0 - z.x(), r + 0.5 + b) << "step " << n;
+    nearest = std::min(nearest, 10.0 - z.x());
   }
-  EXPECT_GE(nearest, 0.0);
-  EXPECT_LT(nearest, 0.3);  // it did reach the wall
-  EXPECT_GT(pose.p.y(), 15.0);
+  EXPECT_LT(nearest, r + 0.5 + b + 0.05);  // it did reach the wall (the tilts keep ~0.02 more)
+  EXPECT_GT(k.controlledPoint(pose).y(), 44.0);
+}
+
+TEST(WallGuard, AUnicycleAtTheWallsClearanceTurnsAlongItInsteadOfStopping) {
+  // z exactly at its clearance r + ℓ + b from the wall face x = 10 (r = 0, ℓ = 0.5), the
+  // heading 3π/4 (up and away from the wall), u = (0, 3) along the wall: ż(0) = u, but the
+  // robot turns clockwise at ω_max = 2 meanwhile and z's arc bends toward the wall. The guard does
+  // not stop it: the arc's own margin over its chord fits in the buffer b, and where the chord
+  // would end nearer the wall, u is tilted away. The guarded u keeps going up at the turn's pace
+  // (more than 1 unit/time; saturated, |ż| = 3/(3·0.707/(0.5·2)) = 1.41) and is clear.
+  auto d = test::squareDomain(20.0, 20.0);
+  test::addWall(*d, 10, 0, 10, 19);
+  const Kinematics k(KinematicsParams{KinematicsParams::kUnicycle, 0.5, 2.0}, 3.0);
+  const double dt = 0.1;
+  const double keep = wallClearance(*d, controlledPointRadius(0.0, k, dt));
+  const double theta = 0.75 * 3.141592653589793;
+  const Vec2 z(10.0 - keep, 5.0);
+  const Pose pose{z - 0.5 * Vec2(std::cos(theta), std::sin(theta)), theta};
+  const Vec2 u = guardWalls(*d, 0.0, pose, Vec2(0.0, 3.0), dt, k);
+  EXPECT_GT(u.y(), 1.0);
+  const Pose next = k.step(pose, u, k.command(u, theta), dt);
+  EXPECT_GT(k.controlledPoint(next).y(), z.y() + 0.1);
+  EXPECT_GE(10.0 - k.controlledPoint(next).x(), keep);
 }
 
 TEST(WallGuard, WithoutObstaclesTheVelocityIsUntouched) {

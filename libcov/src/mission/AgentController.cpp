@@ -34,7 +34,8 @@ const AgentDecision& AgentController::decide(const CoverageMap& map, const Vec2&
     d.motion = motion_.command(d.footprint, position, objective);  // eq. (11) bit for bit
   } else {
     if (!field_ || &field_->domain() != &domain)
-      field_ = std::make_unique<GeodesicField>(map.domainPtr(), bodyRadius_);
+      field_ = std::make_unique<GeodesicField>(map.domainPtr(),
+                                               controlledPointRadius(bodyRadius_, kinematics_, dt));
     field_->setGoal(*objective);
     // Look ahead as far as the footprint reaches (docs/MODEL.md §10).
     const int lookahead = std::max(1, static_cast<int>(std::ceil(radius() / domain.resolution())));

@@ -36,6 +36,8 @@ std::vector<Vec2> teamStarts(const Scenario& scenario, const Domain& domain, std
   };
   for (const AgentClass& c : scenario.classes) {
     offset = safetyOffset(c);
+    const double clearance =
+        startRadius(c.bodyRadius, Kinematics(c.kinematics, c.motion.maxSpeed), scenario.dt);
     if (!c.starts.empty()) {
       starts.insert(starts.end(), c.starts.begin(), c.starts.end());
       offsets.insert(offsets.end(), c.starts.size(), offset);
@@ -50,11 +52,12 @@ std::vector<Vec2> teamStarts(const Scenario& scenario, const Domain& domain, std
         const Vec2 p(g.xMin + unit(rng) * (g.xMax - g.xMin),
                      g.yMin + unit(rng) * (g.yMax - g.yMin));
         const auto cell = domain.cellAt(p);
-        // In D_x, the body clear of every occupied cell (docs/MODEL.md §10) and, with the
+        // In D_x, the body (a unicycle's with its controlled point's disc, whatever the
+        // heading) clear of every occupied cell (docs/MODEL.md §10) and, with the
         // safety filter, d_min from the others; without obstacles and [safety] both tests
         // always hold and the draws are the paper's.
-        if (cell && domain.inside(cell->cx, cell->cy) &&
-            !overlapsObstacle(domain, p, c.bodyRadius) && apart(p)) {
+        if (cell && domain.inside(cell->cx, cell->cy) && !overlapsObstacle(domain, p, clearance) &&
+            apart(p)) {
           starts.push_back(p);
           offsets.push_back(offset);
           break;

@@ -15,7 +15,8 @@ double safetyOffset(const AgentClass& c) {
 }
 
 TeamSafety::TeamSafety(const Scenario& scenario)
-    : filter_(scenario.safety, static_cast<std::size_t>(scenario.agentCount())) {
+    : filter_(scenario.safety, static_cast<std::size_t>(scenario.agentCount())),
+      kinematics_(teamKinematics(scenario)) {
   for (const int ci : teamClasses(scenario)) {
     const AgentClass& c = scenario.classes[static_cast<std::size_t>(ci)];
     Limits l;
@@ -27,7 +28,7 @@ TeamSafety::TeamSafety(const Scenario& scenario)
     SafetyBody b;
     b.offset = l.offset;
     // The fastest the controlled point moves: k, or the rectangle's corner for the unicycle.
-    b.maxSpeed = l.unicycle ? std::hypot(l.maxSpeed, l.offset * l.omegaMax) : l.maxSpeed;
+    b.maxSpeed = kinematics_[limits_.size() - 1].controlledPointMaxSpeed();
     bodies_.push_back(b);
   }
 }
@@ -52,7 +53,7 @@ ControlSet TeamSafety::controlSet(std::size_t i, double theta, double dt) const 
   set.sides = {HalfPlane{h, -l.maxSpeed}, HalfPlane{-h, -l.maxSpeed}, HalfPlane{across, -side},
                HalfPlane{-across, -side}};
   set.sideCount = 4;
-  set.stepError = bodies_[i].maxSpeed * l.omegaMax * dt * dt / 2.0;
+  set.stepError = kinematics_[i].stepDeviation(dt);
   return set;
 }
 

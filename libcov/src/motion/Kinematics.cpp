@@ -96,4 +96,12 @@ double Kinematics::distance(const Vec2& u, const BaseCommand& c, double dt) cons
   return unicycle_ ? std::abs(c.v) * dt : u.norm() * dt;
 }
 
+double Kinematics::controlledPointMaxSpeed() const {
+  return unicycle_ ? std::hypot(maxSpeed_, params_.offset * params_.omegaMax) : maxSpeed_;
+}
+
+double Kinematics::stepDeviation(double dt) const {
+  return unicycle_ ? controlledPointMaxSpeed() * params_.omegaMax * dt * dt / 2.0 : 0.0;
+}
+
 }  // namespace cov

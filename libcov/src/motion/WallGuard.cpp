@@ -172,48 +172,80 @@ Vec2 guardWalls(const Domain& d, double bodyRadius, const Vec2& p, const Vec2& u
   return v * lo;
 }
 
+double controlledPointRadius(double bodyRadius, const Kinematics& k, double dt) {
+  return bodyRadius + (k.unicycle() ? k.params().offset + k.stepDeviation(dt) : 0.0);
+}
+
+double startRadius(double bodyRadius, const Kinematics& k, double dt) {
+  return controlledPointRadius(bodyRadius, k, dt) + (k.unicycle() ? k.params().offset : 0.0);
+}
+
 Vec2 guardWalls(const Domain& d, double bodyRadius, const Pose& pose, const Vec2& u, double dt,
                 const Kinematics& k) {
   if (!d.hasObstacles()) return u;
-  const double need = wallClearance(d, bodyRadius);
+  // The disc of radius r + ℓ around z holds the body at p = z − ℓ·(cos θ, sin θ) whatever θ:
+  // kept clear, the body is. z's arc over the step must keep that disc clear (`safe`); where
+  // it ends, z keeps a buffer b (stepDeviation) more (`keep`), so that the next arc, whose
+  // margin over its chord is at most b, is never refused at its very start (docs/MODEL.md §10).
+  const double keep = wallClearance(d, controlledPointRadius(bodyRadius, k, dt));
+  const double safe = keep - k.stepDeviation(dt);
+  const Vec2 z = k.controlledPoint(pose);
+  // Within the buffer already (a start at its edge): z may stay, not come closer.
+  const double keepHere = std::min(keep, obstacleDistance(d, z, z, keep));
   const auto clear = [&](const Vec2& v) {
+    // (v, ω) held over dt turn the whole robot about one centre: z runs along a circular arc
+    // at its speed |ż|, which lies within the arc's sagitta (radius |ż/ω|, for a turn up to π)
+    // and never more than half its length from the chord z → z'.
     const BaseCommand c = k.command(v, pose.theta);
-    const Pose next = k.step(pose, v, c, dt);
-    const double arc = std::abs(c.v) * dt;
+    const Vec2 next = k.controlledPoint(k.step(pose, v, c, dt));
+    const double arc = k.velocityAt(c, pose.theta).norm() * dt;
     const double turn = std::abs(c.omega) * dt;
-    // The arc's farthest point from its chord: the sagitta (radius |v/ω|) for a turn up to
-    // π, and never more than half the arc from the chord's nearer end.
     double bulge = 0.5 * arc;
-    if (turn > 0.0 && turn <= 3.141592653589793)
-      bulge = std::min(bulge, arc / turn * (1.0 - std::cos(0.5 * turn)));
-    const double margin = need + bulge;
-    return !(obstacleDistance(d, pose.p, next.p, margin) < margin);
+    if (turn <= 3.141592653589793)  // ρ(1 − cos(φ/2)) with ρ = arc/φ; arc·φ/8 as φ → 0
+      bulge = std::min(bulge,
+                       turn > 1e-4 ? arc / turn * (1.0 - std::cos(0.5 * turn)) : arc * turn / 8.0);
+    const double margin = safe + bulge;
+    return !(obstacleDistance(d, z, next, margin) < margin) &&
+           !(obstacleDistance(d, next, next, keepHere) < keepHere);
   };
   if (clear(u)) return u;
-  const Vec2 heading(std::cos(pose.theta), std::sin(pose.theta));
-  const Vec2 side(-heading.y(), heading.x());
-  const double reach = need + k.params().offset + u.norm() * dt + d.resolution();
-  const Vec2 wall = nearestWallPoint(d, pose.p, reach);
+  // Slide: drop u's component into the wall nearest z. z starts along v, but its arc turns
+  // with the robot (by ωdt over the step) and may bend back toward the wall it slides along:
+  // then v is tilted away from the wall by the least that clears it (v + λ|v|·n, λ ≤ 1).
+  const double reach = keep + u.norm() * dt + d.resolution();
+  const Vec2 wall = nearestWallPoint(d, z, reach);
   Vec2 v = u;
-  const Vec2 away = pose.p - wall;
+  const Vec2 away = z - wall;
   if (const double n = away.norm(); n > 0.0) {
     const Vec2 normal = away / n;
     const double into = v.dot(normal);
     if (into < 0.0) v -= into * normal;
     if (clear(v)) return v;
+    const Vec2 tilt = v.norm() * normal;
+    if (clear(v + tilt)) {
+      double lo = 0.0;  // blocked
+      double hi = 1.0;  // clear
+      for (int halving = 0; halving < 20; ++halving) {
+        const double mid = 0.5 * (lo + hi);
+        if (clear(v + mid * tilt))
+          hi = mid;
+        else
+          lo = mid;
+      }
+      return v + hi * tilt;
+    }
   }
-  // From the turn alone (v·side: no forward speed, clear) toward v, the last clear point.
-  const Vec2 turnOnly = v.dot(side) * side;
+  // The longest clear part of v: v = 0 stops the robot (z stays, and it is clear).
   double lo = 0.0;
   double hi = 1.0;
-  for (int n = 0; n < 40; ++n) {
+  for (int halving = 0; halving < 40; ++halving) {
     const double mid = 0.5 * (lo + hi);
-    if (clear(turnOnly + (v - turnOnly) * mid))
+    if (clear(v * mid))
       lo = mid;
     else
       hi = mid;
   }
-  return turnOnly + (v - turnOnly) * lo;
+  return v * lo;
 }
 
 }  // namespace cov

@@ -370,10 +370,15 @@ void checkFreeSpace(const ScenarioIni& ini, const Scenario& s) {
                  std::to_string(d->cellCount()) + " cells occupied)");
   for (const AgentClass& c : s.classes)
     for (const Vec2& p : c.starts)
-      if (overlapsObstacle(*d, p, c.bodyRadius))
+      if (const double r =
+              startRadius(c.bodyRadius, Kinematics(c.kinematics, c.motion.maxSpeed), s.dt);
+          overlapsObstacle(*d, p, r))
         ini.fail(c.name, "starts",
                  "start (" + shortestText(p.x()) + ", " + shortestText(p.y()) +
                      ") puts the body (radius " + shortestText(c.bodyRadius) +
+                     (c.kinematics.unicycle()
+                          ? ", with the controlled point's disc " + shortestText(r) + " from p"
+                          : std::string()) +
                      ") into an occupied cell of [domain] obstacles = " + s.obstaclesPng);
 }
 
@@ -571,7 +576,11 @@ Scenario Scenario::parse(const std::string& text, const std::string& origin,
   double smallestRadius = std::numeric_limits<double>::infinity();
   for (const AgentClass& c : s.classes) smallestRadius = std::min(smallestRadius, c.motion.radius);
   o.mergeDistance = ini.getDouble("objectives", "merge_distance", smallestRadius);
-  for (const AgentClass& c : s.classes) o.bodyRadius = std::max(o.bodyRadius, c.bodyRadius);
+  // Objectives lie where the team's largest controlled-point disc fits (docs/MODEL.md §10).
+  for (const AgentClass& c : s.classes)
+    o.bodyRadius = std::max(
+        o.bodyRadius,
+        controlledPointRadius(c.bodyRadius, Kinematics(c.kinematics, c.motion.maxSpeed), s.dt));
   if (!(o.mergeDistance > 0.0)) ini.fail("objectives", "merge_distance", "must be > 0");
 
   // [compare]: each entry is the first class's law with `law` (and K) replaced.

@@ -44,6 +44,7 @@ class TeamSafety {
     double omegaMax{0.0};  // ω_max
   };
   SafetyFilter filter_;
+  std::vector<Kinematics> kinematics_;  // of every agent (teamKinematics)
   std::vector<SafetyBody> bodies_;
   std::vector<Limits> limits_;
 };

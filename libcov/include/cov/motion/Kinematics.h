@@ -63,6 +63,13 @@ class Kinematics {
   Pose step(const Pose& pose, const Vec2& u, const BaseCommand& c, double dt) const;
   /// The distance the body travels over that step: |u|·dt, or the arc length |v|·dt.
   double distance(const Vec2& u, const BaseCommand& c, double dt) const;
+  /// The controlled point's top speed: max_speed for the single integrator; the corner of
+  /// the unicycle's box |v| ≤ max_speed, ℓ|ω| ≤ ℓ·ω_max, √(max_speed² + ℓ²ω_max²).
+  double controlledPointMaxSpeed() const;
+  /// The most z strays over a step of dt from the straight segment of its initial velocity:
+  /// ż turns with the robot, |ż(t) − ż(0)| ≤ |ż|·|ω|·t, so at most
+  /// controlledPointMaxSpeed()·ω_max·dt²/2 (docs/MODEL.md §9); 0 for the single integrator.
+  double stepDeviation(double dt) const;
 
  private:
   /// max(|v|/max_speed, |ω|/ω_max): above 1 the command exceeds a limit (inf for a limit 0).

@@ -37,12 +37,27 @@ std::vector<std::uint8_t> drivableCells(const Domain& domain, double bodyRadius)
 /// few obstacleDistance() calls; allocates nothing. Without obstacles, u unchanged.
 Vec2 guardWalls(const Domain& domain, double bodyRadius, const Vec2& p, const Vec2& u, double dt);
 
-/// The wall guard for a unicycle (docs/MODEL.md §10): u is the controlled point's velocity,
-/// and the body at pose.p follows the arc of the base command `kinematics` makes of it over dt
-/// (Kinematics::step). The arc lies within min(sagitta, arc/2) of its chord, so the chord is
-/// kept at wallClearance() plus that from the walls. u itself when clear; else u without its
-/// component into the nearest wall; else, by bisection, the most of that whose forward part
-/// is clear, down to its turning part alone (v = 0: a turn in place never moves the body).
+/// The radius of the disc around the controlled point z that the wall guard keeps clear
+/// (docs/MODEL.md §10): the body's r for a single integrator (z = p); for a unicycle r + ℓ,
+/// which holds the body at p = z − ℓ·(cos θ, sin θ) whatever the heading, plus the buffer
+/// b = Kinematics::stepDeviation(dt) that z keeps between steps. The geodesic field and the
+/// objectives are laid out for it.
+double controlledPointRadius(double bodyRadius, const Kinematics& kinematics, double dt);
+
+/// The clearance of a start's p: r for a single integrator; controlledPointRadius() + ℓ for
+/// a unicycle, so that the controlled point's disc is clear whatever the heading.
+double startRadius(double bodyRadius, const Kinematics& kinematics, double dt);
+
+/// The wall guard for a unicycle (docs/MODEL.md §10): u is the controlled point's velocity.
+/// Over dt z runs along the circular arc of the base command `kinematics` makes of u
+/// (Kinematics::step), within min(sagitta, arc/2) of its chord; the guard keeps the disc of
+/// radius r + ℓ around z clear all along that arc (then the body is), and z's disc of
+/// controlledPointRadius() clear where it ends. u itself when that holds; else u without its
+/// component into the wall nearest z (z slides along it), tilted away from the wall by the
+/// least that clears the turning arc; else the longest clear part of that, by bisection (0:
+/// the robot stops, z stays). z's disc at the pose is assumed clear (a start is drawn or
+/// checked with startRadius(), the guard keeps it so). A few dozen obstacleDistance() calls
+/// at most; allocates nothing.
 Vec2 guardWalls(const Domain& domain, double bodyRadius, const Pose& pose, const Vec2& u, double dt,
                 const Kinematics& kinematics);
 

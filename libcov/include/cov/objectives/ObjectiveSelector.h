@@ -17,8 +17,9 @@ struct ObjectiveParams {
   double period{1.0};                       //!< between updates [time units]
   double tolerance{0.2};                    //!< 𝔗, in kToleranceRange
   double mergeDistance{10.0};               //!< objectives closer than this merge [units] (R)
-  /// The team's largest body radius (not a key: the classes'): on a domain with obstacles an
-  /// objective lies where such a body fits (docs/MODEL.md §10).
+  /// The team's largest body radius, a unicycle's with its offset (controlledPointRadius();
+  /// not a key: the classes'): on a domain with obstacles an objective lies where the disc
+  /// the wall guard keeps clear around such a robot's controlled point fits (docs/MODEL.md §10).
   double bodyRadius{0.0};
 };
 
