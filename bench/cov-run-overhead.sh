@@ -2,7 +2,8 @@
 # cov-run's own overhead against the library's run, measured in one call (README "Speed"):
 # the library's whole Sim 1 run (cov-bench BM_PaperSim1Run, 5 iterations), then cov-run as a
 # whole process under /usr/bin/time: one Sim 1 run with every data file (trajectory, motion,
-# maps; --no-plots) and a --seeds 100 study on one job, which does 100 such runs.
+# maps; --no-plots), a --seeds 100 study on one job, which does 100 such runs, and the same
+# study on every core (its wall time against 100 library runs shared by the cores).
 #   bench/cov-run-overhead.sh [BUILD_DIR]      (default build; scratch output in a temp folder)
 #   COV_RUN=/path/to/an/older/cov-run bench/cov-run-overhead.sh    (that one, the same library run)
 set -euo pipefail
@@ -32,3 +33,9 @@ read -r wall cpu < <(measure "$run" scenarios/paper-sim1.ini --seeds 100 --jobs 
 awk -v w="$wall" -v c="$cpu" -v l="$lib_ms" 'BEGIN {
   printf "cov-run --seeds 100 --jobs 1: %s s wall, %s s CPU = %.3f x 100 library runs (target <= 1.2)\n",
          w, c, c / (100 * l / 1000) }'
+cores=$(nproc)
+read -r wall cpu < <(measure "$run" scenarios/paper-sim1.ini --seeds 100 --jobs "$cores" \
+  --no-plots --quiet --out "$tmp/study-all")
+awk -v w="$wall" -v c="$cpu" -v l="$lib_ms" -v n="$cores" 'BEGIN {
+  printf "cov-run --seeds 100 --jobs %d: %s s wall, %s s CPU; wall = %.3f x 100 library runs / %d cores (target <= 1.2)\n",
+         n, w, c, w / (100 * l / 1000 / n), n }'
