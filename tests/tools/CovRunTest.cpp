@@ -357,6 +357,42 @@ TEST(CovMerge, PartsOfUnlikeStudiesAreRefusedNamingWhatDiffers) {
   EXPECT_EQ(merge(p1 + " " + p2 + " --no-plots --out " + freshDir("unlike-out")).code, 0);
 }
 
+// The office (an obstacle image) copied to two places, as two hosts hold it: their parts
+// merge though their scenario.ini name other paths; with another image under the same name
+// the scenario differs.
+TEST(CovMerge, TheScenarioHashIsOfTheImagesBytesNotOfTheirPaths) {
+  std::vector<std::string> copies;
+  for (const char* host : {"host-a", "host-b"}) {
+    const fs::path d = freshDir(host);
+    fs::create_directories(d / "maps");
+    fs::copy_file(scenario("office.ini"), d / "office.ini");
+    fs::copy_file(scenario("maps/office.png"), d / "maps" / "office.png");
+    copies.push_back(d.string());
+  }
+  auto part = [&](const std::string& host, const std::string& name, const std::string& shard) {
+    const std::string dir = freshDir(name);
+    const Outcome o = run(host + "/office.ini --set mission.duration=5 --seeds 2 --shard " + shard +
+                          " --no-plots --quiet --out " + dir);
+    EXPECT_EQ(o.code, 0) << o.out;
+    return dir;
+  };
+  const std::string a = part(copies[0], "office-1", "1/2"), b = part(copies[1], "office-2", "2/2");
+  EXPECT_NE(readText(a + "/scenario.ini"), readText(b + "/scenario.ini"));  // the paths
+  EXPECT_EQ(readJson(a + "/part.json")["scenario_hash"],
+            readJson(b + "/part.json")["scenario_hash"]);
+  Outcome o = merge(a + " " + b + " --no-plots --out " + freshDir("office-merged"));
+  EXPECT_EQ(o.code, 0) << o.out;
+  // The field's trees under the office's name.
+  fs::copy_file(scenario("maps/field.png"), copies[1] + "/maps/office.png",
+                fs::copy_options::overwrite_existing);
+  const std::string c = part(copies[1], "office-2-field", "2/2");
+  o = merge(a + " " + c + " --out " + freshDir("office-merged"));
+  EXPECT_EQ(o.code, 1);
+  EXPECT_NE(errorLine(o.out, "cov-merge").find("the parts differ in the scenario"),
+            std::string::npos)
+      << o.out;
+}
+
 TEST(CovMerge, AMissingOrOverlappingPartIsRefused) {
   // 9 seeds: thirds 1..3, 4..6, 7..9; halves 1..4, 5..9.
   const std::string t1 = makePart("tile-t1", 9, "1/3"), t2 = makePart("tile-t2", 9, "2/3"),
