@@ -89,6 +89,9 @@ bool AgentNode::onStep(const tick_t& m) {
   // which onRepeatedTick answers; not here.
   if (m.tick <= decidedTick_) return true;
   if (life_.ended()) return true;  // catching up after the end: nobody waits for a decision
+  // Realtime: no move from a pose older than --pose-timeout (onPoll commands zero): a measured
+  // pose keeps the tick it was taken at (docs/ROBOTS.md "The measured poses").
+  if (options_.mode == net::Mode::kRealtime && poseLag(m) > options_.poseTimeout) return true;
   const bool objectiveTick = static_cast<std::size_t>(m.tick) % periodSteps_ == 0;
   if (objectiveTick && objectivesTick_ < m.tick) {
     if (coordinatorGone()) {
@@ -148,6 +151,11 @@ void AgentNode::decide(const tick_t& m) {
   endpoint_.publish(net::kCommandChannel, commandMsg_);
 }
 
+double AgentNode::poseLag(const tick_t& m) const {
+  const pose_t& own = m.poses[static_cast<std::size_t>(id_)];
+  return static_cast<double>(m.tick - own.tick) * dt_ / options_.rtf;
+}
+
 void AgentNode::onRepeatedTick(const tick_t& m) {
   // cov-sim lacks an answer of this tick (our command, or another's): send ours again. Not
   // the delta: a replica that lacks it asks for it (docs/ARCHITECTURE.md "Repair").
@@ -162,7 +170,7 @@ void AgentNode::onPoll(double now) {
   // "Realtime"): its own pose, the last tick, older than --pose-timeout gives zero speed and
   // power, again every timeout while it lasts. Lockstep has no wall clock: it waits.
   if (options_.mode != net::Mode::kRealtime || decidedTick_ < 0) return;
-  const double age = tickAge(now);
+  const double age = tickAge(now) + (newestTick() ? poseLag(*newestTick()) : 0.0);
   if (age <= options_.poseTimeout) {
     if (stopSaid_)
       std::fprintf(stderr, "cov-agent-%d: a pose again (tick %lld): commanding again\n", id_,

@@ -51,6 +51,8 @@ class AgentNode final : public net::ReplicaNode {
   void onPoll(double now) override;
   void answerRepair(const repair_t& m) override;
   void decide(const tick_t& m);
+  /// How much older its own pose is than tick m [wall s]: 0 but for a stale measured pose.
+  double poseLag(const tick_t& m) const;
   void chooseLocally(const tick_t& m);
   void compareLocal();
 

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace cov {
@@ -44,10 +45,13 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
       map_(scenario.buildDomain(), scenario.A, scenario.B),
       powerName_(teamPowerName(scenario, options.power)),
       seed_(options.seed.value_or(scenario.seed)),
+      measuredPoses_(options.poses == net::Poses::kMeasured),
       coordinatorSeen_(net::nowSeconds()),
       keyframe_(map_.domain()),
       sentTicks_(1, net::repairWindowSteps(scenario.dt)) {
   if (agents_ <= 0) throw std::invalid_argument("cov-sim: the team has no agent");
+  if (measuredPoses_ && options_.mode != net::Mode::kRealtime)
+    throw std::invalid_argument("cov-sim: measured poses need the realtime mode");
   limits_ = net::messageLimits(scenario_, map_.domain());
   const std::vector<int> classes = teamClasses(scenario_);
   for (int c : classes) {
@@ -56,6 +60,7 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
     commanded_.push_back(power.get());
     truth_.emplace_back(makeActionShape(k.shape), std::move(power), k.motion, k.bodyRadius,
                         k.kinematics);
+    reach_.push_back(k.motion.radius);
   }
   kinematics_ = teamKinematics(scenario_);
   poses_ = teamPoses(scenario_, map_.domain(), seed_);
@@ -65,6 +70,11 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
   base_.assign(n, BaseCommand{});
   pathLengths_.assign(n, 0.0);
   commands_.resize(n);
+  localised_.resize(n);
+  poseTick_.assign(n, measuredPoses_ ? -1 : 0);
+  poseSeq_.assign(n, -1);
+  staleSaid_.assign(n, false);
+  offDomainSaid_.assign(n, false);
   present_.assign(n, false);
   ready_.assign(n, false);
   late_.assign(n, false);
@@ -83,6 +93,8 @@ SimNode::SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions
   endpoint_.subscribe<status_t>(net::kStatusChannel, &SimNode::onStatus, this, limits_);
   endpoint_.subscribe<repair_t>(net::kRepairChannel, &SimNode::onRepair, this, limits_);
   endpoint_.subscribe<map_tile_t>(net::kMapTileChannel, &SimNode::onTile, this, limits_);
+  if (measuredPoses_)
+    endpoint_.subscribe<pose_t>(net::kPoseChannel, &SimNode::onPose, this, limits_);
   created_ = net::nowSeconds();
   tickMsg_.n_agents = agents_;
   tickMsg_.poses.resize(n);
@@ -130,6 +142,7 @@ void SimNode::resume() {
     velocity_[k] = Vec2(p.vx, p.vy);
     pathLengths_[k] = p.path_length;
     present_[k] = p.present;
+    poseTick_[k] = p.tick;
     if (keyframe_.applied()[k] == tick_ - 1) contributors_.push_back(i);
   }
   minSeparation_ = closestPair(poses_);  // from here: the steps before are not ours
@@ -142,6 +155,86 @@ void SimNode::resume() {
                static_cast<long long>(keyframe_.number()), keyframe_.sender().c_str(),
                static_cast<long long>(teamTick_));
   start();
+}
+
+// A robot's localisation (docs/ROBOTS.md "The measured poses"): its newest pose in the domain
+// is held, with when it came; one that says it is lost (present = false) makes the robot's
+// pose stale at once.
+void SimNode::onPose(const pose_t& m) {
+  const auto k = static_cast<std::size_t>(m.agent);
+  // Off the domain: farther outside its rectangle than the robot's footprint reaches (a
+  // robot near the edge may be a little outside, its axle behind the controlled point).
+  const Domain::Geometry& g = map_.domain().geometry();
+  const double out = std::max({g.xMin - m.x, m.x - g.xMax, g.yMin - m.y, m.y - g.yMax});
+  if (out > reach_[k]) {
+    ++measuredCounts_.offDomain;
+    if (!offDomainSaid_[k])
+      std::fprintf(stderr, "cov-sim: robot %d: pose (%g, %g) off the domain: dropped\n", m.agent,
+                   m.x, m.y);
+    offDomainSaid_[k] = true;
+    return;
+  }
+  Measured& r = localised_[k];
+  if (m.boot < r.boot || (m.boot == r.boot && m.seq <= r.seq)) return;  // older than the one held
+  r.boot = m.boot;
+  r.seq = m.seq;
+  if (!m.present) {
+    ++measuredCounts_.lost;
+    r.wall = -std::numeric_limits<double>::infinity();
+    return;
+  }
+  r.have = true;
+  r.sampled = false;
+  r.pose = Pose{Vec2(m.x, m.y), wrapAngle(m.theta)};
+  r.velocity = Vec2(m.vx, m.vy);
+  r.tick = tick_;
+  r.wall = net::nowSeconds();
+  ++measuredCounts_.taken;
+}
+
+void SimNode::takeMeasured(std::int64_t tick, double now) {
+  for (int i = 0; i < agents_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    Measured& r = localised_[k];
+    if (!r.have) continue;  // none yet: not present, at the scenario's start
+    if (!r.sampled) {       // a pose since the last tick
+      // The path as the straight lines between its measured poses.
+      if (poseTick_[k] >= 0) pathLengths_[k] += (r.pose.p - poses_[k].p).norm();
+      poses_[k] = r.pose;
+      poseSeq_[k] = r.seq;
+      r.sampled = true;
+    }
+    // Fresh, the pose of this tick; else of the tick it came in, so that a receiver sees its
+    // age (the agent's --pose-timeout), and absent.
+    const bool fresh = now - r.wall <= options_.measuredTimeout;
+    poseTick_[k] = fresh ? tick : r.tick;
+    velocity_[k] = fresh ? r.velocity : Vec2(0, 0);
+    if (!fresh && !staleSaid_[k]) {
+      staleSaid_[k] = true;
+      ++measuredCounts_.stale;
+      if (std::isinf(r.wall))
+        std::fprintf(stderr, "cov-sim: robot %d: its localisation is lost: absent from tick %lld\n",
+                     i, static_cast<long long>(tick));
+      else
+        std::fprintf(stderr,
+                     "cov-sim: robot %d: its pose is %.2f s old, more than --measured-timeout "
+                     "%g s: absent from tick %lld\n",
+                     i, now - r.wall, options_.measuredTimeout, static_cast<long long>(tick));
+    } else if (fresh && staleSaid_[k]) {
+      staleSaid_[k] = false;
+      std::fprintf(stderr, "cov-sim: robot %d: a pose again at tick %lld\n", i,
+                   static_cast<long long>(tick));
+    }
+  }
+}
+
+bool SimNode::everyPoseIn() const {
+  if (!measuredPoses_) return true;
+  for (int i = 0; i < agents_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!localised_[k].have && !late_[k]) return false;
+  }
+  return true;
 }
 
 bool SimNode::waitsForObjectives(double now) const {
@@ -244,12 +337,20 @@ void SimNode::start() {
       present_[static_cast<std::size_t>(i)] = ready_[static_cast<std::size_t>(i)];
   phase_ = Phase::kRunning;
   runStart_ = net::nowSeconds();
+  if (measuredPoses_) {  // tick 0's poses; a robot without one is not expected in step 0
+    takeMeasured(tick_, runStart_);
+    for (int i = 0; i < agents_; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      present_[k] = present_[k] && poseTick_[k] == tick_;
+    }
+  }
   nextStepAt_ = runStart_ + dt_ / options_.rtf;
   if (!options_.quiet)
-    std::fprintf(stderr, "cov-sim: %s, %d agents, %lld steps, %s, mission \"%s\", seed %llu\n",
-                 scenario_.name.c_str(), agents_, static_cast<long long>(total_),
-                 net::modeName(options_.mode).c_str(), options_.mission.c_str(),
-                 static_cast<unsigned long long>(seed_));
+    std::fprintf(
+        stderr, "cov-sim: %s, %d agents, %lld steps, %s, mission \"%s\", seed %llu\n",
+        scenario_.name.c_str(), agents_, static_cast<long long>(total_),
+        (net::modeName(options_.mode) + (measuredPoses_ ? ", measured poses" : "")).c_str(),
+        options_.mission.c_str(), static_cast<unsigned long long>(seed_));
   publishStatus(status_t::RUNNING);
   publishMetrics();
   publishTick();
@@ -304,7 +405,7 @@ void SimNode::poll() {
     return;
   }
   if (phase_ == Phase::kWaiting) {
-    bool all = coordinatorReady_;
+    bool all = coordinatorReady_ && everyPoseIn();
     for (int i = 0; i < agents_; ++i)
       all = all && (ready_[static_cast<std::size_t>(i)] || late_[static_cast<std::size_t>(i)]);
     if (all) {
@@ -313,7 +414,8 @@ void SimNode::poll() {
       if (!coordinatorReady_)
         throw std::runtime_error("cov-sim: no cov-coordinator ready after " +
                                  std::to_string(options_.startTimeout) + " s");
-      std::fprintf(stderr, "cov-sim: warning: starting without the agents that are not ready\n");
+      std::fprintf(stderr, "cov-sim: warning: starting without the agents that are not ready%s\n",
+                   everyPoseIn() ? "" : " and the robots without a measured pose");
       start();
     }
     return;
@@ -366,7 +468,9 @@ void SimNode::poll() {
   while (phase_ == Phase::kRunning && now >= nextStepAt_) {
     for (int i = 0; i < agents_; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      present_[k] = commands_[k].have && now - commands_[k].wall <= options_.deadline;
+      // Measured: only with a fresh pose at this tick (takeMeasured).
+      present_[k] = commands_[k].have && now - commands_[k].wall <= options_.deadline &&
+                    (!measuredPoses_ || poseTick_[k] == tick_);
     }
     step();
     nextStepAt_ += dt_ / options_.rtf;
@@ -404,13 +508,17 @@ void SimNode::step() {
   // Step times t_k = k·dt, exact (CoverageMap::advanceTo), as Mission counts them.
   map_.advanceTo(static_cast<double>(tick_ + 1) * dt_);
   for (int i : contributors_) map_.applyPatch(truth_[static_cast<std::size_t>(i)].deposit());
-  for (int i : contributors_) {
-    const auto k = static_cast<std::size_t>(i);
-    const Kinematics& kin = kinematics_[k];
-    poses_[k] = kin.step(poses_[k], velocity_[k], base_[k], dt_);  // as Mission::step
-    pathLengths_[k] += kin.distance(velocity_[k], base_[k], dt_);
-    if (kin.unicycle())
-      velocity_[k] = base_[k].v * Vec2(std::cos(poses_[k].theta), std::sin(poses_[k].theta));
+  if (measuredPoses_) {
+    takeMeasured(tick_ + 1, net::nowSeconds());  // where the robots are, not where they went
+  } else {
+    for (int i : contributors_) {
+      const auto k = static_cast<std::size_t>(i);
+      const Kinematics& kin = kinematics_[k];
+      poses_[k] = kin.step(poses_[k], velocity_[k], base_[k], dt_);  // as Mission::step
+      pathLengths_[k] += kin.distance(velocity_[k], base_[k], dt_);
+      if (kin.unicycle())
+        velocity_[k] = base_[k].v * Vec2(std::cos(poses_[k].theta), std::sin(poses_[k].theta));
+    }
   }
   // Every robot's body after the step, as Mission counts it: O((2r/h + 3)²) cells per agent,
   // with obstacles only.
@@ -439,15 +547,17 @@ void SimNode::publishTick() {
     const auto k = static_cast<std::size_t>(i);
     pose_t& p = m.poses[k];
     p.agent = i;
-    p.tick = tick_;
-    p.t = m.t;
+    // Measured: a stale pose keeps the tick it was taken at (before any, tick 0's).
+    const std::int64_t at = measuredPoses_ ? std::max<std::int64_t>(poseTick_[k], 0) : tick_;
+    p.tick = at;
+    p.t = at == tick_ ? m.t : static_cast<double>(at) * dt_;
     p.x = poses_[k].p.x();
     p.y = poses_[k].p.y();
     p.vx = velocity_[k].x();
     p.vy = velocity_[k].y();
     p.theta = poses_[k].theta;
     p.path_length = pathLengths_[k];
-    p.present = present_[k];
+    p.present = present_[k] && (!measuredPoses_ || poseTick_[k] == tick_);
     p.mission = endpoint_.mission();
     p.sender = endpoint_.sender();
   }
@@ -528,6 +638,23 @@ void SimNode::finish(bool interrupted) {
                static_cast<long long>(metricsRepaired_), med * 1e6, p99 * 1e6,
                static_cast<unsigned long long>(latencies_.seen()));
   std::fprintf(stderr, "cov-sim: repair: %s\n", repair_.line().c_str());
+  if (measuredPoses_) {
+    const MeasuredCounters& c = measuredCounts_;
+    std::fprintf(stderr,
+                 "cov-sim: measured poses: taken %lld, off the domain %lld, lost %lld, stale "
+                 "%lld\n",
+                 static_cast<long long>(c.taken), static_cast<long long>(c.offDomain),
+                 static_cast<long long>(c.lost), static_cast<long long>(c.stale));
+    for (int i = 0; i < agents_; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      std::fprintf(stderr,
+                   "cov-sim: robot %d: last pose %.17g %.17g %.17g of tick %lld, pose_t seq %lld "
+                   "of %s\n",
+                   i, poses_[k].p.x(), poses_[k].p.y(), poses_[k].theta,
+                   static_cast<long long>(poseTick_[k]), static_cast<long long>(poseSeq_[k]),
+                   net::robotName(i).c_str());
+    }
+  }
   std::fprintf(stderr, "cov-sim: counters: %s\n", endpoint_.counters().line().c_str());
 }
 

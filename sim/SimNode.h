@@ -29,6 +29,9 @@ namespace cov {
 /// every dt/rtf wall seconds with the last command of each agent. Started while the team is
 /// running (their RUNNING statuses with a tick > 0: a restart), it resumes from the
 /// coordinator's keyframe: Λ, the tick and the poses (docs/ARCHITECTURE.md "Restarts").
+/// With measured poses (--poses measured, realtime only) it moves nobody: each tick carries
+/// each robot's newest pose_t from its localisation, and a robot whose pose is older than
+/// --measured-timeout is absent (docs/ROBOTS.md "The measured poses").
 class SimNode {
  public:
   SimNode(lcm::LCM& lcm, const Scenario& scenario, const net::NodeOptions& options);
@@ -58,6 +61,14 @@ class SimNode {
   /// The tick it resumed from (a restart into a running team), or -1.
   std::int64_t resumedAt() const { return resumedAt_; }
   const net::RepairCounters& repair() const { return repair_; }
+  /// --poses measured: the counts of the robots' pose_t.
+  struct MeasuredCounters {
+    std::int64_t taken{0};      //!< poses held as a robot's newest
+    std::int64_t offDomain{0};  //!< dropped: outside the domain's grid
+    std::int64_t lost{0};       //!< with present = false: the localisation lost
+    std::int64_t stale{0};      //!< times a robot turned absent for want of a fresh pose
+  };
+  const MeasuredCounters& measured() const { return measuredCounts_; }
 
  private:
   enum class Phase { kWaiting, kRunning, kDone };
@@ -67,6 +78,11 @@ class SimNode {
   void onStatus(const status_t& m);
   void onRepair(const repair_t& m);
   void onTile(const map_tile_t& m);
+  void onPose(const pose_t& m);
+  /// --poses measured: each robot's newest pose, when fresh, becomes its pose of `tick`.
+  void takeMeasured(std::int64_t tick, double now);
+  /// Every robot (but the late ones) has a measured pose, or poses are integrated.
+  bool everyPoseIn() const;
   void resume();
   bool waitsForObjectives(double now) const;
   /// Realtime start: every ready agent answered tick 0 and the coordinator sent its objectives.
@@ -117,6 +133,26 @@ class SimNode {
     double wall{0.0};        // when it arrived [s, steady]
   };
   std::vector<Held> commands_;
+  // --poses measured (docs/ROBOTS.md "The measured poses"): each robot's newest pose_t, and
+  // the tick its pose in poses_ is of (-1: none yet); integrated, always the current tick.
+  struct Measured {
+    bool have{false};
+    bool sampled{false};  // in poses_ already
+    Pose pose;
+    Vec2 velocity{0, 0};
+    std::int64_t boot{0};
+    std::int64_t seq{-1};
+    std::int64_t tick{0};  // cov-sim's tick when it came
+    double wall{0.0};      // when it came [s, steady]; -inf: its localisation is lost
+  };
+  bool measuredPoses_;
+  std::vector<Measured> localised_;
+  std::vector<std::int64_t> poseTick_;
+  std::vector<std::int64_t> poseSeq_;  // the seq of the pose_t poses_ holds
+  std::vector<bool> staleSaid_;
+  std::vector<bool> offDomainSaid_;
+  std::vector<double> reach_;  // each robot's footprint radius R: how far off the domain it may be
+  MeasuredCounters measuredCounts_;
   std::vector<bool> present_;  // took part in the last step / expected in this one
   std::vector<bool> ready_;    // agents that reported READY
   std::vector<bool> late_;     // not waited for at the start

@@ -1,16 +1,22 @@
 // The minimal adapter between the team and a differential-drive base (docs/ROBOTS.md "The base
 // adapter"): it listens to one agent's command_t, turns (v, ω) into wheel speeds, and holds
-// the wheels at zero when the last command is older than a timeout.
+// the wheels at zero when the last command is older than a timeout. With --simulate-base it
+// also plays the base and its localisation: it moves by its own wheels and publishes pose_t
+// (docs/ROBOTS.md "Playing the robot").
 #pragma once
 
+#include <cov/motion/Kinematics.h>
 #include <cov/net/Endpoint.h>
 #include <cov/scenario/Scenario.h>
 
 #include <cov/command_t.hpp>
+#include <cov/pose_t.hpp>
 #include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <random>
 #include <string>
 
 namespace cov::base {
@@ -53,6 +59,9 @@ class CommandFollower {
   Output at(double now) const;
 
   double timeout() const { return timeout_; }
+  /// From when the wheels hold at zero (the last command's arrival + the timeout; -inf
+  /// before the first command).
+  double holdsFrom() const;
 
  private:
   int agent_;
@@ -68,6 +77,31 @@ class CommandFollower {
 /// `wheels RIGHT LEFT run|hold TICK` (RIGHT, LEFT in rad/s, %.9g).
 void writeLine(std::FILE* out, const CommandFollower::Output& o);
 
+/// A differential-drive base moved by its wheels, as a robot's would be: wheel speeds held over
+/// an interval move it by the exact unicycle step (cov::unicycleStep, docs/MODEL.md §8) of
+/// v = r·(ω_r + ω_l)/2 and ω = r·(ω_r − ω_l)/L, each slowed by the slip factor (1 − slip).
+class SimulatedBase {
+ public:
+  /// @param rtf mission time units per wall second: wheels are per wall second, the pose's
+  ///   velocity per time unit
+  SimulatedBase(const Pose& start, const BaseGeometry& base, double slip, double rtf);
+  /// Holds `wheels` [rad per wall s] for `seconds` wall seconds.
+  void drive(const WheelSpeeds& wheels, double seconds);
+  const Pose& pose() const { return pose_; }
+  /// Its velocity over the last drive [units/time]: v·(cos θ, sin θ) at the pose reached.
+  const Vec2& velocity() const { return velocity_; }
+  /// The distance travelled since the start [units]: the arcs' lengths.
+  double pathLength() const { return path_; }
+
+ private:
+  Pose pose_;
+  BaseGeometry base_;
+  double grip_;  // 1 − slip
+  double rtf_;
+  Vec2 velocity_{0, 0};
+  double path_{0.0};
+};
+
 /// What the program is told.
 struct AdapterOptions {
   int agent{-1};
@@ -77,11 +111,17 @@ struct AdapterOptions {
   std::string mission{"cov"};
   int queueCapacity{100};
   std::shared_ptr<const net::TeamKey> key;  //!< the team's key, or none
+  bool simulateBase{false};  //!< play the base and its localisation (SimulatedBase, pose_t)
+  std::uint64_t seed{0};     //!< the team's seed: the start the scenario draws for the robot
+  double slip{0.0};          //!< the base moves at (1 − slip) of its wheels' speed
+  double poseNoise{0.0};     //!< the published x, y: the base's + N(0, noise²) [units]
 };
 
 /// The LCM side: an Endpoint named after the agent's base (`cov-base-<id>`) subscribed to
 /// COV_COMMAND with the receivers' checks against the scenario (net::isValid), so a command
-/// of another mission, a malformed or forged one is counted and never moves the wheels.
+/// of another mission, a malformed or forged one is counted and never moves the wheels. With
+/// simulateBase, a SimulatedBase driven by the wheels it outputs, whose pose it publishes as
+/// the robot's localisation (`cov-robot-<id>`, COV_POSE).
 class BaseAdapter {
  public:
   using Clock = std::function<double()>;
@@ -99,11 +139,27 @@ class BaseAdapter {
   }
   const net::Counters& counters() const { return endpoint_.counters(); }
 
+  /// simulateBase: drives the base to now with the wheels it held, and publishes its pose
+  /// (pose_t: the tick of the command followed, -1 before; present). @return the message.
+  const pose_t& publishPose();
+  /// simulateBase: the base, driven to the last call of publishPose or onCommand.
+  const SimulatedBase* base() const { return base_ ? &*base_ : nullptr; }
+
  private:
+  /// Moves the base over [drivenTo_, now] by the wheels the follower held then.
+  void drive(double now);
+
   net::Endpoint endpoint_;
   CommandFollower follower_;
   Clock now_;
   bool fresh_{false};
+  double dt_;
+  std::optional<SimulatedBase> base_;
+  std::unique_ptr<net::Endpoint> localisation_;
+  double drivenTo_{0.0};
+  double poseNoise_;
+  std::mt19937_64 noise_;
+  pose_t poseMsg_;
 };
 
 }  // namespace cov::base

@@ -237,13 +237,17 @@ class Reader {
   bool ok_{true};
 };
 
+// A pose_t's fields after its header: agent, tick, t, x, y, vx, vy, theta, path_length,
+// present.
+constexpr int kPoseFields = 4 + 8 + 8 + 40 + 8 + 1;
+
 // `n` pose_t structs (nested: no fingerprint of their own).
 void poses(Reader& r, std::int32_t n) {
-  // header (utime, two string lengths, seq, boot), then the fields below
-  if (!r.plausible(n, 8 + 4 + 4 + 8 + 8 + 4 + 8 + 8 + 40 + 8 + 1)) return;
+  // header (utime, two string lengths, seq, boot), then the fields
+  if (!r.plausible(n, 8 + 4 + 4 + 8 + 8 + kPoseFields)) return;
   for (std::int32_t i = 0; i < n && r.ok(); ++i) {
     r.header();
-    r.skip(4 + 8 + 8 + 40 + 8 + 1);  // agent, tick, t, x, y, vx, vy, theta, path_length, present
+    r.skip(kPoseFields);
   }
 }
 
@@ -256,6 +260,14 @@ bool arraysFit(const tick_t*, const void* data, int size) {
   r.skip(8 + 8 + 8);  // tick, t, total_ticks
   poses(r, r.i32());
   r.array(r.i32(), 4);
+  return r.ok();
+}
+
+bool arraysFit(const pose_t*, const void* data, int size) {
+  Reader r(data, size);
+  r.skip(8);
+  r.header();
+  r.skip(kPoseFields);
   return r.ok();
 }
 
@@ -420,9 +432,12 @@ bool isValid(const tick_t& m, const MessageLimits& l) {
   if (m.sender != kSimName || m.n_agents != l.agents || m.total_ticks != l.totalTicks ||
       !tickTimeOk(m.tick, m.t, l) || !posesValid(m.poses))
     return false;
+  // A pose of this tick, or an older one (a robot's last measured pose, cov-sim --poses
+  // measured) with its tick's time.
   for (int i = 0; i < m.n_agents; ++i) {
     const pose_t& p = m.poses[static_cast<std::size_t>(i)];
-    if (p.tick != m.tick || p.t != m.t) return false;
+    if (p.tick == m.tick ? p.t != m.t : p.tick > m.tick || !tickTimeOk(p.tick, p.t, l))
+      return false;
   }
   int prev = -1;
   for (int c : m.contributors) {
@@ -430,6 +445,13 @@ bool isValid(const tick_t& m, const MessageLimits& l) {
     prev = c;
   }
   return true;
+}
+
+bool isValid(const pose_t& m, const MessageLimits& l) {
+  const bool whenOk = m.tick == -1 ? m.t == 0.0 : tickTimeOk(m.tick, m.t, l);
+  return agentOk(m.agent, l) && robotOf(m.sender, l.agents) == m.agent && whenOk && finite(m.x) &&
+         finite(m.y) && finite(m.vx) && finite(m.vy) && finite(m.theta) && finite(m.path_length) &&
+         m.path_length >= 0.0;
 }
 
 bool isValid(const command_t& m, const MessageLimits& l) {

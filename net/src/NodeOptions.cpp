@@ -15,6 +15,16 @@ Mode modeFromName(const std::string& name) {
 
 std::string modeName(Mode mode) { return mode == Mode::kLockstep ? "lockstep" : "realtime"; }
 
+Poses posesFromName(const std::string& name) {
+  if (name == "integrated") return Poses::kIntegrated;
+  if (name == "measured") return Poses::kMeasured;
+  throw UsageError("--poses \"" + name + "\": expected integrated or measured");
+}
+
+std::string posesName(Poses poses) {
+  return poses == Poses::kIntegrated ? "integrated" : "measured";
+}
+
 const std::string& nodeOptionsHelp() {
   static const std::string help =
       "  --lcm-url URL       LCM provider (default: $LCM_DEFAULT_URL, else LCM's default);\n"
@@ -34,7 +44,13 @@ const std::string& nodeOptionsHelp() {
       "  --pose-timeout S    cov-agent, realtime: when its own pose (the last tick_t) is\n"
       "                      older than S wall seconds it commands zero speed and power,\n"
       "                      again every S until a tick comes (1)\n"
-      "  --start-timeout S   cov-sim waits this long for the team to be ready (15)\n"
+      "  --poses P           cov-sim: integrated (default: it moves the robots by their\n"
+      "                      commands) or measured (realtime only: each robot's pose is the\n"
+      "                      newest pose_t of its localisation cov-robot-<i> on COV_POSE)\n"
+      "  --measured-timeout S  cov-sim, --poses measured: a robot whose newest pose is older\n"
+      "                      than S wall seconds is absent until poses come again (0.5)\n"
+      "  --start-timeout S   cov-sim waits this long for the team (and, measured, for\n"
+      "                      every robot's first pose) to be ready (15)\n"
       "  --keyframe-every T  coordinator keyframes [time units] (10)\n"
       "  --tile N            keyframe tile side [cells] (64)\n"
       "  --sample-every T    Λ quantiles in metrics_t [time units] (5)\n"
@@ -93,6 +109,10 @@ NodeOptions parseNodeOptions(int argc, char** argv, bool needsId) {
       o.deadline = parseNumber(a, value(), 1e-3);
     else if (a == "--pose-timeout")
       o.poseTimeout = parseNumber(a, value(), 1e-3);
+    else if (a == "--poses")
+      o.poses = posesFromName(value());
+    else if (a == "--measured-timeout")
+      o.measuredTimeout = parseNumber(a, value(), 1e-3);
     else if (a == "--start-timeout")
       o.startTimeout = parseNumber(a, value(), 0.0);
     else if (a == "--keyframe-every")
@@ -126,6 +146,10 @@ NodeOptions parseNodeOptions(int argc, char** argv, bool needsId) {
   if (needsId && o.agentId < 0) throw UsageError("--id is required");
   if (!needsId && o.agentId >= 0) throw UsageError("--id is for cov-agent only");
   if (o.mission.empty()) throw UsageError("--mission must not be empty");
+  if (o.poses == Poses::kMeasured && o.mode != Mode::kRealtime)
+    throw UsageError(
+        "--poses measured needs --mode realtime: lockstep moves the world only once every "
+        "command is in, and a robot's localisation does not wait");
   o.url = resolveLcmUrl(url);
   o.keyFile = resolveKeyFile(o.keyFile);  // handed on as it is (nodeArguments)
   o.key = loadTeamKey(o.keyFile);
@@ -143,6 +167,9 @@ std::vector<std::string> nodeArguments(const NodeOptions& o) {
                      fmt(o.keyframeEvery), "--tile", std::to_string(o.tileSize), "--sample-every",
                      fmt(o.sampleEvery), "--drain", fmt(o.drain), "--queue",
                      std::to_string(o.queueCapacity)});
+  if (o.poses == Poses::kMeasured)  // only then: the default's command lines stay as they were
+    a.insert(a.end(),
+             {"--poses", posesName(o.poses), "--measured-timeout", fmt(o.measuredTimeout)});
   if (o.quiet) a.push_back("--quiet");
   if (!o.keyFile.empty()) a.insert(a.end(), {"--key-file", o.keyFile});
   return a;

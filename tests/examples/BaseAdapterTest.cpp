@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "BaseAdapter.h"
@@ -107,15 +108,21 @@ TEST(BaseAdapter, WritesTheDocumentedLine) {
 
 // The adapter on the bus: agent 1's command from cov-agent-1 gives its wheels; another
 // mission's, a forged sender's and agent 0's do not; silence past the timeout gives zero.
-TEST(BaseAdapter, ACommandOnTheBusDrivesTheWheelsAndSilenceStopsThem) {
-  test::Stage stage;
-  const Scenario scenario = test::twoAgents(10.0);
-  double clock = 100.0;
+// Agent 1's base, L = 0.4, r = 0.1, a timeout of 0.5 s, on the stages' mission.
+AdapterOptions agent1() {
   AdapterOptions o;
   o.agent = 1;
   o.base = BaseGeometry{0.4, 0.1};
   o.timeout = 0.5;
   o.mission = test::kMission;
+  return o;
+}
+
+TEST(BaseAdapter, ACommandOnTheBusDrivesTheWheelsAndSilenceStopsThem) {
+  test::Stage stage;
+  const Scenario scenario = test::twoAgents(10.0);
+  double clock = 100.0;
+  const AdapterOptions o = agent1();
   BaseAdapter adapter(stage.lcm, scenario, o, [&clock] { return clock; });
   EXPECT_TRUE(adapter.output().holding);
 
@@ -182,6 +189,91 @@ TEST(BaseAdapter, WithTheTeamKeyTakesOnlySealedCommands) {
   test::pump(lcm);
   EXPECT_FALSE(adapter.output().holding);
   EXPECT_NEAR(adapter.output().wheels.left, 2.0, 1e-12);
+}
+
+// The base moved by its wheels, by hand: L = 0.4, r = 0.1; wheels 7 and 3 rad/s are v = 0.5,
+// ω = 1 per wall second, an arc of radius 0.5: over 0.5 s from (1, 2), θ = 0, it reaches
+// θ = 0.5 at (1 + 0.5·sin 0.5, 2 + 0.5·(1 − cos 0.5)), 0.25 along; at rtf 2 its velocity is
+// 0.25 per time unit along θ. Equal wheels 5 and 5 go straight: 0.5·0.2 = 0.1 further.
+// From (1, 2) at θ = 0 along the arc of radius 0.5 through the angle `a`.
+void expectArc(const SimulatedBase& b, double a) {
+  EXPECT_NEAR(b.pose().theta, a, 1e-15);
+  EXPECT_NEAR(b.pose().p.x(), 1.0 + 0.5 * std::sin(a), 1e-15);
+  EXPECT_NEAR(b.pose().p.y(), 2.0 + 0.5 * (1.0 - std::cos(a)), 1e-15);
+  EXPECT_NEAR(b.pathLength(), 0.5 * a, 1e-15);
+}
+
+TEST(SimulatedBase, MovesAlongTheArcOfItsWheelsSlowedByItsSlip) {
+  const BaseGeometry geometry{0.4, 0.1};
+  SimulatedBase b(Pose{Vec2(1, 2), 0.0}, geometry, 0.0, 2.0);
+  b.drive(WheelSpeeds{7.0, 3.0}, 0.5);
+  expectArc(b, 0.5);
+  EXPECT_NEAR(b.velocity().x(), 0.25 * std::cos(0.5), 1e-15);
+  EXPECT_NEAR(b.velocity().y(), 0.25 * std::sin(0.5), 1e-15);
+  const Vec2 p = b.pose().p;
+  b.drive(WheelSpeeds{5.0, 5.0}, 0.2);
+  EXPECT_NEAR((b.pose().p - p).x(), 0.1 * std::cos(0.5), 1e-15);
+  EXPECT_NEAR((b.pose().p - p).y(), 0.1 * std::sin(0.5), 1e-15);
+  EXPECT_EQ(b.pose().theta, 0.5);
+  EXPECT_NEAR(b.pathLength(), 0.35, 1e-15);
+  b.drive(WheelSpeeds{}, 1.0);  // held
+  EXPECT_NEAR((b.pose().p - p).norm(), 0.1, 1e-15);
+  EXPECT_EQ(b.velocity().norm(), 0.0);
+
+  // Slip 0.2: v = 0.4, ω = 0.8, the same radius 0.5; over 0.5 s the angle 0.4.
+  SimulatedBase slipping(Pose{Vec2(1, 2), 0.0}, geometry, 0.2, 1.0);
+  slipping.drive(WheelSpeeds{7.0, 3.0}, 0.5);
+  expectArc(slipping, 0.4);
+}
+
+// --simulate-base on memq://: agent 1's unicycle starts where the scenario puts it (15, 5),
+// heading 0.5; a command v = 0.5 (ω = 0) taken at 100 s moves it 0.5·0.5 = 0.25 along its
+// heading until the 0.5 s timeout, then it stays; each pose goes out on COV_POSE from
+// cov-robot-1 with the command's tick. A single integrator's base cannot be played.
+TEST(BaseAdapter, PlaysTheRobotsBaseAndLocalisation) {
+  test::Stage stage;
+  Scenario scenario = test::twoAgents(10.0);
+  double clock = 100.0;
+  AdapterOptions o = agent1();
+  o.simulateBase = true;
+  EXPECT_THROW(BaseAdapter(stage.lcm, scenario, o, [&clock] { return clock; }),
+               std::invalid_argument);
+  scenario.classes[0].kinematics.model = KinematicsParams::kUnicycle;
+  scenario.classes[0].headings = {0.0, 0.5};
+  BaseAdapter adapter(stage.lcm, scenario, o, [&clock] { return clock; });
+  test::Inbox<pose_t> poses;
+  poses.listen(stage.listener, net::kPoseChannel);
+
+  const pose_t& first = adapter.publishPose();
+  EXPECT_EQ(first.x, 15.0);
+  EXPECT_EQ(first.y, 5.0);
+  EXPECT_EQ(first.theta, 0.5);
+  EXPECT_EQ(first.tick, -1);
+  command_t m = commandOf(1, 3, 0.5, 0.0);
+  stage.agent1.publish(net::kCommandChannel, m);
+  test::pump(stage.lcm);
+  clock = 100.3;
+  adapter.publishPose();
+  clock = 101.0;  // past the timeout (100.5)
+  adapter.publishPose();
+  test::pump(stage.lcm);
+  ASSERT_EQ(poses.got.size(), 3u);
+  const pose_t& moving = poses.got[1];
+  EXPECT_EQ(moving.sender, net::robotName(1));
+  EXPECT_EQ(moving.agent, 1);
+  EXPECT_EQ(moving.tick, 3);
+  EXPECT_NEAR(moving.t, 0.3, 1e-15);
+  EXPECT_TRUE(moving.present);
+  EXPECT_NEAR(moving.x, 15.0 + 0.15 * std::cos(0.5), 1e-12);
+  EXPECT_NEAR(moving.y, 5.0 + 0.15 * std::sin(0.5), 1e-12);
+  EXPECT_NEAR(moving.vx, 0.5 * std::cos(0.5), 1e-12);
+  const pose_t& held = poses.got[2];
+  EXPECT_NEAR(held.x, 15.0 + 0.25 * std::cos(0.5), 1e-12);
+  EXPECT_NEAR(held.y, 5.0 + 0.25 * std::sin(0.5), 1e-12);
+  EXPECT_NEAR(held.path_length, 0.25, 1e-12);
+  EXPECT_EQ(held.vx, 0.0);
+  EXPECT_EQ(held.theta, 0.5);
+  EXPECT_LT(poses.got[1].seq, held.seq);
 }
 
 }  // namespace

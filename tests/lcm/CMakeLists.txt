@@ -54,7 +54,8 @@ set_tests_properties(lcm.multiprocess.lockstep_equals_inprocess_safety PROPERTIE
 foreach(t realtime_completes late_agent other_mission sigint_stops_children child_dies
           absent_agent_recovers hosts_lockstep hosts_realtime hosts_lockstep_loss hosts_partition
           lossy_truth_report agent_restart coordinator_restart sim_restart launch_restarts
-          lossy_lockstep lossy_realtime hosts_lossy_realtime keyed_bus pose_timeout)
+          lossy_lockstep lossy_realtime hosts_lossy_realtime keyed_bus pose_timeout
+          measured_poses)
   add_test(NAME lcm.multiprocess.${t}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${COV_LCM_BIN} ${COV_SIM1}
                    ${COV_LCM_WORK}/${t})
@@ -72,4 +73,5 @@ set_tests_properties(lcm.multiprocess.absent_agent_recovers lcm.multiprocess.rea
                      lcm.multiprocess.sim_restart lcm.multiprocess.launch_restarts
                      lcm.multiprocess.lossy_lockstep lcm.multiprocess.lossy_realtime
                      lcm.multiprocess.hosts_lossy_realtime lcm.multiprocess.pose_timeout
+                     lcm.multiprocess.measured_poses
                      PROPERTIES RUN_SERIAL TRUE)

@@ -371,6 +371,10 @@ TEST(Messages, ArraysFitFollowsEveryMessageLayout) {
   EXPECT_TRUE(fits(r));
   command_t c;
   EXPECT_TRUE(fits(c));
+  pose_t p;
+  p.mission = "mission";
+  p.sender = "cov-robot-1";
+  EXPECT_TRUE(fits(p));
   status_t st;
   st.process = "cov-sim";
   EXPECT_TRUE(fits(st));
@@ -492,7 +496,16 @@ TEST(Messages, TicksAndTimesLieInTheReceiversMissionWithTheirTimesTheirTicksTime
   for (auto& p : m.poses) p.t = m.t;
   EXPECT_TRUE(isValid(m, kLimits));
   m = t;
-  m.poses[1].tick = 999;  // a pose of another tick
+  m.poses[1].tick = 999;  // a pose of another tick at this tick's time
+  EXPECT_FALSE(isValid(m, kLimits));
+  m.poses[1].t = 99.9;  // of an older tick with its time: a stale measured pose
+  EXPECT_TRUE(isValid(m, kLimits));
+  m = t;
+  m.tick = 999;
+  m.t = 99.9;
+  for (auto& p : m.poses) p.tick = m.tick, p.t = m.t;
+  m.poses[2].tick = 1000;  // of a later tick
+  m.poses[2].t = 100.0;
   EXPECT_FALSE(isValid(m, kLimits));
   m = t;
   m.sender = kCoordinatorName;  // ticks are cov-sim's
@@ -584,6 +597,45 @@ TEST(Messages, EachMessageComesFromTheRolesThatPublishIt) {
   EXPECT_EQ(agentOf("cov-agent-1x", 3), -1);
   EXPECT_EQ(agentOf("cov-agent-99999999999", 3), -1);
   EXPECT_EQ(agentOf("cov-sim", 3), -1);
+
+  EXPECT_EQ(robotOf("cov-robot-2", 3), 2);
+  EXPECT_EQ(robotOf("cov-robot-02", 3), -1);
+  EXPECT_EQ(robotOf("cov-agent-2", 3), -1);
+  EXPECT_EQ(robotOf(robotName(1), 3), 1);
+
+  // A measured pose from robot i's localisation only, of a tick of the mission or -1 (t 0).
+  pose_t p{};
+  p.sender = robotName(2);
+  p.agent = 2;
+  p.tick = -1;
+  EXPECT_TRUE(isValid(p, kLimits));
+  p.tick = 1000;
+  p.t = 100.0;
+  EXPECT_TRUE(isValid(p, kLimits));
+  pose_t q = p;
+  q.agent = 1;  // robot 2's localisation giving robot 1's pose
+  EXPECT_FALSE(isValid(q, kLimits));
+  q = p;
+  q.sender = agentName(2);  // the agent is not its localisation
+  EXPECT_FALSE(isValid(q, kLimits));
+  q = p;
+  q.tick = 1001;  // past the mission's end
+  q.t = 100.1;
+  EXPECT_FALSE(isValid(q, kLimits));
+  q = p;
+  q.tick = -1;  // no tick, with a time
+  EXPECT_FALSE(isValid(q, kLimits));
+  for (double pose_t::*f :
+       {&pose_t::x, &pose_t::y, &pose_t::vx, &pose_t::vy, &pose_t::theta, &pose_t::path_length}) {
+    q = p;
+    q.*f = std::nan("");
+    EXPECT_FALSE(isValid(q, kLimits));
+    q.*f = std::numeric_limits<double>::infinity();
+    EXPECT_FALSE(isValid(q, kLimits));
+  }
+  q = p;
+  q.path_length = -1.0;
+  EXPECT_FALSE(isValid(q, kLimits));
 
   command_t c{};
   c.sender = agentName(0);

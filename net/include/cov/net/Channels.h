@@ -12,5 +12,6 @@ inline constexpr const char* kMapTileChannel = "COV_MAP_TILE";       //!< map_ti
 inline constexpr const char* kMetricsChannel = "COV_METRICS";        //!< metrics_t, cov-sim
 inline constexpr const char* kStatusChannel = "COV_STATUS";          //!< status_t, everyone
 inline constexpr const char* kRepairChannel = "COV_REPAIR";          //!< repair_t, any receiver
+inline constexpr const char* kPoseChannel = "COV_POSE";  //!< pose_t, each robot's localisation
 
 }  // namespace cov::net

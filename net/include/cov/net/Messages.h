@@ -14,6 +14,7 @@
 #include <cov/map_tile_t.hpp>
 #include <cov/metrics_t.hpp>
 #include <cov/objectives_t.hpp>
+#include <cov/pose_t.hpp>
 #include <cov/repair_t.hpp>
 #include <cov/status_t.hpp>
 #include <cov/tick_t.hpp>
@@ -90,6 +91,10 @@ MessageLimits messageLimits(const Scenario& scenario, const Domain& domain);
 /// Whether `t` is the time `expected` (a tick · dt) to rounding: within 10⁻⁶·dt + 10⁻¹²·|t|.
 bool isTimeOf(double t, double expected, double dt);
 bool isValid(const tick_t& m, const MessageLimits& l);
+/// A robot's measured pose on COV_POSE (docs/ROBOTS.md "The measured poses"): from
+/// robotName(agent), its tick in [-1, total_ticks] with its time (0 for -1), every number
+/// finite, path_length >= 0. Whether it lies in the domain is the receiver's to judge.
+bool isValid(const pose_t& m, const MessageLimits& l);
 bool isValid(const command_t& m, const MessageLimits& l);
 bool isValid(const coverage_delta_t& m, const MessageLimits& l);
 bool isValid(const objectives_t& m, const MessageLimits& l);
@@ -104,6 +109,7 @@ bool isValid(const repair_t& m, const MessageLimits& l);
 /// string of its length - 1 bytes, 2^31 - 1 of them for a length of -2^31 (docs/PLATFORM.md
 /// "LCM"): a receiver must refuse them first.
 bool arraysFit(const tick_t*, const void* data, int size);
+bool arraysFit(const pose_t*, const void* data, int size);
 bool arraysFit(const command_t*, const void* data, int size);
 bool arraysFit(const status_t*, const void* data, int size);
 bool arraysFit(const coverage_delta_t*, const void* data, int size);

@@ -22,6 +22,14 @@ enum class Mode {
 Mode modeFromName(const std::string& name);  //!< "lockstep" or "realtime"; @throw UsageError
 std::string modeName(Mode mode);
 
+/// Where cov-sim's poses come from (docs/ROBOTS.md "The measured poses").
+enum class Poses {
+  kIntegrated,  //!< from the commands: cov-sim moves the robots (simulation)
+  kMeasured,    //!< from each robot's localisation (pose_t on COV_POSE): a real team; realtime
+};
+Poses posesFromName(const std::string& name);  //!< "integrated" or "measured"; @throw UsageError
+std::string posesName(Poses poses);
+
 using cov::UsageError;  // the project's one command-line error (cov/util/CommandLine.h)
 
 /// What cov-sim, cov-agent and cov-coordinator are told (the same flags for all three).
@@ -35,7 +43,10 @@ struct NodeOptions {
   std::optional<PowerParams> power;   //!< --power variable|K: replaces every class's law
   double rtf{1.0};                    //!< --rtf: mission time units per wall second (realtime)
   double deadline{2.0};               //!< --deadline: wall s before an agent is marked absent
-  double poseTimeout{1.0};     //!< --pose-timeout: an agent's own pose this old [s]: zero command
+  double poseTimeout{1.0};  //!< --pose-timeout: an agent's own pose this old [s]: zero command
+  Poses poses{Poses::kIntegrated};  //!< --poses (cov-sim)
+  double measuredTimeout{
+      0.5};                    //!< --measured-timeout: a robot's measured pose this old [s]: absent
   double startTimeout{15.0};   //!< --start-timeout: cov-sim waits this for the team [s]
   double keyframeEvery{10.0};  //!< --keyframe-every: between keyframes [time units]
   int tileSize{64};            //!< --tile: keyframe tiles are tile×tile cells
@@ -55,7 +66,8 @@ struct NodeOptions {
 const std::string& nodeOptionsHelp();
 
 /// Parses argv[1..] and loads the key file. `needsId`: --id is required (cov-agent).
-/// @throw UsageError naming the flag and the value; std::runtime_error for a bad key file.
+/// @throw UsageError naming the flag and the value (also --poses measured without --mode
+/// realtime); std::runtime_error for a bad key file.
 NodeOptions parseNodeOptions(int argc, char** argv, bool needsId);
 
 /// Power settings from a --power value: "variable" (the classes' own C, q, K bounds are kept
