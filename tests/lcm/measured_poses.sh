@@ -92,7 +92,7 @@ kill -STOP "${adapters[1]}"
 sleep 2
 kill -CONT "${adapters[1]}"
 finish silent
-grep -E 'robot 1: (its pose|a pose again)|cov-agent-.: (own pose|a pose again)' "$out/launch.log"
+grep -E 'robot 1: (its pose|a pose again)|cov-agent-.: (own pose|a pose again)' "$out/launch.log" || true
 [ "$(grep -c 'cov-sim: robot 1: its pose is' "$out/launch.log")" -eq 1 ] ||
   fail "robot 1 not absent exactly once"
 age=$(sed -nE 's/.*robot 1: its pose is ([0-9.]+) s old.*absent from tick ([0-9]+)$/\1/p' \
