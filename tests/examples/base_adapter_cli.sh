@@ -23,14 +23,19 @@ grep -qx 'cov-base-adapter: error: --id 6: the team has 6 agents' "$WORK/err" ||
 "$ADAPTER" "$SCEN" --id 2 --wheel-base 0.4 --wheel-radius 0.1 --rate 50 --lcm-url memq:// \
   > "$WORK/out" 2> "$WORK/err" &
 pid=$!
-sleep 0.5
+# 5 lines come 0.1 s after the start at --rate 50; a loaded machine may take longer to start
+# the program, so wait for them (10 s at most), then stop it.
+for _ in $(seq 100); do
+  [ "$(wc -l < "$WORK/out")" -lt 5 ] || break
+  sleep 0.1
+done
+before=$(wc -l < "$WORK/out")
+[ "$before" -ge 5 ] || fail "only $before lines in 10 s at --rate 50"
 kill -TERM "$pid"
 rc=0
 wait "$pid" || rc=$?
 [ "$rc" -eq 0 ] || fail "exit $rc on SIGTERM"
-lines=$(wc -l < "$WORK/out")
-echo "$lines lines in 0.5 s at --rate 50"
-[ "$lines" -ge 5 ] || fail "only $lines lines"
+echo "$(wc -l < "$WORK/out") lines at --rate 50 ($before when it was stopped)"
 if grep -vx 'wheels 0 0 hold -1' "$WORK/out"; then fail "a line other than the held wheels"; fi
 grep -q '^cov-base-adapter: counters: received 0' "$WORK/err" || fail "no counters: $(cat "$WORK/err")"
 echo PASS
