@@ -4,6 +4,7 @@
 //   COV_VECTOR_PATH=baseline build/bin/cov-bench   (the SSE2 code on an AVX2 machine)
 #include <benchmark/benchmark.h>
 #include <cov/mission/Mission.h>
+#include <cov/objectives/BlobObjectiveSelector.h>
 #include <cov/util/VectorPath.h>
 
 #include <memory>
@@ -91,13 +92,16 @@ BENCHMARK(BM_ObjectiveUpdate)
 // from one update to the next). Arg 2 = 0: the mission's own objectives never recomputed, after
 // 300 time units (the Speed table's 100 × 100 row); 1: recomputed every time unit too, as in a
 // run, after 100 time units of such updates (a mission without them sends every agent to the
-// first objective, and its map is no run's).
+// first objective, and its map is no run's). Arg 3 = 1: π⁰ scanned over every cell
+// (BlobScan::full) instead of the changed tiles only.
 void BM_ObjectiveUpdateIncremental(benchmark::State& state) {
   const double side = static_cast<double>(state.range(0));
   const int agents = static_cast<int>(state.range(1));
   const bool steered = state.range(2) != 0;
   cov::Mission m(scaledScenario(side, agents, steered ? 1.0 : 1e9, 1e5));
-  auto selector = cov::makeObjectiveSelector(cov::ObjectiveParams{});
+  auto selector = std::make_unique<cov::BlobObjectiveSelector>(
+      cov::ObjectiveParams{}, cov::BlobLabelling::automatic,
+      state.range(3) != 0 ? cov::BlobScan::full : cov::BlobScan::incremental);
   std::vector<cov::ObjectiveAssignment> out;
   for (int k = 0; k < (steered ? 1000 : 3000); ++k) {
     if (steered && k % 10 == 0) selector->update(m.map(), m.positions(), out);
@@ -111,10 +115,12 @@ void BM_ObjectiveUpdateIncremental(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ObjectiveUpdateIncremental)
-    ->Args({100, 6, 0})
-    ->Args({100, 6, 1})
-    ->Args({3000, 200, 1})
-    ->Args({10000, 1000, 1})
+    ->Args({100, 6, 0, 0})
+    ->Args({100, 6, 1, 0})
+    ->Args({100, 6, 1, 1})
+    ->Args({3000, 200, 1, 0})
+    ->Args({3000, 200, 1, 1})
+    ->Args({10000, 1000, 1, 0})
     ->Unit(benchmark::kMicrosecond);
 
 // Steps of a running mission with the objectives recomputed every time unit (one update in

@@ -1,6 +1,7 @@
 #include <cov/core/CoverageMap.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -21,6 +22,14 @@ CoverageMap::CoverageMap(std::shared_ptr<const Domain> domain, double A, double 
   const auto& g = domain_->geometry();
   const double zero = 0.0;
   m_.setSize(g.xMin, g.xMax, g.yMin, g.yMax, g.resolution, &zero);
+  tilesX_ = (domain_->sizeX() + kTile - 1) >> kTileShift;
+  tilesY_ = (domain_->sizeY() + kTile - 1) >> kTileShift;
+  tileWrites_.assign(static_cast<std::size_t>(tilesX_) * static_cast<std::size_t>(tilesY_), 0);
+}
+
+std::uint64_t CoverageMap::Generation::next() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
 }
 
 double CoverageMap::depositGain(double dt) const {
@@ -55,6 +64,7 @@ void CoverageMap::advanceTo(double t) {
 void CoverageMap::renormalise() {
   // Folds s into M and recomputes the running sums exactly, which also clears the rounding
   // that the incremental updates of S1 and S2 accumulated. O(cells).
+  generation_.id = Generation::next();
   const Domain& d = *domain_;
   s1_ = 0.0;
   s2_ = 0.0;
@@ -174,6 +184,11 @@ void CoverageMap::applyPatch(const CoveragePatch& patch) {
                   std::min(d.sizeY(), patch.cy0 + patch.height),
                   m_.cells()};
   if (q.x1 <= q.x0 || q.y1 <= q.y0) return;
+  // The tiles it writes into: at most ⌈(2R/h + 1)/kTile⌉ + 1 a side (9 tiles for R = 10).
+  for (int ty = q.y0 >> kTileShift; ty <= (q.y1 - 1) >> kTileShift; ++ty)
+    for (int tx = q.x0 >> kTileShift; tx <= (q.x1 - 1) >> kTileShift; ++tx)
+      ++tileWrites_[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tilesX_) +
+                    static_cast<std::size_t>(tx)];
   double s1 = 0.0, s2 = 0.0;
   if (d.uniformFields()) {
     deposit<true>(q, s1, s2);

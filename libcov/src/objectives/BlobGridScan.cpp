@@ -1,8 +1,10 @@
 #include "objectives/BlobGridScan.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 #include "util/Lanes.h"
 
@@ -101,26 +103,84 @@ void scanRow(const RowInput& in, std::uint8_t* uncovered, std::uint8_t* blob, in
 
 }  // namespace
 
-void scanGrid(const CoverageMap& map, double tolerance, Workspace& w) {
+namespace {
+
+// The margin of a tile's crossing time: a covered cell is taken as possibly uncovered once its
+// Λ/Λ*, decayed from the scan, is within 1e-9 of 1 − 𝔗 (the rounding of Λ = s·M and of the
+// test is 1e-16 relative, and of s over 10⁵ steps 1e-11), and 1e-6 time units early.
+constexpr double kCrossingRatioMargin = 1e-9;
+constexpr double kCrossingTimeMargin = 1e-6;
+
+// Scans tile (tx, ty): its flags, its part of D_blob's count, spans and box, and its crossing
+// time from its covered cells' smallest Λ/Λ* (decaying as e^{A·t}).
+void scanTile(const CoverageMap& map, double tolerance, int tx, int ty, Workspace& w) {
   const Domain& d = map.domain();
+  const int x0 = tx << CoverageMap::kTileShift;
+  const int x1 = std::min(x0 + CoverageMap::kTile, w.cols);
+  const int y0 = ty << CoverageMap::kTileShift;
+  const int y1 = std::min(y0 + CoverageMap::kTile, w.rows);
+  const int n = x1 - x0;
   const double* target = d.targetData();
+  const double* invTarget = d.inverseTargetData();
   const double* stored = map.storage();
   const double* inside = d.insideWeightData();
   const double scale = map.scale();
-  w.blobCount = 0;
-  w.blobBox = Box::empty();
-  for (int r = 0; r < w.rows; ++r) {
-    const std::size_t row = static_cast<std::size_t>(r) * static_cast<std::size_t>(w.cols);
-    RowScan scan{0, w.cols, -1};
+  double minRatio = std::numeric_limits<double>::infinity();
+  for (int r = y0; r < y1; ++r) {
+    const std::size_t row = static_cast<std::size_t>(r) * static_cast<std::size_t>(w.cols) +
+                            static_cast<std::size_t>(x0);
+    RowScan scan{0, n, -1};
     const RowInput in{target + row,         stored + row, inside + row,
                       w.owner.data() + row, scale,        tolerance};
-    scanRow(in, w.uncovered.data() + row, w.blob.data() + w.padded(0, r), w.cols, scan);
-    w.rowSpan[static_cast<std::size_t>(r)] = {scan.first, scan.last};
+    std::uint8_t* uncovered = w.uncovered.data() + row;
+    scanRow(in, uncovered, w.blob.data() + w.padded(x0, r), n, scan);
+    for (int c = 0; c < n; ++c)
+      if (inside[row + static_cast<std::size_t>(c)] != 0.0 && !uncovered[c])
+        minRatio = std::min(minRatio, scale * stored[row + static_cast<std::size_t>(c)] *
+                                          invTarget[row + static_cast<std::size_t>(c)]);
     if (scan.count == 0) continue;
+    auto& span = w.rowSpan[static_cast<std::size_t>(r)];
+    span.first = std::min(span.first, x0 + scan.first);
+    span.second = std::max(span.second, x0 + scan.last);
     w.blobCount += scan.count;
-    w.blobBox.add(scan.first, r);
-    w.blobBox.add(scan.last, r);
+    w.blobBox.add(x0 + scan.first, r);
+    w.blobBox.add(x0 + scan.last, r);
   }
+  const std::size_t t =
+      static_cast<std::size_t>(ty) *
+          static_cast<std::size_t>((w.cols + CoverageMap::kTile - 1) >> CoverageMap::kTileShift) +
+      static_cast<std::size_t>(tx);
+  const double threshold = (1.0 - tolerance) + kCrossingRatioMargin;
+  if (!(minRatio < std::numeric_limits<double>::infinity())) {
+    w.tileCrossing[t] = std::numeric_limits<double>::infinity();
+  } else if (minRatio <= threshold) {
+    w.tileCrossing[t] = map.time();  // at the next update
+  } else {
+    // Λ/Λ* = minRatio·e^{A(t' − t)} reaches the threshold at t' = t + ln(minRatio/θ)/(−A).
+    w.tileCrossing[t] =
+        map.time() + std::log(minRatio / threshold) / -map.A() - kCrossingTimeMargin;
+  }
+  w.tileWrites[t] = map.tileWrites(t);
+}
+
+}  // namespace
+
+void scanGrid(const CoverageMap& map, double tolerance, Workspace& w) {
+  const bool full = w.fullScan || w.alwaysFull || w.scannedGeneration != map.generation();
+  w.blobCount = 0;
+  w.blobBox = Box::empty();
+  std::fill(w.rowSpan.begin(), w.rowSpan.end(), std::pair<int, int>(w.cols, -1));
+  const double now = map.time();
+  w.lastTilesScanned = 0;
+  std::size_t t = 0;
+  for (int ty = 0; ty < map.tilesY(); ++ty)
+    for (int tx = 0; tx < map.tilesX(); ++tx, ++t) {
+      if (!full && map.tileWrites(t) == w.tileWrites[t] && now < w.tileCrossing[t]) continue;
+      scanTile(map, tolerance, tx, ty, w);
+      ++w.lastTilesScanned;
+    }
+  w.scannedGeneration = map.generation();
+  w.fullScan = false;
 }
 
 void listBlob(Workspace& w) {

@@ -13,11 +13,13 @@
 
 namespace cov {
 
-BlobObjectiveSelector::BlobObjectiveSelector(const ObjectiveParams& params, BlobLabelling labelling)
+BlobObjectiveSelector::BlobObjectiveSelector(const ObjectiveParams& params, BlobLabelling labelling,
+                                             BlobScan scan)
     : params_(params),
       rule_(assignmentRuleFromName(params.assignment)),
       labelling_(labelling),
       work_(std::make_unique<blob::Workspace>()) {
+  work_->alwaysFull = scan == BlobScan::full;
   checkTolerance(params.tolerance, "BlobObjectiveSelector");
   if (!(params.mergeDistance >= 0.0)) {
     throw std::invalid_argument("BlobObjectiveSelector: mergeDistance=" +
@@ -26,6 +28,8 @@ BlobObjectiveSelector::BlobObjectiveSelector(const ObjectiveParams& params, Blob
 }
 
 BlobObjectiveSelector::~BlobObjectiveSelector() = default;
+
+std::size_t BlobObjectiveSelector::lastTilesScanned() const { return work_->lastTilesScanned; }
 
 int BlobObjectiveSelector::ownerOf(int cx, int cy) const {
   const blob::Workspace& w = *work_;
@@ -64,6 +68,9 @@ void BlobObjectiveSelector::update(const CoverageMap& map, const std::vector<Vec
   for (std::size_t j = 0; j < objectives_.size(); ++j) {
     objectives_[j].error = w.objError[j] * cellArea;
   }
+  // Without an objective the eroded points stay in no π_j: uncovered cells that the next
+  // scan must find wherever they are.
+  if (objectives_.empty()) w.fullScan = true;
   assignAgents(map, agents, out);
 }
 

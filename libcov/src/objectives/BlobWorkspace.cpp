@@ -1,5 +1,6 @@
 #include "objectives/BlobWorkspace.h"
 
+#include <cov/core/CoverageMap.h>
 #include <cov/motion/WallGuard.h>
 
 namespace cov::blob {
@@ -17,6 +18,12 @@ void Workspace::reset(const std::shared_ptr<const Domain>& d, double bodyRadius)
   std::fill(owner.begin() + static_cast<std::ptrdiff_t>(n), owner.end(), kEndOfOwners);
   uncovered.assign(n, 0);
   rowSpan.resize(static_cast<std::size_t>(rows));
+  const auto tiles =
+      static_cast<std::size_t>((cols + CoverageMap::kTile - 1) >> CoverageMap::kTileShift) *
+      static_cast<std::size_t>((rows + CoverageMap::kTile - 1) >> CoverageMap::kTileShift);
+  tileWrites.assign(tiles, 0);
+  tileCrossing.assign(tiles, 0.0);
+  fullScan = true;
   blob.assign(np, 0);
   label.assign(np + kLabelSlack, 0);
   nextLabel = 1;

@@ -91,6 +91,18 @@ struct Workspace {
   std::vector<std::uint8_t> drivable;  // where a body fits (docs/MODEL.md §10); empty: anywhere
   int nextLabel{1};                    // labels only grow: older passes never clash
 
+  // The scan of π⁰ by the map's tiles (BlobGridScan.h), per tile: the map's write count at its
+  // last scan, and the earliest time one of its covered cells may be uncovered (+∞: none).
+  // The next scan is over every tile when `fullScan` (a reset, an update that ended with
+  // uncovered cells in no π_j, or every update with BlobScan::full) or the map's generation
+  // is another.
+  std::vector<std::uint32_t> tileWrites;
+  std::vector<double> tileCrossing;
+  std::uint64_t scannedGeneration{0};
+  bool fullScan{true};
+  bool alwaysFull{false};
+  std::size_t lastTilesScanned{0};
+
   // D_blob of the coming pass: its pixel count, its bounding box, whether it is listed.
   std::size_t blobCount{0};
   Box blobBox{Box::empty()};

@@ -4,6 +4,7 @@
 #include <cov/core/Domain.h>
 #include <cov/core/Types.h>
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -59,6 +60,7 @@ class CoverageMap {
 
   /// Adds ΔΛ at one cell at the current time; the cell must be inside D_x.
   void addAt(std::size_t index, double delta) {
+    ++tileWrites_[tileOf(index)];
     const double dm = delta * invScale_;
     double& cell = m_.cells()[index];
     const double m = cell;
@@ -67,6 +69,20 @@ class CoverageMap {
     s2_ += w * (2.0 * m + dm) * dm;
     cell = m + dm;
   }
+
+  /// What changed where, for readers that redo only the changed part (the objectives' scan,
+  /// docs/MODEL.md §6): the grid in tiles of kTile × kTile cells (row-major, tilesX() a row),
+  /// each with a count of the writes into it (patches, addAt), and the map's generation,
+  /// which changes whenever every cell may have changed otherwise (a renormalisation, new
+  /// values, a copy: a copy's writes are not the original's). Between two reads with the same
+  /// generation and a tile's count unchanged, its cells' stored M are the same and Λ = s·M of
+  /// each has only decayed (s never grows within a generation).
+  static constexpr int kTileShift = 4;
+  static constexpr int kTile = 1 << kTileShift;
+  int tilesX() const { return tilesX_; }
+  int tilesY() const { return tilesY_; }
+  std::uint32_t tileWrites(std::size_t tile) const { return tileWrites_[tile]; }
+  std::uint64_t generation() const { return generation_.id; }
 
   /// e = ∫_{D_x} Φ·(Λ* − Λ)² dx (eq. 2), from the running sums: O(1).
   double squaredError() const;
@@ -85,6 +101,29 @@ class CoverageMap {
 
  private:
   void renormalise();
+  std::size_t tileOf(std::size_t index) const {
+    const auto sx = static_cast<std::size_t>(domain_->sizeX());
+    return ((index / sx) >> kTileShift) * static_cast<std::size_t>(tilesX_) +
+           ((index % sx) >> kTileShift);
+  }
+  // A number no other map or state has had: new on construction, copy and copy assignment;
+  // a move takes it with the cells.
+  struct Generation {
+    std::uint64_t id{next()};
+    Generation() = default;
+    Generation(const Generation&) : id(next()) {}
+    Generation(Generation&& o) noexcept : id(o.id) {}
+    Generation& operator=(const Generation&) {
+      id = next();
+      return *this;
+    }
+    Generation& operator=(Generation&& o) noexcept {
+      id = o.id;
+      return *this;
+    }
+    ~Generation() = default;
+    static std::uint64_t next();
+  };
 
   std::shared_ptr<const Domain> domain_;
   double a_;
@@ -95,6 +134,10 @@ class CoverageMap {
   ScalarGrid m_;  // M
   double s1_{0.0};
   double s2_{0.0};
+  int tilesX_{0};
+  int tilesY_{0};
+  std::vector<std::uint32_t> tileWrites_;
+  Generation generation_;
 };
 
 }  // namespace cov

@@ -25,6 +25,13 @@ enum class BlobLabelling {
   dense,      //!< always OpenCV's labelling of D_blob's bounding box
 };
 
+/// How the flags of π⁰ are found at each update (docs/MODEL.md §6, "The incremental scan").
+/// Both give the same flags, so the same objectives, owners and errors, bit for bit.
+enum class BlobScan {
+  incremental,  //!< only the map's tiles that may have changed since the last update
+  full,         //!< every cell at every update
+};
+
 /// Algorithm 1 (Section III): global objectives Ψ from blobs of uncovered cells, kept from one
 /// update to the next with the cells π_j they stand for, then handed to the agents by the
 /// rule named in ObjectiveParams::assignment (docs/MODEL.md §6).
@@ -38,10 +45,12 @@ enum class BlobLabelling {
 class BlobObjectiveSelector : public ObjectiveSelector {
  public:
   /// @param labelling how line 16 labels D_blob (a choice of speed only, BlobLabelling)
+  /// @param scan how π⁰ is found (a choice of speed only, BlobScan)
   /// @throw std::invalid_argument on an unknown assignment, a tolerance outside
   ///        kToleranceRange or a negative merge distance.
   explicit BlobObjectiveSelector(const ObjectiveParams& params,
-                                 BlobLabelling labelling = BlobLabelling::automatic);
+                                 BlobLabelling labelling = BlobLabelling::automatic,
+                                 BlobScan scan = BlobScan::incremental);
   ~BlobObjectiveSelector() override;
   BlobObjectiveSelector(const BlobObjectiveSelector&) = delete;
   BlobObjectiveSelector& operator=(const BlobObjectiveSelector&) = delete;
@@ -66,6 +75,8 @@ class BlobObjectiveSelector : public ObjectiveSelector {
   int lastBlobPasses() const { return lastBlobPasses_; }
   /// How many of them labelled with OpenCV (the dense path of BlobLabelling).
   int lastDensePasses() const { return lastDensePasses_; }
+  /// How many of the map's tiles the last update scanned for π⁰ (BlobScan).
+  std::size_t lastTilesScanned() const;
 
  private:
   void assignAgents(const CoverageMap& map, const std::vector<Vec2>& agents,
