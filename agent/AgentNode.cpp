@@ -131,7 +131,8 @@ void AgentNode::decide(const tick_t& m) {
     avoidanceActive_ +=
         safety_->apply(static_cast<std::size_t>(id_), controller_, pose.theta, dt_).active;
   }
-  controller_.guardWalls(replica_.map().domain(), pose, dt_);
+  controller_.guardWalls(replica_.map().domain(), pose, dt_,
+                         safety_ ? safety_->planes() : PlaneSet{});
   const AgentDecision& d = controller_.last();
   controller_.drive(pose);
   decidedTick_ = m.tick;

@@ -3,6 +3,7 @@
 #include <helpers/Domains.h>
 
 #include <cmath>
+#include <vector>
 
 namespace cov {
 namespace {
@@ -121,6 +122,48 @@ TEST(WallGuard, AUnicycleAtTheWallsClearanceTurnsAlongItInsteadOfStopping) {
   const Pose next = k.step(pose, u, k.command(u, theta), dt);
   EXPECT_GT(k.controlledPoint(next).y(), z.y() + 0.1);
   EXPECT_GE(10.0 - k.controlledPoint(next).x(), keep);
+}
+
+TEST(WallGuard, BesideAWallItsSlideKeepsTheSafetyFiltersHalfPlanes) {
+  // A wall below y = 5 (cells cy ≤ 4); two point robots, d_min = 2.5, k = 3, dt = 0.1: B on
+  // the wall at (10, 5.001), A above and left at (8, 6.6), 2.561 away, both driven at each
+  // other (A toward B, B left along the wall at 3). The filter leaves B (−1.41, −1.27) (its
+  // half of the 0.061 gap: n·u ≥ −0.30, n = (0.781, −0.625)), which points into the wall; the
+  // guard's plain slide, (−1.41, 0), has n·u = −1.10 and takes more than B's half: the pair
+  // ends the step 2.42 apart (2.33 at the closest). With the filter's planes the guard shortens B's
+  // u and the pair never comes closer than d_min over 50 steps, B never in the wall.
+  auto d = test::squareDomain(20.0, 20.0);
+  test::addWall(*d, 0, 0, 19, 4);
+  const double dt = 0.1;
+  ControlSet set;
+  set.maxSpeed = 3.0;
+  for (const bool withPlanes : {false, true}) {
+    SafetyFilter f(SafetyParams{2.5}, 2);
+    std::vector<SafetyBody> team(2);
+    team[0].point = Vec2(8.0, 6.6);
+    team[1].point = Vec2(10.0, 5.001);
+    for (SafetyBody& b : team) b.maxSpeed = 3.0;
+    double closest = (team[0].point - team[1].point).norm();
+    for (int n = 0; n < 50; ++n) {
+      const Vec2 toB = (team[1].point - team[0].point).normalized();
+      const Vec2 nominal[2] = {3.0 * toB, Vec2(-3.0, 0.0)};
+      Vec2 u[2];
+      for (std::size_t i = 0; i < 2; ++i) {
+        const Vec2 filtered = f.filter(i, team, nominal[i], dt, set).u;
+        u[i] = guardWalls(*d, 0.0, team[i].point, filtered, dt,
+                          withPlanes ? f.neighbourPlanes() : PlaneSet{});
+      }
+      for (std::size_t i = 0; i < 2; ++i) {
+        team[i].point += u[i] * dt;
+        ASSERT_FALSE(overlapsObstacle(*d, team[i].point, 0.0)) << "step " << n;
+      }
+      closest = std::min(closest, (team[0].point - team[1].point).norm());
+    }
+    if (withPlanes)
+      EXPECT_GE(closest, 2.5);
+    else
+      EXPECT_LT(closest, 2.45);  // the slide alone breaks the barrier
+  }
 }
 
 TEST(WallGuard, WithoutObstaclesTheVelocityIsUntouched) {

@@ -67,12 +67,12 @@ const BaseCommand& AgentController::drive(const Pose& pose) {
 
 namespace cov {
 
-const AgentDecision& AgentController::guardWalls(const Domain& domain, const Pose& pose,
-                                                 double dt) {
+const AgentDecision& AgentController::guardWalls(const Domain& domain, const Pose& pose, double dt,
+                                                 const PlaneSet& pairs) {
   decision_.motion.u =
       kinematics_.unicycle()
-          ? cov::guardWalls(domain, bodyRadius_, pose, decision_.motion.u, dt, kinematics_)
-          : cov::guardWalls(domain, bodyRadius_, pose.p, decision_.motion.u, dt);
+          ? cov::guardWalls(domain, bodyRadius_, pose, decision_.motion.u, dt, kinematics_, pairs)
+          : cov::guardWalls(domain, bodyRadius_, pose.p, decision_.motion.u, dt, pairs);
   return decision_;
 }
 

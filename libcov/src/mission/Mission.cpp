@@ -53,7 +53,7 @@ void Mission::step() {
     powerSum += agents_[i].decide(map_, positions_[i], assignments_[i].point, dt_).power;
     // Stage 2: the command made safe from the poses at t (docs/MODEL.md §9).
     if (safety_) avoidanceActive_ += safety_->apply(i, agents_[i], poses_[i].theta, dt_).active;
-    agents_[i].guardWalls(domain, poses_[i], dt_);
+    agents_[i].guardWalls(domain, poses_[i], dt_, safety_ ? safety_->planes() : PlaneSet{});
     agents_[i].drive(poses_[i]);
   }
   map_.advanceTo(startTime_ + static_cast<double>(stepIndex_ + 1) * dt_);

@@ -15,6 +15,12 @@ double planeTolerance(double b) { return 1e-12 * (1.0 + std::abs(b)); }
 
 }  // namespace
 
+bool PlaneSet::holds(const Vec2& u) const {
+  for (std::size_t k = 0; k < count; ++k)
+    if (planes[k].a.dot(u) < planes[k].b - planeTolerance(planes[k].b)) return false;
+  return true;
+}
+
 std::optional<Vec2> nearestFeasible(const Vec2& u0, const HalfPlane* planes, std::size_t n,
                                     double radius) {
   const bool disk = std::isfinite(radius);

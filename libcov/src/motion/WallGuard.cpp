@@ -141,7 +141,8 @@ double wallClearance(const Domain& d, double bodyRadius) {
   return bodyRadius + 1e-6 * d.resolution();
 }
 
-Vec2 guardWalls(const Domain& d, double bodyRadius, const Vec2& p, const Vec2& u, double dt) {
+Vec2 guardWalls(const Domain& d, double bodyRadius, const Vec2& p, const Vec2& u, double dt,
+                const PlaneSet& pairs) {
   if (!d.hasObstacles()) return u;
   const double need = wallClearance(d, bodyRadius);
   const auto clear = [&](const Vec2& v) {
@@ -157,7 +158,11 @@ Vec2 guardWalls(const Domain& d, double bodyRadius, const Vec2& p, const Vec2& u
     const Vec2 normal = away / n;
     const double into = v.dot(normal);
     if (into < 0.0) v -= into * normal;
-    if (clear(v)) return v;
+    if (pairs.holds(v)) {
+      if (clear(v)) return v;
+    } else {
+      v = u;  // a slide out of a neighbour's plane: shorten u instead (docs/MODEL.md §9)
+    }
   }
   // The longest clear part of v: clear(0) holds, and the swept body only grows with s.
   double lo = 0.0;
@@ -181,7 +186,7 @@ double startRadius(double bodyRadius, const Kinematics& k, double dt) {
 }
 
 Vec2 guardWalls(const Domain& d, double bodyRadius, const Pose& pose, const Vec2& u, double dt,
-                const Kinematics& k) {
+                const Kinematics& k, const PlaneSet& pairs) {
   if (!d.hasObstacles()) return u;
   // The disc of radius r + ℓ around z holds the body at p = z − ℓ·(cos θ, sin θ) whatever θ:
   // kept clear, the body is. z's arc over the step must keep that disc clear (`safe`); where
@@ -220,9 +225,11 @@ Vec2 guardWalls(const Domain& d, double bodyRadius, const Pose& pose, const Vec2
     const Vec2 normal = away / n;
     const double into = v.dot(normal);
     if (into < 0.0) v -= into * normal;
-    if (clear(v)) return v;
-    const Vec2 tilt = v.norm() * normal;
-    if (clear(v + tilt)) {
+    if (!pairs.holds(v)) {
+      v = u;  // a slide out of a neighbour's plane: shorten u instead (docs/MODEL.md §9)
+    } else if (clear(v)) {
+      return v;
+    } else if (const Vec2 tilt = v.norm() * normal; clear(v + tilt)) {
       double lo = 0.0;  // blocked
       double hi = 1.0;  // clear
       for (int halving = 0; halving < 20; ++halving) {
@@ -232,7 +239,7 @@ Vec2 guardWalls(const Domain& d, double bodyRadius, const Pose& pose, const Vec2
         else
           lo = mid;
       }
-      return v + hi * tilt;
+      if (pairs.holds(v + hi * tilt)) return v + hi * tilt;
     }
   }
   // The longest clear part of v: v = 0 stops the robot (z stays, and it is clear).

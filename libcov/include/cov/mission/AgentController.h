@@ -50,8 +50,11 @@ class AgentController {
 
   /// The wall guard (docs/MODEL.md §10) on the decided u, after any other filter of u and
   /// before the kinematics: u limited so that the body at `pose` enters no occupied cell over
-  /// the step, along its actual path (the unicycle's arc). Without obstacles nothing changes.
-  const AgentDecision& guardWalls(const Domain& domain, const Pose& pose, double dt);
+  /// the step, along its actual path (the unicycle's arc), and, given the safety filter's
+  /// planes of this command (TeamSafety::planes()), leaves none of them (docs/MODEL.md §9).
+  /// Without obstacles nothing changes.
+  const AgentDecision& guardWalls(const Domain& domain, const Pose& pose, double dt,
+                                  const PlaneSet& pairs = {});
 
   const AgentDecision& last() const { return decision_; }
   /// Replaces the decided velocity u_i by the one the safety filter made of it (stage 2 of

@@ -25,6 +25,9 @@ class TeamSafety {
   /// Agent i's decided velocity made safe, in place (AgentController::setSafeVelocity), from
   /// its heading theta (the unicycle's realisable set turns with it).
   const SafetyResult& apply(std::size_t i, AgentController& agent, double theta, double dt);
+  /// The neighbours' planes of the last filter() or apply() (docs/MODEL.md §9), which the
+  /// wall guard keeps when it slides that command (AgentController::guardWalls).
+  PlaneSet planes() const { return filter_.neighbourPlanes(); }
   /// The filter's result for agent i's velocity u at heading theta, whose base (kinematics)
   /// would realise u by its own saturation without the filter.
   const SafetyResult& filter(std::size_t i, const Vec2& u, const Kinematics& kinematics,

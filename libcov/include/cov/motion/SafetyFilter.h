@@ -38,6 +38,16 @@ struct ControlSet {
   double stepError{0.0};
 };
 
+/// Half-planes a velocity must keep, e.g. the neighbours' planes of the safety filter's last
+/// call (SafetyFilter::neighbourPlanes()), which the wall guard must not leave when it slides
+/// a filtered command (docs/MODEL.md §9). Empty: every velocity holds.
+struct PlaneSet {
+  const HalfPlane* planes{nullptr};
+  std::size_t count{0};
+  /// Whether u satisfies every plane, to the filter's own rounding tolerance. O(count).
+  bool holds(const Vec2& u) const;
+};
+
 /// The velocity nearest to u0 (Euclidean) that satisfies every plane of `planes[0, n)` and
 /// |u| ≤ radius, exactly: the minimiser is u0, a projection onto one boundary, or a vertex of
 /// two, and every such candidate is tried (docs/MODEL.md §9). O(n³) for n planes; allocates
@@ -95,6 +105,11 @@ class SafetyFilter {
 
   double minSeparation() const { return params_.minSeparation; }
   const SafetyResult& last() const { return result_; }
+  /// The neighbours' planes of the last filter() call (SafetyResult::constraints of them),
+  /// valid until the next call.
+  PlaneSet neighbourPlanes() const {
+    return {planes_.data(), static_cast<std::size_t>(result_.constraints)};
+  }
 
  private:
   SafetyParams params_;

@@ -6,6 +6,7 @@
 #include <cov/core/Domain.h>
 #include <cov/core/Types.h>
 #include <cov/motion/Kinematics.h>
+#include <cov/motion/SafetyFilter.h>
 
 #include <cstdint>
 #include <vector>
@@ -35,7 +36,10 @@ std::vector<std::uint8_t> drivableCells(const Domain& domain, double bodyRadius)
 /// along it) when that is clear; else the longest clear part of that, by bisection. The body
 /// at p is assumed clear (a start in a wall is refused, and the guard keeps it so). Costs a
 /// few obstacleDistance() calls; allocates nothing. Without obstacles, u unchanged.
-Vec2 guardWalls(const Domain& domain, double bodyRadius, const Vec2& p, const Vec2& u, double dt);
+/// With the safety filter's planes of u (`pairs`, docs/MODEL.md §9) the slide is taken only
+/// when it keeps them; else u itself is shortened, which keeps every plane that holds at 0.
+Vec2 guardWalls(const Domain& domain, double bodyRadius, const Vec2& p, const Vec2& u, double dt,
+                const PlaneSet& pairs = {});
 
 /// The radius of the disc around the controlled point z that the wall guard keeps clear
 /// (docs/MODEL.md §10): the body's r for a single integrator (z = p); for a unicycle r + ℓ,
@@ -58,7 +62,9 @@ double startRadius(double bodyRadius, const Kinematics& kinematics, double dt);
 /// the robot stops, z stays). z's disc at the pose is assumed clear (a start is drawn or
 /// checked with startRadius(), the guard keeps it so). A few dozen obstacleDistance() calls
 /// at most; allocates nothing.
+/// With the safety filter's planes (`pairs`) as for the single integrator: a slide or tilt
+/// only when it keeps them, else u itself shortened.
 Vec2 guardWalls(const Domain& domain, double bodyRadius, const Pose& pose, const Vec2& u, double dt,
-                const Kinematics& kinematics);
+                const Kinematics& kinematics, const PlaneSet& pairs = {});
 
 }  // namespace cov
