@@ -1,5 +1,6 @@
 #include <cov/report/OutputFiles.h>
 #include <gtest/gtest.h>
+#include <helpers/FreshDir.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,12 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string freshDir(const std::string& name) {
-  const fs::path dir = fs::path(COV_TEST_TMP_DIR) / "output-files" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
+std::string freshDir(const std::string& name) { return test::freshDir("output-files", name); }
 
 // The data lines of a -map.dat (x, y, value), blank lines left out.
 std::vector<std::string> mapLines(const std::string& path) {

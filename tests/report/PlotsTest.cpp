@@ -1,5 +1,6 @@
 #include <cov/report/Plots.h>
 #include <gtest/gtest.h>
+#include <helpers/FreshDir.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -14,13 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh folder per test, so a PNG left by another test can never make this one pass.
-std::string freshDir(const std::string& name) {
-  const fs::path dir = fs::path(COV_TEST_TMP_DIR) / "plots" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
+std::string freshDir(const std::string& name) { return test::freshDir("plots", name); }
 
 void writeFile(const std::string& dir, const std::string& name, const std::string& text) {
   std::ofstream out(fs::path(dir) / name);

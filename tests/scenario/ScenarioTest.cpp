@@ -4,6 +4,7 @@
 #include <cov/util/Numbers.h>
 #include <gtest/gtest.h>
 #include <helpers/Domains.h>
+#include <helpers/FreshDir.h>
 
 #include <cmath>
 #include <filesystem>
@@ -22,12 +23,7 @@ namespace fs = std::filesystem;
 std::string preset(const std::string& name) { return std::string(COV_SCENARIO_DIR) + "/" + name; }
 
 /// A folder of its own under COV_TEST_TMP_DIR, emptied first.
-fs::path tmpDir(const std::string& name) {
-  const fs::path d = fs::path(COV_TEST_TMP_DIR) / "scenario" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path tmpDir(const std::string& name) { return test::freshDir("scenario", name); }
 
 void writeText(const fs::path& p, const std::string& text) {
   std::ofstream out(p);
